@@ -27,6 +27,13 @@ if(HUMANAV_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   list(APPEND HUMANAV_WARNINGS -Wno-maybe-uninitialized)
 endif()
 
+# ccache, when installed, makes rebuilds in other worktrees and build dirs cheap (scripts/build.sh
+# sets CCACHE_BASEDIR so that paths inside the checkout do not enter the hash).
+find_program(HUMANAV_CCACHE ccache)
+if(HUMANAV_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${HUMANAV_CCACHE}")
+endif()
+
 find_package(PkgConfig REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -57,7 +64,7 @@ function(humanav_library name)
 endfunction()
 
 # Layers, lowest first: a folder uses only the folders added before it.
-foreach(layer ir grammar frontend kb backend solver planner passes frontend/driver)
+foreach(layer ir grammar frontend kb backend solver planner passes cli)
   if(EXISTS "${PROJECT_SOURCE_DIR}/${layer}/CMakeLists.txt")
     add_subdirectory(${layer})
   endif()

@@ -37,9 +37,9 @@ bool endsLikeStatement(std::string_view s) {
   return std::isalnum(static_cast<unsigned char>(c)) || c == ')' || c == '"' || c == '}' || c == ']' || c == '_';
 }
 
-class Session {
+class FileParseRun {
  public:
-  Session(SourceManager& sources, DiagnosticEngine& diagnostics, const ParseOptions& options, const StatementSink& sink)
+  FileParseRun(SourceManager& sources, DiagnosticEngine& diagnostics, const ParseOptions& options, const StatementSink& sink)
       : sources_(sources), diagnostics_(diagnostics), options_(options), sink_(sink) {
     parser_.setStringEscapes(options.dialect != Dialect::Dlv2);
   }
@@ -416,19 +416,19 @@ class Session {
 ParseSummary parseBuffer(FileId file, SourceManager& sources, DiagnosticEngine& diagnostics, const ParseOptions& options,
                          const StatementSink& sink) {
   std::size_t errors_before = diagnostics.errorCount();
-  Session session(sources, diagnostics, options, sink);
-  session.parseFile(file);
+  FileParseRun run(sources, diagnostics, options, sink);
+  run.parseFile(file);
 
   ParseSummary summary;
-  summary.statements = session.statements();
+  summary.statements = run.statements();
   summary.dialect = options.dialect;
   if (options.dialect == Dialect::Auto) {
-    DialectGuess guess = inferDialect(session.features());
+    DialectGuess guess = inferDialect(run.features());
     summary.dialect = guess.dialect;
     if (!guess.reason.empty()) {
       // Point at the first construct that decided it.
       SourceRange where{file, 0, 0};
-      for (const auto& use : session.firstUses())
+      for (const auto& use : run.firstUses())
         if (!frontendSupports(Dialect::Clingo, use.feature) || !frontendSupports(Dialect::Dlv, use.feature)) {
           if (frontendSupports(guess.dialect, use.feature)) {
             where = use.range;

@@ -3,11 +3,11 @@
 #include <istream>
 #include <ostream>
 
-#include "frontend/driver/PlannerFlags.h"
+#include "cli/PlannerFlags.h"
 #include "kb/Scenario.h"
 #include "planner/Drive.h"
 
-namespace humanav::driver {
+namespace humanav::cli {
 namespace {
 
 int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
@@ -104,5 +104,5 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
 const bool registered = registerCommand({"drive", "replan incrementally as sensor events arrive", runDrive});
 
 }  // namespace
-}  // namespace humanav::driver
+}  // namespace humanav::cli
 #endif  // HUMANAV_HAVE_PLANNER

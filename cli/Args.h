@@ -22,7 +22,7 @@
 #include <string_view>
 #include <vector>
 
-namespace humanav::driver {
+namespace humanav::cli {
 
 enum class ArgStatus : std::uint8_t { Ok, Help, UsageError };
 
@@ -97,4 +97,4 @@ class ArgParser {
 std::optional<std::uint64_t> parseCount(std::string_view text);  // "0", "10"
 std::optional<double> parseSeconds(std::string_view text);       // "2", "0.5"
 
-}  // namespace humanav::driver
+}  // namespace humanav::cli

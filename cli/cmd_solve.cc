@@ -2,11 +2,11 @@
 // answer sets the way clingo does.
 #include <ostream>
 
-#include "frontend/driver/Pipeline.h"
-#include "frontend/driver/SolveOutput.h"
+#include "cli/Session.h"
+#include "cli/SolveOutput.h"
 #include "solver/Solver.h"
 
-namespace humanav::driver {
+namespace humanav::cli {
 namespace {
 
 bool isOptimisation(const ir::Program& program) {
@@ -77,4 +77,4 @@ int runSolve(const std::vector<std::string>& argv, CommandContext& context) {
 const bool registered = registerCommand({"solve", "solve ASP programs with the embedded clingo", runSolve});
 
 }  // namespace
-}  // namespace humanav::driver
+}  // namespace humanav::cli

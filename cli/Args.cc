@@ -1,11 +1,11 @@
-#include "frontend/driver/Args.h"
+#include "cli/Args.h"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <ostream>
 
-namespace humanav::driver {
+namespace humanav::cli {
 
 namespace {
 constexpr std::size_t kUnknown = static_cast<std::size_t>(-1);
@@ -240,4 +240,4 @@ std::optional<double> parseSeconds(std::string_view text) {
   return result;
 }
 
-}  // namespace humanav::driver
+}  // namespace humanav::cli

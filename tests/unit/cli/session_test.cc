@@ -1,5 +1,5 @@
 // The shared input pipeline of the CLI: flags, reading files and stdin, LLM-reply detection.
-#include "frontend/driver/Pipeline.h"
+#include "cli/Session.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace humanav::driver {
+namespace humanav::cli {
 namespace {
 
 struct Fixture {
@@ -25,7 +25,7 @@ std::optional<InputOptions> flags(const std::vector<std::string>& argv, std::ost
   return readInputFlags(args, err);
 }
 
-TEST(Pipeline, InputFlagsAreRead) {
+TEST(CliSession, InputFlagsAreRead) {
   std::ostringstream err;
   auto options = flags({"--from", "dlv", "--include-path", "a", "--include-path=b", "-Werror=empty-input", "--no-warn",
                         "dialect-inferred", "--reply"},
@@ -41,7 +41,7 @@ TEST(Pipeline, InputFlagsAreRead) {
   EXPECT_TRUE(flags({"-Werror"}, err)->diagnostics.all_warnings_as_errors);
 }
 
-TEST(Pipeline, UnknownDiagnosticIdsAndContradictoryFlagsAreUsageErrors) {
+TEST(CliSession, UnknownDiagnosticIdsAndContradictoryFlagsAreUsageErrors) {
   std::ostringstream err;
   EXPECT_FALSE(flags({"--no-warn=bogus-id"}, err));
   EXPECT_NE(err.str().find("unknown diagnostic id 'bogus-id'"), std::string::npos) << err.str();
@@ -49,7 +49,7 @@ TEST(Pipeline, UnknownDiagnosticIdsAndContradictoryFlagsAreUsageErrors) {
   EXPECT_FALSE(flags({"--from", "prolog"}, err));
 }
 
-TEST(Pipeline, MissingFileIsAnIoError) {
+TEST(CliSession, MissingFileIsAnIoError) {
   Fixture f;
   Session session(f.context, InputOptions{});
   LoadedProgram loaded = session.load({"/nonexistent/dir/rules.lp"});
@@ -59,7 +59,7 @@ TEST(Pipeline, MissingFileIsAnIoError) {
   EXPECT_NE(f.err.str().find("[io-error]"), std::string::npos);
 }
 
-TEST(Pipeline, StandardInputIsReadOnce) {
+TEST(CliSession, StandardInputIsReadOnce) {
   Fixture f("a.\nb :- a.\n");
   Session session(f.context, InputOptions{});
   LoadedProgram loaded = session.load({"-", "-"});
@@ -69,7 +69,7 @@ TEST(Pipeline, StandardInputIsReadOnce) {
   EXPECT_EQ(loaded.program.statements.size(), 2u);
 }
 
-TEST(Pipeline, RepliesAreDetectedExtractedAndMappedBack) {
+TEST(CliSession, RepliesAreDetectedExtractedAndMappedBack) {
   Fixture f("Here is the program you asked for:\n```asp\na :- b\nb.\n```\nThat should work.\n");
   Session session(f.context, InputOptions{});
   LoadedProgram loaded = session.load({"-"});
@@ -82,7 +82,7 @@ TEST(Pipeline, RepliesAreDetectedExtractedAndMappedBack) {
   EXPECT_NE(f.err.str().find("<stdin>:3:"), std::string::npos) << f.err.str();
 }
 
-TEST(Pipeline, PlainProgramsAreNotReplies) {
+TEST(CliSession, PlainProgramsAreNotReplies) {
   Fixture f("% turn left first\ncross_left(1).\n");
   Session session(f.context, InputOptions{});
   LoadedProgram loaded = session.load({"-"});
@@ -91,7 +91,7 @@ TEST(Pipeline, PlainProgramsAreNotReplies) {
   EXPECT_EQ(loaded.program.statements.size(), 1u);
 }
 
-TEST(Pipeline, NoReplyFlagParsesTheTextAsIs) {
+TEST(CliSession, NoReplyFlagParsesTheTextAsIs) {
   Fixture f("Here is the answer:\na.\n");
   InputOptions options;
   options.reply = ReplyMode::Never;
@@ -101,7 +101,7 @@ TEST(Pipeline, NoReplyFlagParsesTheTextAsIs) {
   EXPECT_TRUE(session.diagnostics().hasErrors()) << "prose is not ASP";
 }
 
-TEST(Pipeline, MarkdownFilesAreRepliesEvenWithoutProse) {
+TEST(CliSession, MarkdownFilesAreRepliesEvenWithoutProse) {
   std::filesystem::path path = std::filesystem::temp_directory_path() / "humanav-pipeline-test.md";
   std::ofstream(path) << "a.\n";
   Fixture f;
@@ -113,7 +113,7 @@ TEST(Pipeline, MarkdownFilesAreRepliesEvenWithoutProse) {
   EXPECT_EQ(loaded.program.statements.size(), 1u);
 }
 
-TEST(Pipeline, JsonDiagnosticsOnRequest) {
+TEST(CliSession, JsonDiagnosticsOnRequest) {
   Fixture f("a :- b\n");
   InputOptions options;
   options.diagnostics_format = DiagnosticFormat::Json;
@@ -125,4 +125,4 @@ TEST(Pipeline, JsonDiagnosticsOnRequest) {
 }
 
 }  // namespace
-}  // namespace humanav::driver
+}  // namespace humanav::cli

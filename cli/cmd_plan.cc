@@ -3,12 +3,12 @@
 #ifdef HUMANAV_HAVE_PLANNER
 #include <ostream>
 
-#include "frontend/driver/PlannerFlags.h"
+#include "cli/PlannerFlags.h"
 #include "kb/Scenario.h"
 #include "planner/Explain.h"
 #include "planner/Planner.h"
 
-namespace humanav::driver {
+namespace humanav::cli {
 
 void addPlannerFlags(ArgParser& args, const std::string& default_horizon) {
   args.repeated("--constraints", "FILE", "constraints (any dialect, or a raw LLM reply); '-' reads standard input");
@@ -131,5 +131,5 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
 const bool registered = registerCommand({"plan", "plan maneuvers from constraints and sensor facts", runPlan});
 
 }  // namespace
-}  // namespace humanav::driver
+}  // namespace humanav::cli
 #endif  // HUMANAV_HAVE_PLANNER

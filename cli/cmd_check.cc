@@ -2,12 +2,12 @@
 #include <ostream>
 #include <sstream>
 
-#include "frontend/driver/Pipeline.h"
+#include "cli/Session.h"
 #ifdef HUMANAV_HAVE_PASSES
 #include "passes/PassManager.h"
 #endif
 
-namespace humanav::driver {
+namespace humanav::cli {
 namespace {
 
 std::vector<std::string> splitCommas(const std::vector<std::string>& values) {
@@ -101,4 +101,4 @@ int runCheck(const std::vector<std::string>& argv, CommandContext& context) {
 const bool registered = registerCommand({"check", "report the problems in ASP programs or LLM replies", runCheck});
 
 }  // namespace
-}  // namespace humanav::driver
+}  // namespace humanav::cli

@@ -5,9 +5,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "frontend/driver/SolveOutput.h"
+#include "cli/SolveOutput.h"
 
-namespace humanav::driver {
+namespace humanav::cli {
 namespace {
 
 SolveReport twoModels() {
@@ -100,4 +100,4 @@ TEST(SolveOutput, BraveConsequences) {
 }
 
 }  // namespace
-}  // namespace humanav::driver
+}  // namespace humanav::cli

@@ -8,7 +8,7 @@
 
 #include "solver/Solver.h"
 
-namespace humanav::driver {
+namespace humanav::cli {
 
 struct SolveReport {
   std::vector<std::string> inputs;  // file names as given ("-" for standard input)
@@ -25,4 +25,4 @@ void writeClingoJson(const SolveReport& report, std::ostream& out);
 // "SATISFIABLE", "UNSATISFIABLE", "UNKNOWN" or, for a proven optimum, "OPTIMUM FOUND".
 std::string resultName(const SolveReport& report);
 
-}  // namespace humanav::driver
+}  // namespace humanav::cli

@@ -1,4 +1,4 @@
-#include "frontend/driver/SolveOutput.h"
+#include "cli/SolveOutput.h"
 
 #include <fmt/format.h>
 
@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
-namespace humanav::driver {
+namespace humanav::cli {
 
 namespace {
 
@@ -98,4 +98,4 @@ void writeClingoJson(const SolveReport& report, std::ostream& out) {
   out << doc.dump(2) << "\n";
 }
 
-}  // namespace humanav::driver
+}  // namespace humanav::cli

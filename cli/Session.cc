@@ -1,4 +1,4 @@
-#include "frontend/driver/Pipeline.h"
+#include "cli/Session.h"
 
 #include <cerrno>
 #include <cstring>
@@ -10,7 +10,7 @@
 
 #include "frontend/Reply.h"
 
-namespace humanav::driver {
+namespace humanav::cli {
 
 void addInputFlags(ArgParser& args) {
   args.option("--from", "DIALECT", "input dialect", "auto").choices({"auto", "dlv", "dlv2", "clingo", "core2"});
@@ -224,4 +224,4 @@ std::optional<int> Session::stopAfterLoad(const LoadedProgram& loaded) {
   return loaded.io_failed ? kExitUsage : kExitErrors;
 }
 
-}  // namespace humanav::driver
+}  // namespace humanav::cli

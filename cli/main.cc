@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "frontend/driver/Command.h"
+#include "cli/Command.h"
 
 namespace {
 
@@ -13,7 +13,7 @@ void printTopLevelHelp(std::ostream& out) {
          "clingo): it checks them, translates between dialects, solves them with the embedded clingo\n"
          "and plans maneuvers against the driving knowledge base. Files may be raw LLM replies.\n\n"
          "commands:\n";
-  for (const auto& command : humanav::driver::commands()) {
+  for (const auto& command : humanav::cli::commands()) {
     out << "  " << command.name;
     if (command.name.size() < 10) out << std::string(10 - command.name.size(), ' ');
     out << "  " << command.summary << "\n";
@@ -29,24 +29,24 @@ int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
     printTopLevelHelp(std::cerr);
-    return humanav::driver::kExitUsage;
+    return humanav::cli::kExitUsage;
   }
   const std::string& name = args.front();
   if (name == "--help" || name == "-h" || name == "help") {
     printTopLevelHelp(std::cout);
-    return humanav::driver::kExitOk;
+    return humanav::cli::kExitOk;
   }
   if (name == "--version") {
     std::cout << "humanav " << HUMANAV_VERSION << " (embedded clingo 5.4.1)\n";
-    return humanav::driver::kExitOk;
+    return humanav::cli::kExitOk;
   }
-  const humanav::driver::Command* command = humanav::driver::findCommand(name);
+  const humanav::cli::Command* command = humanav::cli::findCommand(name);
   if (!command) {
     std::cerr << "humanav: unknown command '" << name << "'\n"
               << "Try 'humanav --help' for the list of commands.\n";
-    return humanav::driver::kExitUsage;
+    return humanav::cli::kExitUsage;
   }
-  humanav::driver::CommandContext context{std::cin, std::cout, std::cerr};
+  humanav::cli::CommandContext context{std::cin, std::cout, std::cerr};
   int code = command->run(std::vector<std::string>(args.begin() + 1, args.end()), context);
   std::cout.flush();
   return code;

@@ -2,9 +2,9 @@
 #include <fstream>
 #include <ostream>
 
-#include "frontend/driver/Pipeline.h"
+#include "cli/Session.h"
 
-namespace humanav::driver {
+namespace humanav::cli {
 namespace {
 
 int runEmit(const std::vector<std::string>& argv, CommandContext& context) {
@@ -60,4 +60,4 @@ int runEmit(const std::vector<std::string>& argv, CommandContext& context) {
 const bool registered = registerCommand({"emit", "translate ASP between dialects (clingo, dlv, dlv2, core2)", runEmit});
 
 }  // namespace
-}  // namespace humanav::driver
+}  // namespace humanav::cli

@@ -1,4 +1,4 @@
-// The CLI's subcommands register themselves here; main() dispatches. Only the driver prints.
+// The CLI's subcommands register themselves here; main() dispatches. Only the CLI prints.
 #pragma once
 
 #include <functional>
@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-namespace humanav::driver {
+namespace humanav::cli {
 
 struct CommandContext {
   std::istream& in;
@@ -31,4 +31,4 @@ bool registerCommand(Command command);
 const std::vector<Command>& commands();             // sorted by name
 const Command* findCommand(std::string_view name);  // nullptr when unknown
 
-}  // namespace humanav::driver
+}  // namespace humanav::cli

@@ -21,12 +21,12 @@
 
 #include "backend/Emitter.h"
 #include "frontend/Parser.h"
-#include "frontend/driver/Args.h"
-#include "frontend/driver/Command.h"
+#include "cli/Args.h"
+#include "cli/Command.h"
 #include "ir/Diagnostic.h"
 #include "ir/Ir.h"
 
-namespace humanav::driver {
+namespace humanav::cli {
 
 enum class ReplyMode : std::uint8_t { Detect, Always, Never };
 enum class DiagnosticFormat : std::uint8_t { Text, Json };
@@ -113,7 +113,7 @@ class Session {
 };
 
 // Extra checks that `humanav check` runs on a parsed program (the passes layer's pipeline, wired in by
-// a cmd_*.cc file of this library, since passes/ may not depend on the driver). Run in registration
+// a cmd_*.cc file of this library, since passes/ may not depend on the CLI). Run in registration
 // order, after parsing succeeded without errors.
 using ProgramCheck = std::function<void(const ir::Program& program, Session& session)>;
 bool registerProgramCheck(std::string name, ProgramCheck check);
@@ -126,4 +126,4 @@ const std::vector<NamedProgramCheck>& programChecks();
 // True when a file name says "markdown" (a saved chat reply).
 bool hasMarkdownExtension(std::string_view path);
 
-}  // namespace humanav::driver
+}  // namespace humanav::cli

@@ -2,10 +2,10 @@
 #ifdef HUMANAV_HAVE_PLANNER
 #include <ostream>
 
-#include "frontend/driver/PlannerFlags.h"
+#include "cli/PlannerFlags.h"
 #include "planner/Verify.h"
 
-namespace humanav::driver {
+namespace humanav::cli {
 namespace {
 
 int runVerify(const std::vector<std::string>& argv, CommandContext& context) {
@@ -58,5 +58,5 @@ const bool registered =
     registerCommand({"verify", "check that constraints mean an intended maneuver sequence", runVerify});
 
 }  // namespace
-}  // namespace humanav::driver
+}  // namespace humanav::cli
 #endif  // HUMANAV_HAVE_PLANNER

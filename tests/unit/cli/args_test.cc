@@ -1,11 +1,11 @@
 // The shared argument parser: spellings, repeated flags, stdin, help and usage errors.
-#include "frontend/driver/Args.h"
+#include "cli/Args.h"
 
 #include <gtest/gtest.h>
 
 #include <sstream>
 
-namespace humanav::driver {
+namespace humanav::cli {
 namespace {
 
 ArgParser makeParser() {
@@ -94,4 +94,4 @@ TEST(Args, NumberParsing) {
 }
 
 }  // namespace
-}  // namespace humanav::driver
+}  // namespace humanav::cli

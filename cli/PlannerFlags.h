@@ -4,10 +4,10 @@
 #include <optional>
 #include <string>
 
-#include "frontend/driver/Pipeline.h"
+#include "cli/Session.h"
 #include "planner/Problem.h"
 
-namespace humanav::driver {
+namespace humanav::cli {
 
 // --constraints, --scenario, --horizon, --traffic, --kb, --format and the input flags.
 void addPlannerFlags(ArgParser& args, const std::string& default_horizon);
@@ -20,4 +20,4 @@ std::optional<planner::Problem> loadPlannerProblem(const ArgParser& args, Sessio
 // The horizon flag as a number (nullopt when malformed).
 std::optional<int> horizonFlag(const ArgParser& args);
 
-}  // namespace humanav::driver
+}  // namespace humanav::cli

@@ -1,8 +1,8 @@
-#include "frontend/driver/Command.h"
+#include "cli/Command.h"
 
 #include <algorithm>
 
-namespace humanav::driver {
+namespace humanav::cli {
 
 namespace {
 // A function-local static, so registration from other translation units' static initialisers is
@@ -29,4 +29,4 @@ const Command* findCommand(std::string_view name) {
   return nullptr;
 }
 
-}  // namespace humanav::driver
+}  // namespace humanav::cli
