@@ -7,6 +7,11 @@ if(TARGET humanav_frontend)
   target_compile_options(humanav_parse_bench PRIVATE ${HUMANAV_WARNINGS})
   target_link_libraries(humanav_parse_bench PRIVATE humanav_frontend benchmark::benchmark)
 endif()
+if(TARGET humanav_ir)
+  add_executable(humanav_symbol_bench symbol_bench.cc)
+  target_compile_options(humanav_symbol_bench PRIVATE ${HUMANAV_WARNINGS})
+  target_link_libraries(humanav_symbol_bench PRIVATE humanav_ir absl::flat_hash_set absl::hash benchmark::benchmark)
+endif()
 
 # ---------------------------------------------------------------------------------------------
 # planner benchmarks (owner: planner engineer): they live in bench/planner.cmake.

@@ -6,27 +6,24 @@
 #include <mutex>
 #include <vector>
 
+#include "absl/container/flat_hash_set.h"
+#include "absl/hash/hash.h"
+
 namespace humanav {
 
-// Interned strings live in large arena blocks as [uint32 length][characters]; an open-addressing
-// table of record pointers finds them. A million short distinct strings (the constants of a big
-// fact file) cost ~25 MB here instead of ~90 MB with std::string nodes in a hash map.
+// Interned strings live in large arena blocks as [uint32 length][characters]; an
+// absl::flat_hash_set of record pointers finds them, looked up by string_view without building a
+// record first (heterogeneous lookup). A million short distinct strings (the constants of a big
+// fact file) cost ~25 MB here instead of ~90 MB with std::string nodes in a node-based hash map.
 class SymbolTable {
  public:
   const char* intern(std::string_view text) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if ((count_ + 1) * 2 > slots_.size()) grow();
-    std::size_t mask = slots_.size() - 1;
-    for (std::size_t i = std::hash<std::string_view>()(text) & mask;; i = (i + 1) & mask) {
-      const char* record = slots_[i];
-      if (record == nullptr) {
-        record = store(text);
-        slots_[i] = record;
-        ++count_;
-        return record;
-      }
-      if (view(record) == text) return record;
-    }
+    auto found = records_.find(text);
+    if (found != records_.end()) return *found;
+    const char* record = store(text);
+    records_.insert(record);
+    return record;
   }
 
   static std::string_view view(const char* record) {
@@ -36,6 +33,19 @@ class SymbolTable {
   }
 
  private:
+  // Hash and equality on the record's text, so that a string_view finds its record.
+  struct RecordHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view text) const { return absl::Hash<std::string_view>()(text); }
+    std::size_t operator()(const char* record) const { return (*this)(view(record)); }
+  };
+  struct RecordEq {
+    using is_transparent = void;
+    static std::string_view text(std::string_view t) { return t; }
+    static std::string_view text(const char* record) { return view(record); }
+    template <class A, class B> bool operator()(const A& a, const B& b) const { return text(a) == text(b); }
+  };
+
   const char* store(std::string_view text) {
     std::size_t need = sizeof(std::uint32_t) + text.size();
     if (blocks_.empty() || used_ + need > block_size_) {
@@ -51,25 +61,12 @@ class SymbolTable {
     return record;
   }
 
-  void grow() {
-    std::vector<const char*> old = std::move(slots_);
-    slots_.assign(old.empty() ? 1024 : old.size() * 2, nullptr);
-    std::size_t mask = slots_.size() - 1;
-    for (const char* record : old) {
-      if (!record) continue;
-      std::size_t i = std::hash<std::string_view>()(view(record)) & mask;
-      while (slots_[i]) i = (i + 1) & mask;
-      slots_[i] = record;
-    }
-  }
-
   static constexpr std::size_t kBlockSize = 1 << 20;
   std::mutex mutex_;
   std::vector<std::unique_ptr<char[]>> blocks_;
   std::size_t block_size_ = 0;
   std::size_t used_ = 0;
-  std::vector<const char*> slots_;
-  std::size_t count_ = 0;
+  absl::flat_hash_set<const char*, RecordHash, RecordEq> records_;
 };
 
 namespace {
