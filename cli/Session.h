@@ -1,15 +1,20 @@
 // What every subcommand that reads ASP input shares: the input flags, reading files (and `-`),
 // recognising and extracting LLM replies, parsing, emitting for clingo and reporting diagnostics.
 //
+// clang-format off
 //   ArgParser args("plan", "humanav plan --constraints FILE [options]", "...");
-//   addInputFlags(args);                       // --from, --reply, --allow-scripts, --include-path, -W...
-//   if (auto status = args.parse(argv, context.err); status != ArgStatus::Ok) return args.exitCode(status,
-//   context.out); auto input = readInputFlags(args, context.err); if (!input) return kExitUsage; Session
-//   session(context, *input);          // diagnostics go to context.err as text LoadedProgram loaded =
-//   session.load({args.value("--constraints")}); if (loaded.io_failed) { session.finish(); return kExitUsage; }
+//   addInputFlags(args);         // --from, --reply, --allow-scripts, --include-path, -W...
+//   if (auto status = args.parse(argv, context.err); status != ArgStatus::Ok)
+//     return args.exitCode(status, context.out);
+//   auto input = readInputFlags(args, context.err);
+//   if (!input) return kExitUsage;
+//   Session session(context, *input);   // diagnostics go to context.err as text
+//   LoadedProgram loaded = session.load({args.value("--constraints")});
+//   if (auto code = session.stopAfterLoad(loaded)) return *code;
 //   ...
-//   session.finish();                          // prints the diagnostics, sorted
+//   session.finish();                   // prints the diagnostics, sorted
 //   return session.diagnostics().hasErrors() ? kExitErrors : kExitOk;
+// clang-format on
 #pragma once
 
 #include <functional>

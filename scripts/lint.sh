@@ -15,7 +15,7 @@ for arg in "$@"; do
   esac
 done
 if [ ${#files[@]} -eq 0 ]; then
-  mapfile -t files < <(find ir grammar frontend kb backend solver planner passes bench tests \
+  mapfile -t files < <(find ir grammar frontend kb backend solver planner passes llm cli bench tests \
     \( -name '*.h' -o -name '*.cc' \) -not -path '*/build*' 2>/dev/null | sort)
 fi
 scripts/setup.sh "${LINT_BUILD_DIR:-build}" --lint >/dev/null
