@@ -16,8 +16,8 @@ namespace {
 // Binding strength of term operators, clingo's order (lowest first). Intervals and pools bind least.
 int precedence(const Term& t) {
   switch (t.kind) {
-    case TermKind::Interval:
-    case TermKind::Pool: return 0;
+    case TermKind::Interval: return 0;
+    case TermKind::Pool: return 9;  // always printed in its own parentheses
     case TermKind::Binary:
       switch (t.binary_op) {
         case BinaryOp::BitOr: return 1;
@@ -88,7 +88,7 @@ class Printer {
             context_.options.target != Dialect::Dlv2)
           refuse(t.range, fmt::format("the function name {} (a variable)", t.name.str()));
         if (t.args.empty()) return name(t.name, t.range);
-        return fmt::format("{}({})", name(t.name, t.range), terms(t.args));
+        return fmt::format("{}({})", name(t.name, t.range), arguments(t.args));
       case TermKind::Tuple:
         if (family_ != Family::Clingo) refuse(t.range, "a tuple term '(a,b)'");
         return t.args.size() == 1 ? fmt::format("({},)", term(t.args[0])) : fmt::format("({})", terms(t.args));
@@ -125,18 +125,17 @@ class Printer {
       case TermKind::Interval: {
         std::string lo = term(t.args[0]);
         std::string hi = term(t.args[1]);
+        if (precedence(t.args[0]) == 0) lo = "(" + lo + ")";
+        if (precedence(t.args[1]) == 0) hi = "(" + hi + ")";
         return lo + ".." + hi;
       }
-      case TermKind::Pool: {
-        if (family_ != Family::Clingo) refuse(t.range, "a pool 'p(1;2)'");
-        std::vector<std::string> parts;
-        for (const Term& a : t.args)
-          parts.push_back(a.kind == TermKind::Tuple && a.name.empty() ? terms(a.args) : term(a));
-        return fmt::format("{}", fmt::join(parts, ";"));
-      }
+      // A pool keeps its parentheses wherever it stands: `X = (a;b)` unparenthesised is the body
+      // `X = a; b`, `#count{...} = 2;3` does not parse. Only the sole argument of a function or an
+      // atom may drop them (see arguments()).
+      case TermKind::Pool: return "(" + poolInner(t) + ")";
       case TermKind::External:
         if (family_ != Family::Clingo) refuse(t.range, "an external function '@f(...)'");
-        return fmt::format("@{}({})", t.name.str(), terms(t.args));
+        return fmt::format("@{}({})", t.name.str(), arguments(t.args));
       case TermKind::Supremum:
         if (family_ != Family::Clingo) refuse(t.range, "#sup");
         return "#sup";
@@ -153,11 +152,34 @@ class Printer {
     return "";
   }
 
+  // The alternatives of a pool, without the parentheses. Inside `( ... )` an alternative `1,2` is
+  // the tuple (1,2), and a 1-tuple keeps its own parentheses: `((a,);b)`.
+  std::string poolInner(const Term& t) {
+    if (family_ != Family::Clingo) refuse(t.range, "a pool 'p(1;2)'");
+    std::vector<std::string> parts;
+    for (const Term& a : t.args)
+      parts.push_back(a.kind == TermKind::Tuple && a.name.empty() && a.args.size() > 1 ? terms(a.args) : term(a));
+    return fmt::format("{}", fmt::join(parts, ";"));
+  }
+
+  // Whether a pool may stand bare as the only argument: `p(1;2)` means `p((1;2))`, but
+  // `p(1,2;3,4)` would pool whole argument lists where `p((1,2;3,4))` pools tuples.
+  static bool bareArgumentPool(const Term& t) {
+    return std::none_of(t.args.begin(), t.args.end(),
+                        [](const Term& a) { return a.kind == TermKind::Tuple && a.name.empty() && a.args.size() > 1; });
+  }
+
+  // Terms separated by ',' (tuples, aggregate element tuples): every pool in its parentheses.
   std::string terms(const std::vector<Term>& ts) {
     std::vector<std::string> parts;
-    // `p(a,(b;c))` pools one argument; unparenthesised, `p(a,b;c)` would pool argument tuples.
-    for (const Term& t : ts) parts.push_back(ts.size() > 1 && t.kind == TermKind::Pool ? "(" + term(t) + ")" : term(t));
+    for (const Term& t : ts) parts.push_back(term(t));
     return fmt::format("{}", fmt::join(parts, ","));
+  }
+
+  // The argument list of an atom or a function term, where a sole pool may stand bare.
+  std::string arguments(const std::vector<Term>& ts) {
+    if (ts.size() == 1 && ts[0].kind == TermKind::Pool && bareArgumentPool(ts[0])) return poolInner(ts[0]);
+    return terms(ts);
   }
 
   std::string atom(const Atom& a) {
@@ -167,7 +189,7 @@ class Printer {
     if (!n.empty() && (n[0] == '"' || (n[0] >= 'A' && n[0] <= 'Z')) && context_.options.target != Dialect::Dlv2)
       refuse(a.range, fmt::format("the predicate name {} (a variable or a string)", n));
     out += name(a.predicate, a.range);
-    if (!a.args.empty()) out += "(" + terms(a.args) + ")";
+    if (!a.args.empty()) out += "(" + arguments(a.args) + ")";
     return out;
   }
 

@@ -1,0 +1,1 @@
+q(a) q(b) q(c) r(a) r(b) r(c)
