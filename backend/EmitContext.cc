@@ -1,5 +1,7 @@
 #include "backend/EmitContext.h"
 
+#include "ir/Visitor.h"
+
 #include <fmt/format.h>
 
 #include <functional>
@@ -20,119 +22,18 @@ Family familyOf(Dialect target) {
   return Family::Clingo;
 }
 
-// ---------------------------------------------------------------- walking the IR
-
-namespace {
-
-struct Walker {
-  std::function<void(const Term&)> on_term;  // every term node, top-down
-  std::function<void(const Atom&)> on_atom;
-
-  void term(const Term& t) {
-    if (on_term) on_term(t);
-    for (const Term& a : t.args) term(a);
-  }
-  void atom(const Atom& a) {
-    if (on_atom) on_atom(a);
-    for (const Term& t : a.args) term(t);
-  }
-  void literals(const std::vector<Literal>& ls) {
-    for (const Literal& l : ls) literal(l);
-  }
-  void literal(const Literal& l) {
-    switch (l.kind) {
-      case LiteralKind::Atom: atom(l.atom); break;
-      case LiteralKind::Comparison:
-        term(l.comparison.lhs);
-        term(l.comparison.rhs);
-        break;
-      case LiteralKind::Builtin:
-        for (const Term& t : l.builtin.args) term(t);
-        break;
-      case LiteralKind::Aggregate:
-        if (l.aggregate.left) term(l.aggregate.left->term);
-        if (l.aggregate.right) term(l.aggregate.right->term);
-        for (const AggregateElement& e : l.aggregate.elements) {
-          for (const Term& t : e.tuple) term(t);
-          literals(e.condition);
-        }
-        break;
-      case LiteralKind::Boolean: break;
-    }
-    literals(l.condition);
-  }
-  void statement(const Statement& s) {
-    std::visit(
-        [&](const auto& d) {
-          using T = std::decay_t<decltype(d)>;
-          if constexpr (std::is_same_v<T, Rule>) {
-            const Head& h = d.head;
-            literals(h.disjuncts);
-            for (const ChoiceElement& c : h.choices) {
-              atom(c.atom);
-              literals(c.condition);
-            }
-            for (const HeadAggregateElement& e : h.head_aggregate_elements) {
-              for (const Term& t : e.tuple) term(t);
-              literal(e.literal);
-              literals(e.condition);
-            }
-            if (h.left) term(h.left->term);
-            if (h.right) term(h.right->term);
-            literals(d.body);
-          } else if constexpr (std::is_same_v<T, WeakConstraint>) {
-            literals(d.body);
-            term(d.weight);
-            if (d.level) term(*d.level);
-            for (const Term& t : d.terms) term(t);
-          } else if constexpr (std::is_same_v<T, Optimize>) {
-            for (const Optimize::Element& e : d.elements) {
-              term(e.weight);
-              if (e.level) term(*e.level);
-              for (const Term& t : e.terms) term(t);
-              literals(e.condition);
-            }
-          } else if constexpr (std::is_same_v<T, Query>) {
-            atom(d.atom);
-          } else if constexpr (std::is_same_v<T, Show>) {
-            if (d.kind == ShowKind::Term) term(d.term);
-            literals(d.body);
-          } else if constexpr (std::is_same_v<T, Const>) {
-            term(d.value);
-          } else if constexpr (std::is_same_v<T, ExternalDecl> || std::is_same_v<T, ProjectAtom>) {
-            atom(d.atom);
-            literals(d.body);
-          } else if constexpr (std::is_same_v<T, HeuristicDecl>) {
-            atom(d.atom);
-            literals(d.body);
-            term(d.weight);
-            term(d.modifier);
-          } else if constexpr (std::is_same_v<T, EdgeDecl>) {
-            for (const auto& [u, v] : d.edges) {
-              term(u);
-              term(v);
-            }
-            literals(d.body);
-          }
-        },
-        s.data);
-  }
-};
-
-}  // namespace
-
 NameTable::NameTable(const Program& program) {
-  Walker walker;
-  walker.on_term = [&](const Term& t) {
-    if (t.kind == TermKind::Constant || t.kind == TermKind::Function || t.kind == TermKind::External)
-      used_.insert(std::string(t.name.str()));
-  };
-  walker.on_atom = [&](const Atom& a) {
-    used_.insert(std::string(a.predicate.str()));
-    signatures_.insert({std::string(a.classical_negation ? "-" : "") + std::string(a.predicate.str()), a.arity()});
-  };
   for (const Statement& s : program.statements) {
-    walker.statement(s);
+    visit(
+        s,
+        [&](const Term& t) {
+          if (t.kind == TermKind::Constant || t.kind == TermKind::Function || t.kind == TermKind::External)
+            used_.insert(std::string(t.name.str()));
+        },
+        [&](const Atom& a) {
+          used_.insert(std::string(a.predicate.str()));
+          signatures_.insert({std::string(a.classical_negation ? "-" : "") + std::string(a.predicate.str()), a.arity()});
+        });
     if (s.kind == StatementKind::Const) used_.insert(std::string(s.as<Const>().name.str()));
     if (s.kind == StatementKind::Show && s.as<Show>().kind == ShowKind::Signature)
       used_.insert(std::string(s.as<Show>().predicate.str()));
@@ -155,11 +56,9 @@ void VariableNames::reserveFrom(const Term& term) {
 }
 
 void VariableNames::reserveFrom(const Literal& literal) {
-  Walker walker;
-  walker.on_term = [&](const Term& t) {
+  visit(literal, Occurrence{}, [&](const Term& t) {
     if (t.kind == TermKind::Variable) used_.insert(std::string(t.name.str()));
-  };
-  walker.literal(literal);
+  });
 }
 
 void VariableNames::reserveFrom(const std::vector<Literal>& literals) {
@@ -226,39 +125,21 @@ void appendVariables(const Term& term, std::vector<Symbol>& out) {
 }
 
 void appendVariables(const Literal& literal, std::vector<Symbol>& out) {
-  Walker walker;
-  walker.on_term = [&](const Term& t) {
+  visit(literal, Occurrence{}, [&](const Term& t) {
     if (t.kind == TermKind::Variable) {
       bool seen = false;
       for (Symbol s : out) seen = seen || s == t.name;
       if (!seen) out.push_back(t.name);
     }
-  };
-  walker.literal(literal);
+  });
 }
 
 std::vector<Symbol> globalVariables(const std::vector<Literal>& body) {
   std::vector<Symbol> out;
-  for (const Literal& l : body) {
-    if (l.conditional) continue;  // the variables of a conditional literal are local to it
-    switch (l.kind) {
-      case LiteralKind::Atom:
-        for (const Term& t : l.atom.args) appendVariables(t, out);
-        break;
-      case LiteralKind::Comparison:
-        appendVariables(l.comparison.lhs, out);
-        appendVariables(l.comparison.rhs, out);
-        break;
-      case LiteralKind::Builtin:
-        for (const Term& t : l.builtin.args) appendVariables(t, out);
-        break;
-      case LiteralKind::Aggregate:
-        if (l.aggregate.left) appendVariables(l.aggregate.left->term, out);
-        if (l.aggregate.right) appendVariables(l.aggregate.right->term, out);
-        break;
-      case LiteralKind::Boolean: break;
-    }
-  }
+  // The variables of aggregate elements and conditional literals are local to them.
+  visit(body, Occurrence{}, [&](const Term& t, const Occurrence& o) {
+    if (!o.local && t.kind == TermKind::Variable) appendVariables(t, out);
+  });
   return out;
 }
 
@@ -271,9 +152,7 @@ bool containsKind(const Term& term, TermKind kind) {
 
 bool containsAnonymous(const Literal& literal) {
   bool found = false;
-  Walker walker;
-  walker.on_term = [&](const Term& t) { found = found || t.kind == TermKind::Anonymous; };
-  walker.literal(literal);
+  visit(literal, Occurrence{}, [&](const Term& t) { found = found || t.kind == TermKind::Anonymous; });
   return found;
 }
 

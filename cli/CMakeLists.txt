@@ -1,7 +1,7 @@
 # The humanav CLI. The commands live in an OBJECT library so that their static registration
 # (registerCommand in each cmd_*.cc) is never dropped by the linker, as it would be from an archive.
 # cmd_*.cc is globbed so that commands written by other engineers are picked up when they appear.
-foreach(required humanav_frontend humanav_backend humanav_solver)
+foreach(required humanav_frontend humanav_kb humanav_backend humanav_solver humanav_passes)
   if(NOT TARGET ${required})
     message(STATUS "humanav CLI: ${required} is not defined yet; the CLI is not built")
     return()
@@ -9,21 +9,15 @@ foreach(required humanav_frontend humanav_backend humanav_solver)
 endforeach()
 
 file(GLOB humanav_cli_commands CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cc")
-add_library(humanav_cli_lib OBJECT Args.cc Command.cc Session.cc SolveOutput.cc ${humanav_cli_commands})
+add_library(humanav_cli_lib OBJECT Args.cc CheckRun.cc Command.cc Session.cc SolveOutput.cc ${humanav_cli_commands})
 target_include_directories(humanav_cli_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(humanav_cli_lib PRIVATE ${HUMANAV_WARNINGS})
 target_compile_definitions(humanav_cli_lib PRIVATE HUMANAV_VERSION="${PROJECT_VERSION}")
-target_link_libraries(humanav_cli_lib PUBLIC humanav_frontend humanav_backend humanav_solver humanav_ir
-                      fmt::fmt nlohmann_json::nlohmann_json)
-# Higher layers are optional: their commands and checks appear when their libraries exist.
-foreach(layer humanav_kb humanav_planner)
-  if(TARGET ${layer})
-    target_link_libraries(humanav_cli_lib PUBLIC ${layer})
-  endif()
-endforeach()
-if(TARGET humanav_passes)
-  target_link_libraries(humanav_cli_lib PUBLIC humanav_passes)
-  target_compile_definitions(humanav_cli_lib PUBLIC HUMANAV_HAVE_PASSES=1)
+target_link_libraries(humanav_cli_lib PUBLIC humanav_passes humanav_frontend humanav_kb humanav_backend humanav_solver
+                      humanav_ir fmt::fmt nlohmann_json::nlohmann_json)
+# The planner layer is optional: its commands appear when its library exists.
+if(TARGET humanav_planner)
+  target_link_libraries(humanav_cli_lib PUBLIC humanav_planner)
 endif()
 if(TARGET humanav_planner)
   target_compile_definitions(humanav_cli_lib PUBLIC HUMANAV_HAVE_PLANNER=1)

@@ -71,18 +71,6 @@ std::optional<InputOptions> readInputFlags(const ArgParser& args, std::ostream& 
   return options;
 }
 
-static std::vector<NamedProgramCheck>& checkRegistry() {
-  static std::vector<NamedProgramCheck> all;
-  return all;
-}
-
-bool registerProgramCheck(std::string name, ProgramCheck check) {
-  checkRegistry().push_back({std::move(name), std::move(check)});
-  return true;
-}
-
-const std::vector<NamedProgramCheck>& programChecks() { return checkRegistry(); }
-
 bool hasMarkdownExtension(std::string_view path) {
   auto endsWith = [&](std::string_view suffix) {
     return path.size() >= suffix.size() && path.substr(path.size() - suffix.size()) == suffix;

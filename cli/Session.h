@@ -112,17 +112,6 @@ class Session {
   bool finished_ = false;
 };
 
-// Extra checks that `humanav check` runs on a parsed program (the passes layer's pipeline, wired in by
-// a cmd_*.cc file of this library, since passes/ may not depend on the CLI). Run in registration
-// order, after parsing succeeded without errors.
-using ProgramCheck = std::function<void(const ir::Program& program, Session& session)>;
-bool registerProgramCheck(std::string name, ProgramCheck check);
-struct NamedProgramCheck {
-  std::string name;
-  ProgramCheck check;
-};
-const std::vector<NamedProgramCheck>& programChecks();
-
 // True when a file name says "markdown" (a saved chat reply).
 bool hasMarkdownExtension(std::string_view path);
 

@@ -15,7 +15,7 @@ void addPlannerFlags(ArgParser& args, const std::string& default_horizon) {
   args.repeated("--scenario", "FILE", "sensor facts: ASP facts or JSON lines");
   args.option("--horizon", "N", "number of junctions ahead", default_horizon);
   args.option("--traffic", "SIDE", "traffic side", "right").choices({"right", "left"});
-  args.option("--kb", "FILE", "use this knowledge base instead of the built-in handbook");
+  args.option("--kb", "builtin|FILE", "the knowledge base: the built-in handbook (default) or a file", "builtin");
   args.option("--format", "FORMAT", "output format", "text").choices({"text", "json"});
   addInputFlags(args);
 }
@@ -31,7 +31,7 @@ std::optional<planner::Problem> loadPlannerProblem(const ArgParser& args, Sessio
   planner::ProblemOptions options;
   options.horizon = horizon_override ? *horizon_override : horizonFlag(args).value_or(3);
   options.traffic = args.value("--traffic") == "left" ? planner::Traffic::Left : planner::Traffic::Right;
-  options.kb_file = args.value("--kb");
+  options.kb_file = args.value("--kb") == "builtin" ? std::string() : args.value("--kb");
   options.constraints_dialect = session.options().parse.dialect;
   for (const auto& path : args.values("--constraints")) {
     auto file = session.read(path);

@@ -297,6 +297,7 @@ class FileParseRun {
     }
     statement.comments = scanned.comments;
     checkDialect(uses);
+    statement.feature_uses = uses;
     for (const auto& u : uses)
       if (!features_.has(u.feature)) first_uses_.push_back(u);
     features_.merge(statement.features);

@@ -24,10 +24,7 @@ struct SyntaxProblem {
 };
 
 // Where a dialect feature was used, for [dialect-feature] and the [dialect-inferred] note.
-struct FeatureUse {
-  Feature feature;
-  SourceRange range;
-};
+using FeatureUse = ir::FeatureUse;
 
 struct BuiltStatement {
   // Empty when the statement was refused (diagnosed). More than one when a pool over several

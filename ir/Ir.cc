@@ -1,5 +1,7 @@
 #include "ir/Ir.h"
 
+#include "ir/Visitor.h"
+
 namespace humanav::ir {
 
 Term Term::integer(std::int64_t v, SourceRange r) {
@@ -158,71 +160,8 @@ std::string_view statementKindName(StatementKind kind) {
 
 // ---------------------------------------------------------------- traversal
 
-namespace {
-using AtomVisitor = std::function<void(const Atom&, bool in_head, bool positive)>;
-
-void visitLiterals(const std::vector<Literal>& literals, bool in_head, const AtomVisitor& f);
-
-void visitLiteral(const Literal& l, bool in_head, const AtomVisitor& f) {
-  bool positive = l.sign == NafSign::None;
-  switch (l.kind) {
-    case LiteralKind::Atom: f(l.atom, in_head, positive); break;
-    case LiteralKind::Aggregate:
-      for (const AggregateElement& e : l.aggregate.elements) visitLiterals(e.condition, false, f);
-      break;
-    default: break;
-  }
-  visitLiterals(l.condition, false, f);
-}
-
-void visitLiterals(const std::vector<Literal>& literals, bool in_head, const AtomVisitor& f) {
-  for (const Literal& l : literals) visitLiteral(l, in_head, f);
-}
-}  // namespace
-
-void forEachAtom(const Statement& s, const AtomVisitor& f) {
-  switch (s.kind) {
-    case StatementKind::Rule: {
-      const Rule& r = s.as<Rule>();
-      visitLiterals(r.head.disjuncts, true, f);
-      for (const ChoiceElement& c : r.head.choices) {
-        f(c.atom, true, true);
-        visitLiterals(c.condition, false, f);
-      }
-      for (const HeadAggregateElement& e : r.head.head_aggregate_elements) {
-        visitLiteral(e.literal, true, f);
-        visitLiterals(e.condition, false, f);
-      }
-      visitLiterals(r.body, false, f);
-      break;
-    }
-    case StatementKind::WeakConstraint: visitLiterals(s.as<WeakConstraint>().body, false, f); break;
-    case StatementKind::Optimize:
-      for (const auto& e : s.as<Optimize>().elements) visitLiterals(e.condition, false, f);
-      break;
-    case StatementKind::Query: f(s.as<Query>().atom, false, true); break;
-    case StatementKind::Show: visitLiterals(s.as<Show>().body, false, f); break;
-    case StatementKind::External: {
-      const ExternalDecl& e = s.as<ExternalDecl>();
-      f(e.atom, true, true);
-      visitLiterals(e.body, false, f);
-      break;
-    }
-    case StatementKind::Heuristic: {
-      const HeuristicDecl& h = s.as<HeuristicDecl>();
-      f(h.atom, false, true);
-      visitLiterals(h.body, false, f);
-      break;
-    }
-    case StatementKind::ProjectAtom: {
-      const ProjectAtom& p = s.as<ProjectAtom>();
-      f(p.atom, false, true);
-      visitLiterals(p.body, false, f);
-      break;
-    }
-    case StatementKind::Edge: visitLiterals(s.as<EdgeDecl>().body, false, f); break;
-    default: break;
-  }
+void forEachAtom(const Statement& s, const std::function<void(const Atom&, bool in_head, bool positive)>& f) {
+  visit(s, [&](const Atom& a, const Occurrence& o) { f(a, o.head, o.positive); });
 }
 
 void forEachVariable(const Term& term, const std::function<void(const Term&)>& f) {

@@ -289,11 +289,18 @@ enum class StatementKind : std::uint8_t {
 };
 std::string_view statementKindName(StatementKind kind);
 
+// Where a statement first used a dialect feature (for [dialect-feature], [dialect-mixing]).
+struct FeatureUse {
+  Feature feature;
+  SourceRange range;
+};
+
 struct Statement {
   StatementKind kind = StatementKind::Rule;
   StatementData data;
   SourceRange range;
   FeatureSet features;
+  std::vector<FeatureUse> feature_uses;  // the first use of each feature in `features`, in source order
   std::vector<std::string> comments;  // the `%` comment lines directly above, without the `%`
 
   template <class T> T& as() { return std::get<T>(data); }

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "ir/Visitor.h"
+
 namespace humanav::ir {
 
 namespace {
@@ -20,33 +22,16 @@ class Verifier {
       fail("kind does not match its data");
       return;
     }
-    switch (s.kind) {
-      case StatementKind::Rule: rule(s.as<Rule>()); break;
-      case StatementKind::WeakConstraint: {
-        const WeakConstraint& w = s.as<WeakConstraint>();
-        literals(w.body);
-        term(w.weight);
-        if (w.dlv_style && !w.terms.empty()) fail("a DLV-style weak constraint carries tuple terms");
-        break;
-      }
-      case StatementKind::Optimize:
-        for (const auto& e : s.as<Optimize>().elements) {
-          term(e.weight);
-          literals(e.condition);
-        }
-        break;
-      case StatementKind::Query: atom(s.as<Query>().atom); break;
-      case StatementKind::Show: {
-        const Show& sh = s.as<Show>();
-        if (sh.kind == ShowKind::Signature && sh.predicate.empty()) fail("#show signature without a name");
-        literals(sh.body);
-        break;
-      }
-      case StatementKind::Const:
-        if (s.as<Const>().name.empty()) fail("#const without a name");
-        break;
-      default: break;
-    }
+    if (s.kind == StatementKind::Rule) head(s.as<Rule>().head);
+    if (s.kind == StatementKind::WeakConstraint && s.as<WeakConstraint>().dlv_style && !s.as<WeakConstraint>().terms.empty())
+      fail("a DLV-style weak constraint carries tuple terms");
+    if (s.kind == StatementKind::Show && s.as<Show>().kind == ShowKind::Signature && s.as<Show>().predicate.empty())
+      fail("#show signature without a name");
+    if (s.kind == StatementKind::Const && s.as<Const>().name.empty()) fail("#const without a name");
+    // The parser bounds nesting (ParseOptions::max_nesting), so the shared walk cannot run deep.
+    visit(
+        s, [&](const Literal& l) { literal(l); }, [&](const Atom& a) { atom(a); },
+        [&](const Term& t) { term(t); });
   }
 
  private:
@@ -72,62 +57,26 @@ class Verifier {
     return false;
   }
 
-  void rule(const Rule& r) {
-    switch (r.head.kind) {
+  void head(const Head& h) {
+    switch (h.kind) {
       case HeadKind::None:
-        if (!r.head.disjuncts.empty() || !r.head.choices.empty()) fail("a constraint has head elements");
+        if (!h.disjuncts.empty() || !h.choices.empty()) fail("a constraint has head elements");
         break;
       case HeadKind::Disjunction:
-        if (r.head.disjuncts.empty()) fail("a disjunctive head is empty");
-        for (const Literal& l : r.head.disjuncts) {
+        if (h.disjuncts.empty()) fail("a disjunctive head is empty");
+        for (const Literal& l : h.disjuncts)
           if (l.kind != LiteralKind::Atom && l.kind != LiteralKind::Boolean) fail("a head disjunct is not an atom");
-          literal(l);
-        }
         break;
       case HeadKind::Choice:
-        for (const ChoiceElement& c : r.head.choices) {
-          atom(c.atom);
-          literals(c.condition);
-        }
-        break;
-      case HeadKind::Aggregate:
-        for (const HeadAggregateElement& e : r.head.head_aggregate_elements) literal(e.literal);
-        break;
+      case HeadKind::Aggregate: break;
     }
-    literals(r.body);
   }
 
-  void literals(const std::vector<Literal>& ls) {
-    for (const Literal& l : ls) literal(l);
-  }
-
+  // Called for every literal, atom and term node of the statement by ir::visit.
   void literal(const Literal& l) {
-    if (++depth_ > kMaxDepth) {
-      fail("nesting deeper than the verifier's limit");
-      --depth_;
-      return;
-    }
-    switch (l.kind) {
-      case LiteralKind::Atom: atom(l.atom); break;
-      case LiteralKind::Comparison:
-        term(l.comparison.lhs);
-        term(l.comparison.rhs);
-        break;
-      case LiteralKind::Builtin: builtin(l.builtin); break;
-      case LiteralKind::Aggregate: aggregate(l.aggregate); break;
-      case LiteralKind::Boolean: break;
-    }
     if (!l.conditional && !l.condition.empty()) fail("a condition on a literal that is not conditional");
-    literals(l.condition);
-    --depth_;
-  }
-
-  void aggregate(const Aggregate& a) {
-    if (!a.left && !a.right) fail("an aggregate without a guard");
-    for (const AggregateElement& e : a.elements) {
-      for (const Term& t : e.tuple) term(t);
-      literals(e.condition);
-    }
+    if (l.kind == LiteralKind::Aggregate && !l.aggregate.left && !l.aggregate.right) fail("an aggregate without a guard");
+    if (l.kind == LiteralKind::Builtin) builtin(l.builtin);
   }
 
   void builtin(const Builtin& b) {
@@ -139,20 +88,13 @@ class Verifier {
       default: expected = 3; break;
     }
     if (b.args.size() != expected) fail(fmt::format("a built-in has {} arguments, expected {}", b.args.size(), expected));
-    for (const Term& t : b.args) term(t);
   }
 
   void atom(const Atom& a) {
     if (a.predicate.empty()) fail("an atom without a predicate name");
-    for (const Term& t : a.args) term(t);
   }
 
   void term(const Term& t) {
-    if (++depth_ > kMaxDepth) {
-      fail("nesting deeper than the verifier's limit");
-      --depth_;
-      return;
-    }
     std::size_t n = t.args.size();
     switch (t.kind) {
       case TermKind::Integer:
@@ -186,17 +128,13 @@ class Verifier {
         break;
       case TermKind::Tuple: break;
     }
-    for (const Term& a : t.args) term(a);
-    --depth_;
   }
 
   void fail(const std::string& what) { problems_.push_back(where_ + ": " + what); }
 
-  static constexpr int kMaxDepth = 100000;
   const SourceManager& sources_;
   std::vector<std::string>& problems_;
   std::string where_;
-  int depth_ = 0;
 };
 
 }  // namespace

@@ -1,4 +1,5 @@
 file(GLOB HUMANAV_CHECK_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/checks/*.cc")
+file(GLOB HUMANAV_ANALYSIS_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/analyses/*.cc")
 humanav_library(humanav_passes
-  SOURCES PassManager.cc Registry.cc ${HUMANAV_CHECK_SOURCES}
-  DEPS humanav_ir)
+  SOURCES PassManager.cc Registry.cc Knowledge.cc Suggestions.cc CheckSupport.cc ${HUMANAV_ANALYSIS_SOURCES} ${HUMANAV_CHECK_SOURCES}
+  DEPS humanav_kb humanav_frontend humanav_ir fmt::fmt)

@@ -1,14 +1,51 @@
-// The pipeline: one line per pass, in the order they run.
-#include "passes/Pass.h"
+// The pipeline: one line per check, in the order they run. A check's name is its primary
+// diagnostic id; the class lives in passes/checks/<Name>.h/.cc (see passes/README.md).
+#include "passes/Registry.h"
+
+#include "passes/checks/ArityMismatch.h"
+#include "passes/checks/DialectMixing.h"
+#include "passes/checks/DuplicateRule.h"
+#include "passes/checks/PrologOr.h"
+#include "passes/checks/ScriptCall.h"
+#include "passes/checks/SingletonVariable.h"
+#include "passes/checks/SortMismatch.h"
+#include "passes/checks/UndefinedPredicate.h"
 #include "passes/checks/UnsafeVariable.h"
+#include "passes/checks/UnusedRule.h"
 
 namespace humanav::passes {
 
-const std::vector<PassInfo>& registeredPasses() {
-  static const std::vector<PassInfo> passes = {
-      {"unsafe-variable", &createUnsafeVariableCheck},
-  };
-  return passes;
+namespace {
+void registerAll(CheckRegistry& r) {
+  // --- statement-local static checks
+  r.registerCheck<DialectMixingCheck>(DiagId::DialectMixing);
+  r.registerCheck<PrologOrCheck>(DiagId::PrologSyntax);
+  r.registerCheck<ScriptCallCheck>(DiagId::ScriptRefused);
+  r.registerCheck<UnsafeVariableCheck>(DiagId::UnsafeVariable);
+  r.registerCheck<SingletonVariableCheck>(DiagId::SingletonVariable);
+  r.registerCheck<SortMismatchCheck>(DiagId::SortMismatch);
+  // --- program-level static checks (stream, report in finish())
+  r.registerCheck<UndefinedPredicateCheck>(DiagId::UndefinedPredicate);
+  r.registerCheck<ArityMismatchCheck>(DiagId::ArityMismatch);
+  r.registerCheck<UnusedRuleCheck>(DiagId::UnusedRule);
+  r.registerCheck<DuplicateRuleCheck>(DiagId::DuplicateRule);
+  // --- solver-backed checks
+}
+}  // namespace
+
+const CheckRegistry::Entry* CheckRegistry::find(std::string_view name) const {
+  for (const Entry& e : entries_)
+    if (e.name() == name) return &e;
+  return nullptr;
+}
+
+const CheckRegistry& checkRegistry() {
+  static const CheckRegistry registry = [] {
+    CheckRegistry r;
+    registerAll(r);
+    return r;
+  }();
+  return registry;
 }
 
 }  // namespace humanav::passes

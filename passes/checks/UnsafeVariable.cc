@@ -5,6 +5,8 @@
 #include <map>
 #include <set>
 
+#include "ir/Visitor.h"
+
 namespace humanav::passes {
 
 namespace {
@@ -66,80 +68,29 @@ struct Scope {
   std::map<std::string_view, SourceRange> where;  // every variable that must be bound, first occurrence
 };
 
-void literalVariables(const Literal& l, VarSet& vars);
-
-void literalVariables(const std::vector<Literal>& ls, VarSet& vars) {
-  for (const Literal& l : ls) literalVariables(l, vars);
-}
-
 // All variables occurring in a literal (including inside aggregates and conditions).
 void literalVariables(const Literal& l, VarSet& vars) {
-  switch (l.kind) {
-    case LiteralKind::Atom:
-      for (const Term& t : l.atom.args) allVariables(t, vars);
-      break;
-    case LiteralKind::Comparison:
-      allVariables(l.comparison.lhs, vars);
-      allVariables(l.comparison.rhs, vars);
-      break;
-    case LiteralKind::Builtin:
-      for (const Term& t : l.builtin.args) allVariables(t, vars);
-      break;
-    case LiteralKind::Aggregate:
-      if (l.aggregate.left) allVariables(l.aggregate.left->term, vars);
-      if (l.aggregate.right) allVariables(l.aggregate.right->term, vars);
-      for (const auto& e : l.aggregate.elements) {
-        for (const Term& t : e.tuple) allVariables(t, vars);
-        literalVariables(e.condition, vars);
-      }
-      break;
-    case LiteralKind::Boolean: break;
-  }
-  literalVariables(l.condition, vars);
+  ir::visit(l, ir::Occurrence{}, [&](const Term& t) {
+    if (t.kind == TermKind::Variable) vars.insert(t.name.str());
+  });
 }
 
 // Variables of a literal outside aggregate elements and conditions: the ones that are global.
 void globalVariables(const Literal& l, VarSet& vars) {
-  switch (l.kind) {
-    case LiteralKind::Aggregate:
-      if (l.aggregate.left) allVariables(l.aggregate.left->term, vars);
-      if (l.aggregate.right) allVariables(l.aggregate.right->term, vars);
-      break;
-    default:
-      // A conditional literal's variables are local unless they also occur elsewhere in the rule.
-      if (!l.conditional) literalVariables(l, vars);
-  }
+  ir::visit(l, ir::Occurrence{}, [&](const Term& t, const ir::Occurrence& o) {
+    if (!o.local && t.kind == TermKind::Variable) vars.insert(t.name.str());
+  });
 }
 
-void noteLocations(const Literal& l, std::map<std::string_view, SourceRange>& where);
+// The first occurrence of each variable, for the diagnostic's location.
+void noteLocations(const Literal& l, std::map<std::string_view, SourceRange>& where) {
+  ir::visit(l, ir::Occurrence{}, [&](const Term& t) {
+    if (t.kind == TermKind::Variable) where.emplace(t.name.str(), t.range);
+  });
+}
 
 void noteLocations(const std::vector<Literal>& ls, std::map<std::string_view, SourceRange>& where) {
   for (const Literal& l : ls) noteLocations(l, where);
-}
-
-void noteLocations(const Literal& l, std::map<std::string_view, SourceRange>& where) {
-  switch (l.kind) {
-    case LiteralKind::Atom:
-      for (const Term& t : l.atom.args) firstOccurrences(t, where);
-      break;
-    case LiteralKind::Comparison:
-      firstOccurrences(l.comparison.lhs, where);
-      firstOccurrences(l.comparison.rhs, where);
-      break;
-    case LiteralKind::Builtin:
-      for (const Term& t : l.builtin.args) firstOccurrences(t, where);
-      break;
-    case LiteralKind::Aggregate:
-      if (l.aggregate.left) firstOccurrences(l.aggregate.left->term, where);
-      if (l.aggregate.right) firstOccurrences(l.aggregate.right->term, where);
-      for (const auto& e : l.aggregate.elements) {
-        for (const Term& t : e.tuple) firstOccurrences(t, where);
-        noteLocations(e.condition, where);
-      }
-      break;
-    case LiteralKind::Boolean: break;
-  }
-  noteLocations(l.condition, where);
 }
 
 // Binds what a conjunction of literals binds, given what is bound already (fixpoint over
@@ -194,14 +145,9 @@ void bind(const std::vector<Literal>& literals, VarSet& bound) {
   }
 }
 
-class UnsafeVariableCheck : public Pass {
+class Safety {
  public:
-  std::string_view name() const override { return "unsafe-variable"; }
-  std::string_view description() const override { return "variables that no positive body literal binds"; }
-  std::vector<DiagId> reports() const override { return {DiagId::UnsafeVariable}; }
-  bool statementLocal() const override { return true; }
-
-  void runOnStatement(const ir::Statement& s, PassContext& context) override {
+  void statement(const ir::Statement& s, PassContext& context) {
     switch (s.kind) {
       case ir::StatementKind::Rule: rule(s.as<ir::Rule>(), context); break;
       case ir::StatementKind::WeakConstraint: {
@@ -339,6 +285,8 @@ class UnsafeVariableCheck : public Pass {
 
 }  // namespace
 
-std::unique_ptr<Pass> createUnsafeVariableCheck() { return std::make_unique<UnsafeVariableCheck>(); }
+void UnsafeVariableCheck::runOnStatement(const ir::Statement& statement, PassContext& context) {
+  Safety().statement(statement, context);
+}
 
 }  // namespace humanav::passes

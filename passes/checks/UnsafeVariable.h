@@ -2,12 +2,13 @@
 // DLV reports a safety error). Statement-local.
 #pragma once
 
-#include <memory>
-
 #include "passes/Pass.h"
 
 namespace humanav::passes {
 
-std::unique_ptr<Pass> createUnsafeVariableCheck();
+class UnsafeVariableCheck : public Pass {
+ public:
+  void runOnStatement(const ir::Statement& statement, PassContext& context) override;
+};
 
 }  // namespace humanav::passes

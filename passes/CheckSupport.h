@@ -1,0 +1,19 @@
+// Small helpers the checks share (not a check).
+#pragma once
+
+#include <string>
+
+#include "ir/Diagnostic.h"
+#include "ir/Ir.h"
+#include "passes/Pass.h"
+
+namespace humanav::passes {
+
+// The range of the predicate name inside an atom's range (for a rename fix-it).
+SourceRange predicateNameRange(const SourceManager& sources, SourceRange atom, Symbol name);
+// "file:line:column" of a range, as notes print it inside a message.
+std::string where(const SourceManager& sources, SourceRange range);
+// One line about a KB predicate: "a knowledge-base output: the car turns left at junction T".
+std::string describeKbPredicate(const ir::PredicateSignature& signature);
+
+}  // namespace humanav::passes

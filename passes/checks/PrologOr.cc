@@ -1,0 +1,43 @@
+#include "passes/checks/PrologOr.h"
+
+#include <fmt/format.h>
+
+namespace humanav::passes {
+
+namespace {
+// The offset of a ';' in the text between two literals, outside comments; npos when none.
+std::size_t semicolonBetween(std::string_view gap) {
+  for (std::size_t i = 0; i < gap.size(); ++i) {
+    if (gap[i] == '%') {
+      while (i < gap.size() && gap[i] != '\n') ++i;
+      continue;
+    }
+    if (gap[i] == ';') return i;
+  }
+  return std::string_view::npos;
+}
+}  // namespace
+
+void PrologOrCheck::runOnStatement(const ir::Statement& s, PassContext& context) {
+  if (!s.features.has(Feature::BodySemicolon) || s.kind != ir::StatementKind::Rule) return;
+  const auto& body = s.as<ir::Rule>().body;
+  for (std::size_t i = 0; i + 1 < body.size(); ++i) {
+    const ir::Literal& l = body[i];
+    const ir::Literal& next = body[i + 1];
+    if (l.conditional || !l.range.valid() || !next.range.valid() || l.range.file != next.range.file ||
+        next.range.begin < l.range.end)
+      continue;
+    SourceRange gap{l.range.file, l.range.end, next.range.begin};
+    std::size_t at = semicolonBetween(context.sources.text(gap));
+    if (at == std::string_view::npos) continue;
+    SourceRange where{gap.file, gap.begin + static_cast<std::uint32_t>(at), gap.begin + static_cast<std::uint32_t>(at) + 1};
+    context.diagnostics
+        .report(DiagId::PrologSyntax, where,
+                "';' between body literals is Prolog's 'or', but clingo reads it as 'and' (and DLV not at all): "
+                "the rule needs both sides")
+        .note("for 'or', write one rule per alternative ('a :- b.' and 'a :- c.'); for 'and', write ','")
+        .fix(where, ",");
+  }
+}
+
+}  // namespace humanav::passes
