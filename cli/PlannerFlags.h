@@ -9,8 +9,13 @@
 
 namespace humanav::cli {
 
-// --constraints, --scenario, --horizon, --traffic, --kb, --format and the input flags.
+// --constraints, --scenario, --horizon, --traffic, --kb, --format, the input flags and the limit
+// flags (--time-limit, --memory-limit, --no-isolation: cli/Supervisor.h).
 void addPlannerFlags(ArgParser& args, const std::string& default_horizon);
+// Reads the limit flags and starts the supervised work (false: a usage error was written).
+bool startPlannerWork(const ArgParser& args, const InputOptions& input, std::ostream& err);
+// The --constraints files, comma-separated (for the supervisor's messages).
+std::string constraintFiles(const ArgParser& args);
 
 // Reads the constraints, scenario and KB into a Problem. `status` receives the exit code on failure
 // (usage: bad flag values or unreadable files; errors: diagnostics).

@@ -47,6 +47,7 @@ void writeClingoText(const SolveReport& report, std::ostream& out) {
     if (report.optimising && !model.costs.empty()) out << "Optimization: " << joinCosts(model.costs) << "\n";
   }
   out << resultName(report) << "\n\n";
+  if (result.interrupted) out << "INTERRUPTED  : 1\n";  // as clingo prints it after SIGINT/SIGTERM
   std::string more = result.exhausted ? "" : "+";
   out << "Models       : " << result.model_count << more << "\n";
   if (report.reasoning == solver::Reasoning::Brave) out << "  Brave      : yes\n";
@@ -81,6 +82,7 @@ void writeClingoJson(const SolveReport& report, std::ostream& out) {
   }
   doc["Call"] = Json::array({call});
   doc["Result"] = resultName(report);
+  if (result.interrupted) doc["INTERRUPTED"] = 1;
   Json models;
   models["Number"] = result.model_count;
   models["More"] = result.exhausted ? "no" : "yes";

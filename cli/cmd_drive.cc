@@ -4,6 +4,7 @@
 #include <ostream>
 
 #include "cli/PlannerFlags.h"
+#include "cli/Supervisor.h"
 #include "kb/Scenario.h"
 #include "planner/Drive.h"
 
@@ -17,7 +18,9 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
                  "next maneuver. The problem is grounded once, every possible sensor fact an external; events\n"
                  "assign them and the solver solves again (multi-shot), never from scratch. A report that makes\n"
                  "the instruction impossible is said plainly, with the conflicting facts and constraints.\n"
-                 "Exit status: 0 the drive ended with a plan, 1 it ended impossible or with errors, 2 usage or I/O.");
+                 "--time-limit holds for the first grounding and for each event.\n"
+                 "Exit status: 0 the drive ended with a plan, 1 it ended impossible or with errors (also a limit\n"
+                 "hit or a solver crash), 2 usage or I/O, 3 interrupted (SIGINT/SIGTERM, between two lines).");
   addPlannerFlags(args, "3");
   args.option("--events", "FILE", "the sensor events; '-' reads standard input line by line");
   args.option("-n", "N", "plans enumerated after each event (0 = all)", "100").alias("--models");
@@ -30,6 +33,7 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
   if (!models) return args.usageError(context.err, "-n needs a number of models, got '" + args.value("-n") + "'");
   auto input = readInputFlags(args, context.err);
   if (!input) return kExitUsage;
+  if (!startPlannerWork(args, *input, context.err)) return kExitUsage;
 
   Session session(context, *input);
   int status = kExitOk;
@@ -61,6 +65,7 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
   planner::DriveOptions options;
   options.model_limit = static_cast<std::size_t>(*models);
   options.incremental = !args.has("--from-scratch");
+  reportPhase("grounding the drive problem of", constraintFiles(args));
   planner::DriveSession drive(*problem, session.sources(), session.diagnostics(), options, known);
   if (!drive.start()) {
     session.finish();
@@ -72,6 +77,7 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
     std::vector<planner::SensorFact> sensor;
     for (const auto& fact : facts) sensor.push_back({fact.text(), fact.statement.range});
     planner::DriveUpdate update = drive.apply(sensor);
+    OutputSection output;  // an interrupt ends the drive between two lines, never inside one
     session.flush();
     impossible = update.impossible;
     context.out << planner::dumpJson(planner::driveUpdateToJson(update, args.has("--timing"))) << "\n";
@@ -80,19 +86,28 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
   if (events_file) {
     std::string_view text = session.sources().text(*events_file);
     std::uint32_t begin = 0;
+    std::uint32_t number = 0;
     while (begin < text.size()) {
       std::size_t newline = text.find('\n', begin);
       std::uint32_t end = static_cast<std::uint32_t>(newline == std::string_view::npos ? text.size() : newline);
-      bool blank = text.substr(begin, end - begin).find_first_not_of(" \t\r") == std::string_view::npos;
-      if (!blank) report(reader.feedJsonLine(*events_file, begin, end));
+      ++number;
+      std::string_view line = text.substr(begin, end - begin);
+      bool blank = line.find_first_not_of(" \t\r") == std::string_view::npos;
+      if (!blank) {
+        reportEvent(events_path, number, line);  // the time limit holds for each event
+        report(reader.feedJsonLine(*events_file, begin, end));
+      }
       begin = end + 1;
     }
   } else {
     std::string line;
     std::uint32_t number = 0;
-    while (std::getline(context.in, line)) {
+    for (;;) {
+      reportIdle();  // waiting for the sensors is not limited
+      if (!std::getline(context.in, line)) break;
       ++number;
       if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      reportEvent(kStdinName, number, line);
       report(reader.feedText("<stdin>", number, line));
     }
   }
@@ -101,7 +116,8 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
   return kExitOk;
 }
 
-const bool registered = registerCommand({"drive", "replan incrementally as sensor events arrive", runDrive});
+const bool registered =
+    registerCommand({"drive", "replan incrementally as sensor events arrive", runDrive, /*supervised=*/true});
 
 }  // namespace
 }  // namespace humanav::cli

@@ -4,6 +4,7 @@
 #include <ostream>
 
 #include "cli/PlannerFlags.h"
+#include "cli/Supervisor.h"
 #include "kb/Scenario.h"
 #include "planner/Explain.h"
 #include "planner/Planner.h"
@@ -18,6 +19,20 @@ void addPlannerFlags(ArgParser& args, const std::string& default_horizon) {
   args.option("--kb", "FILE", "use this knowledge base instead of the built-in handbook");
   args.option("--format", "FORMAT", "output format", "text").choices({"text", "json"});
   addInputFlags(args);
+  addLimitFlags(args, "stop when grounding and solving take longer than SECONDS (drive: each event)");
+}
+
+bool startPlannerWork(const ArgParser& args, const InputOptions& input, std::ostream& err) {
+  std::optional<ResourceLimits> limits = readLimitFlags(args, err);
+  if (!limits) return false;
+  startSupervisedWork(*limits, input.diagnostics_format == DiagnosticFormat::Json);
+  return true;
+}
+
+std::string constraintFiles(const ArgParser& args) {
+  std::string files;
+  for (const auto& path : args.values("--constraints")) files += (files.empty() ? "" : ", ") + path;
+  return files;
 }
 
 std::optional<int> horizonFlag(const ArgParser& args) {
@@ -75,7 +90,8 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
                  "and the constraints, one plan per answer set (junction kind, maneuver, exit, detour per step),\n"
                  "sorted. --explain says for each maneuver which KB rules and sensor facts support it and which\n"
                  "constraints rule out the other maneuvers (file:line of each).\n"
-                 "Exit status: 0 plans found, 1 no plan or errors, 2 usage or I/O error.");
+                 "Exit status: 0 plans found, 1 no plan or errors (also a limit hit or a solver crash), 2 usage\n"
+                 "or I/O error, 3 interrupted (SIGINT/SIGTERM).");
   addPlannerFlags(args, "3");
   // A cap, not "all": a long horizon with unknown junctions has 2^H plans, and plan must not hang.
   args.option("-n", "N", "compute at most N answer sets (0 = all)", "1000").alias("--models");
@@ -87,6 +103,7 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
   if (!models) return args.usageError(context.err, "-n needs a number of models, got '" + args.value("-n") + "'");
   auto input = readInputFlags(args, context.err);
   if (!input) return kExitUsage;
+  if (!startPlannerWork(args, *input, context.err)) return kExitUsage;
 
   Session session(context, *input);
   int status = kExitOk;
@@ -96,6 +113,7 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
     return status;
   }
   bool json = args.value("--format") == "json";
+  reportPhase("grounding and solving the plans of", constraintFiles(args));
   if (args.has("--emit-program")) {
     session.finish();
     context.out << problem->baseText();
@@ -104,6 +122,8 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
   }
   if (args.has("--explain")) {
     auto explanations = planner::explain(*problem, session.sources(), session.diagnostics(), *models);
+    reportIdle();
+    OutputSection output;
     session.finish();
     if (!explanations) return kExitErrors;
     if (json) {
@@ -121,6 +141,8 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
     return explanations->empty() ? kExitErrors : kExitOk;
   }
   auto result = planner::plan(*problem, session.diagnostics(), *models);
+  reportIdle();
+  OutputSection output;
   session.finish();
   if (!result) return kExitErrors;
   if (json) context.out << planner::dumpJson(planner::planResultToJson(*result)) << "\n";
@@ -128,7 +150,8 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
   return result->answer_sets == 0 ? kExitErrors : kExitOk;
 }
 
-const bool registered = registerCommand({"plan", "plan maneuvers from constraints and sensor facts", runPlan});
+const bool registered =
+    registerCommand({"plan", "plan maneuvers from constraints and sensor facts", runPlan, /*supervised=*/true});
 
 }  // namespace
 }  // namespace humanav::cli

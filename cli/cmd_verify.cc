@@ -3,6 +3,7 @@
 #include <ostream>
 
 #include "cli/PlannerFlags.h"
+#include "cli/Supervisor.h"
 #include "planner/Verify.h"
 
 namespace humanav::cli {
@@ -18,7 +19,8 @@ int runVerify(const std::vector<std::string>& argv, CommandContext& context) {
                  "Steps of --expect: left, straight, right, u_turn, exit N, any; 'roundabout:' or\n"
                  "'intersection:' before a step and '@LANDMARK' after it add requirements.\n"
                  "The horizon defaults to the length of the sequence.\n"
-                 "Exit status: 0 correct, 1 any other verdict or errors, 2 usage or I/O error.");
+                 "Exit status: 0 correct, 1 any other verdict or errors (also a limit hit or a solver crash),\n"
+                 "2 usage or I/O error, 3 interrupted (SIGINT/SIGTERM).");
   addPlannerFlags(args, "");
   args.option("--expect", "STEPS", "the intended maneuvers, comma-separated");
   if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok) return args.exitCode(status, context.out);
@@ -38,6 +40,7 @@ int runVerify(const std::vector<std::string>& argv, CommandContext& context) {
   }
   auto input = readInputFlags(args, context.err);
   if (!input) return kExitUsage;
+  if (!startPlannerWork(args, *input, context.err)) return kExitUsage;
 
   Session session(context, *input);
   int status = kExitOk;
@@ -46,7 +49,10 @@ int runVerify(const std::vector<std::string>& argv, CommandContext& context) {
     session.finish();
     return status;
   }
+  reportPhase("verifying", constraintFiles(args));
   auto result = planner::verify(*problem, *expected, session.sources(), session.diagnostics());
+  reportIdle();
+  OutputSection output;
   session.finish();
   if (!result) return kExitErrors;
   if (args.value("--format") == "json") context.out << planner::dumpJson(planner::verifyResultToJson(*result)) << "\n";
@@ -55,7 +61,8 @@ int runVerify(const std::vector<std::string>& argv, CommandContext& context) {
 }
 
 const bool registered =
-    registerCommand({"verify", "check that constraints mean an intended maneuver sequence", runVerify});
+    registerCommand({"verify", "check that constraints mean an intended maneuver sequence", runVerify,
+                     /*supervised=*/true});
 
 }  // namespace
 }  // namespace humanav::cli

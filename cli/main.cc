@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "cli/Command.h"
+#include "cli/Supervisor.h"
 
 namespace {
 
@@ -47,7 +48,8 @@ int main(int argc, char** argv) {
     return humanav::cli::kExitUsage;
   }
   humanav::cli::CommandContext context{std::cin, std::cout, std::cerr};
-  int code = command->run(std::vector<std::string>(args.begin() + 1, args.end()), context);
+  // Commands that ground or solve run in a supervised child process (cli/Supervisor.h).
+  int code = humanav::cli::runCommand(*command, std::vector<std::string>(args.begin() + 1, args.end()), context);
   std::cout.flush();
   return code;
 }

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <clingo.hh>
 #include <functional>
@@ -35,7 +36,41 @@ struct LoggedMessage {
 // given, which says nothing about the user's program.
 bool isOwnConfigurationNotice(const LoggedMessage& message) { return message.text.starts_with("opt-mode=enum"); }
 
+// The live controls, for interruptSearch() from a signal handler: lock-free slots, and a count of
+// handlers inside the loop so that a control is never destroyed under one.
+constexpr std::size_t kControlSlots = 64;
+std::atomic<clingo_control_t*> g_controls[kControlSlots];
+std::atomic<int> g_interrupting{0};
+std::atomic<bool> g_interrupt_requested{false};
+
+void registerControl(clingo_control_t* control) {
+  for (auto& slot : g_controls) {
+    clingo_control_t* empty = nullptr;
+    if (slot.compare_exchange_strong(empty, control)) return;
+  }
+  // More live solvers than slots: the extra ones still see g_interrupt_requested before solving.
+}
+
+void unregisterControl(clingo_control_t* control) {
+  for (auto& slot : g_controls) {
+    clingo_control_t* expected = control;
+    if (slot.compare_exchange_strong(expected, nullptr)) break;
+  }
+  while (g_interrupting.load() > 0) {
+  }
+}
+
 }  // namespace
+
+void interruptSearch() noexcept {
+  g_interrupt_requested.store(true);
+  g_interrupting.fetch_add(1);
+  for (auto& slot : g_controls)
+    if (clingo_control_t* control = slot.load()) clingo_control_interrupt(control);
+  g_interrupting.fetch_sub(1);
+}
+
+bool searchInterrupted() noexcept { return g_interrupt_requested.load(); }
 
 struct Solver::Impl {
   // Every add() occupies its own range of line numbers: its text is preceded by as many newlines as
@@ -49,7 +84,10 @@ struct Solver::Impl {
   };
 
   Impl(DiagnosticEngine& engine, SolveOptions options)
-      : diagnostics(engine), defaults(options), control({}, logger(), kMessageLimit) {}
+      : diagnostics(engine), defaults(options), control({}, logger(), kMessageLimit) {
+    registerControl(control.to_c());
+  }
+  ~Impl() { unregisterControl(control.to_c()); }
 
   void log(Clingo::WarningCode code, char const* text) {
     std::lock_guard lock(messages_mutex);
@@ -312,6 +350,12 @@ struct Solver::Impl {
     std::vector<Clingo::literal_t> literals;
     bool impossible = false;
     if (!assumptionLiterals(assumptions, literals, impossible)) return result;
+    if (g_interrupt_requested.load()) {
+      result.status = SolveStatus::Unknown;
+      result.interrupted = true;
+      result.seconds = secondsSince(start);
+      return result;
+    }
     if (impossible) {
       result.status = SolveStatus::Unsatisfiable;
       result.exhausted = true;
@@ -355,10 +399,12 @@ struct Solver::Impl {
     drainMessages();
 
     result.seconds = secondsSince(start);
+    // A cancel at the time limit also counts as "interrupted" for clingo; only interruptSearch() is one here.
+    result.interrupted = g_interrupt_requested.load();
     result.model_count = options.reasoning == Reasoning::Enumerate || options.reasoning == Reasoning::Optimal
                              ? result.models.size()
                              : collector.reported;
-    if (timed_out) {
+    if (timed_out && !result.interrupted) {
       result.status = SolveStatus::Unknown;
       result.exhausted = false;
       // Partial consequences are not consequences.

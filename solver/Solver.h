@@ -37,7 +37,14 @@ struct SolveResult {
   bool exhausted = false;       // the search space was fully explored
   std::optional<std::vector<std::int64_t>> optimum;
   double seconds = 0;
+  bool interrupted = false;     // interruptSearch() stopped the search (the models are those found so far)
 };
+
+// Asks every live Solver to stop its search as soon as it can; a search that starts later stops at
+// once. Async-signal-safe (a signal handler of the CLI calls it; the library installs none). The
+// results say `interrupted`, with status Unknown, or Satisfiable when models were found.
+void interruptSearch() noexcept;
+bool searchInterrupted() noexcept;
 
 class Solver {
  public:

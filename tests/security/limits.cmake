@@ -1,0 +1,21 @@
+# Resource-limit tests (issue 6): each tests/security/limits_*.sh (except limits_lib.sh) is one ctest
+# case, run with bash against the real humanav binary (and the clingo binary, to show that it
+# crashes where humanav contains the crash).
+if(NOT TARGET humanav)
+  message(STATUS "limits tests: the humanav CLI is not built; skipped")
+  return()
+endif()
+find_program(HUMANAV_BASH bash REQUIRED)
+find_program(HUMANAV_LIMITS_CLINGO clingo)
+if(NOT HUMANAV_LIMITS_CLINGO)
+  set(HUMANAV_LIMITS_CLINGO clingo)
+endif()
+file(GLOB limits_scripts CONFIGURE_DEPENDS "${CMAKE_CURRENT_LIST_DIR}/limits_*.sh")
+foreach(script IN LISTS limits_scripts)
+  get_filename_component(name "${script}" NAME_WE)
+  if(name STREQUAL "limits_lib")
+    continue()
+  endif()
+  add_test(NAME "security/${name}" COMMAND ${HUMANAV_BASH} "${script}" $<TARGET_FILE:humanav> ${HUMANAV_LIMITS_CLINGO})
+  set_tests_properties("security/${name}" PROPERTIES LABELS "security" TIMEOUT 600)
+endforeach()
