@@ -17,11 +17,14 @@ class SourceMap {
   SourceRange lookup(std::uint32_t line) const;
   std::size_t size() const { return entries_.size(); }
 
- private:
   struct Entry {
     std::uint32_t first_line, last_line;
     SourceRange origin;
   };
+  // In increasing line order (what the build-time compiled handbook stores).
+  const std::vector<Entry>& entries() const { return entries_; }
+
+ private:
   std::vector<Entry> entries_;
 };
 

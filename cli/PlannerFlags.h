@@ -2,20 +2,32 @@
 #pragma once
 
 #include <optional>
+#include <ostream>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "cli/Session.h"
 #include "planner/Problem.h"
+#include "solver/Stats.h"
 
 namespace humanav::cli {
 
-// --constraints, --scenario, --horizon, --traffic, --kb, --format and the input flags.
+// --constraints, --scenario, --horizon, --traffic, --kb, --format, --stats and the input flags.
 void addPlannerFlags(ArgParser& args, const std::string& default_horizon);
 
 // Reads the constraints, scenario and KB into a Problem. `status` receives the exit code on failure
-// (usage: bad flag values or unreadable files; errors: diagnostics).
+// (usage: bad flag values or unreadable files; errors: diagnostics). `stats` (with --stats) records
+// every parse, emit, add, ground and solve. The built-in handbook is taken as compiled at build
+// time unless `kb_ir` asks for its IR (explanations).
 std::optional<planner::Problem> loadPlannerProblem(const ArgParser& args, Session& session, int& status,
-                                                   std::optional<int> horizon_override = std::nullopt);
+                                                   std::optional<int> horizon_override = std::nullopt,
+                                                   solver::Stats* stats = nullptr, bool kb_ir = false);
+
+// --stats: one line per call ("parse  1.23 ms  ID1.dl") and the totals per phase, for standard error;
+// or the same as JSON {"calls": [...], "total_ms": {...}}. `from`: the first call to include.
+void printStats(const solver::Stats& stats, std::ostream& err, std::size_t from = 0);
+nlohmann::ordered_json statsToJson(const solver::Stats& stats, std::size_t from = 0);
 
 // The horizon flag as a number (nullopt when malformed).
 std::optional<int> horizonFlag(const ArgParser& args);

@@ -1,6 +1,7 @@
 // `humanav drive`: replans after every sensor event, incrementally (one grounding, externals).
 #ifdef HUMANAV_HAVE_PLANNER
 #include <istream>
+#include <string_view>
 #include <ostream>
 
 #include "cli/PlannerFlags.h"
@@ -9,6 +10,49 @@
 
 namespace humanav::cli {
 namespace {
+
+// The `passed` event, {"passed": N} or `passed(N).`: the car left junction N. nullopt when `line`
+// is some other event; `step` is nullopt when it is a malformed passed event (diagnosed at `range`).
+struct PassedEvent {
+  std::optional<int> step;
+};
+
+std::optional<PassedEvent> readPassed(std::string_view line, SourceRange range, int horizon,
+                                      DiagnosticEngine& diagnostics) {
+  std::size_t a = line.find_first_not_of(" \t\r");
+  std::size_t b = line.find_last_not_of(" \t\r");
+  if (a == std::string_view::npos) return std::nullopt;
+  std::string_view text = line.substr(a, b - a + 1);
+  std::optional<std::int64_t> value;
+  bool malformed = false;
+  if (text.front() == '{') {
+    if (text.find("\"passed\"") == std::string_view::npos) return std::nullopt;
+    auto j = nlohmann::json::parse(text.begin(), text.end(), nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.contains("passed")) return std::nullopt;  // the reader says why
+    if (j.size() != 1 || !j["passed"].is_number_integer()) malformed = true;
+    else value = j["passed"].get<std::int64_t>();
+  } else if (text.starts_with("passed(")) {
+    std::string_view number = text.substr(7);
+    std::size_t digits = number.find_first_not_of("0123456789");
+    if (digits == 0 || digits == std::string_view::npos || digits > 9 || number.substr(digits) != ").") malformed = true;
+    else value = std::stoll(std::string(number.substr(0, digits)));
+  } else {
+    return std::nullopt;
+  }
+  if (malformed) {
+    diagnostics.report(DiagId::ScenarioSyntax, range,
+                       "a passed event is {\"passed\": N} or passed(N). with N the junction the car left, and nothing else")
+        .note("e.g. {\"passed\": 1}");
+    return PassedEvent{};
+  }
+  if (*value < 1 || *value > horizon) {
+    diagnostics.report(DiagId::ScenarioStepOutOfRange, range,
+                       "passed junction " + std::to_string(*value) + " is not a junction of the horizon 1.." +
+                           std::to_string(horizon));
+    return PassedEvent{};
+  }
+  return PassedEvent{static_cast<int>(*value)};
+}
 
 int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
   ArgParser args("drive", "humanav drive --constraints FILE --events FILE|- [options]",
@@ -23,6 +67,7 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
   args.option("-n", "N", "plans enumerated after each event (0 = all)", "100").alias("--models");
   args.flag("--from-scratch", "ground and solve anew after every event (for comparison)");
   args.flag("--timing", "add \"ms\", the time each event took, to every line (for benchmarks)");
+  // (--stats, from the planner flags: every line gets a "stats" member with the calls it made.)
   if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok) return args.exitCode(status, context.out);
   if (!args.has("--events")) return args.usageError(context.err, "--events is required");
   if (!horizonFlag(args)) return args.usageError(context.err, "--horizon needs a number of junctions, got '" + args.value("--horizon") + "'");
@@ -33,7 +78,9 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
 
   Session session(context, *input);
   int status = kExitOk;
-  auto problem = loadPlannerProblem(args, session, status);
+  solver::Stats stats;
+  solver::Stats* timing = args.has("--stats") ? &stats : nullptr;
+  auto problem = loadPlannerProblem(args, session, status, std::nullopt, timing);
   if (!problem) {
     session.finish();
     return status;
@@ -68,14 +115,30 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
   }
   kb::ScenarioReader reader(session.sources(), session.diagnostics(), scenario_options);
   bool impossible = false;
+  std::size_t stats_from = 0;
+  auto print = [&](const planner::DriveUpdate& update) {
+    session.flush();
+    impossible = update.impossible;
+    nlohmann::ordered_json j = planner::driveUpdateToJson(update, args.has("--timing"));
+    if (timing) {
+      j["stats"] = statsToJson(stats, stats_from);
+      stats_from = stats.calls().size();
+    }
+    context.out << planner::dumpJson(j) << "\n";
+    context.out.flush();
+  };
   auto report = [&](const std::vector<kb::ScenarioFact>& facts) {
     std::vector<planner::SensorFact> sensor;
     for (const auto& fact : facts) sensor.push_back({fact.text(), fact.statement.range});
-    planner::DriveUpdate update = drive.apply(sensor);
-    session.flush();
-    impossible = update.impossible;
-    context.out << planner::dumpJson(planner::driveUpdateToJson(update, args.has("--timing"))) << "\n";
-    context.out.flush();
+    print(drive.apply(sensor));
+  };
+  // A passed event moves the drive on; false when the line is another event.
+  auto passed = [&](std::string_view line, SourceRange range) {
+    auto event = readPassed(line, range, problem->horizon(), session.diagnostics());
+    if (!event) return false;
+    if (event->step) print(drive.pass(*event->step));
+    else session.flush();
+    return true;
   };
   if (events_file) {
     std::string_view text = session.sources().text(*events_file);
@@ -84,7 +147,8 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
       std::size_t newline = text.find('\n', begin);
       std::uint32_t end = static_cast<std::uint32_t>(newline == std::string_view::npos ? text.size() : newline);
       bool blank = text.substr(begin, end - begin).find_first_not_of(" \t\r") == std::string_view::npos;
-      if (!blank) report(reader.feedJsonLine(*events_file, begin, end));
+      if (!blank && !passed(text.substr(begin, end - begin), SourceRange{*events_file, begin, end}))
+        report(reader.feedJsonLine(*events_file, begin, end));
       begin = end + 1;
     }
   } else {
@@ -93,6 +157,12 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
     while (std::getline(context.in, line)) {
       ++number;
       if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      if (line.find("passed") != std::string::npos) {
+        // The line in a buffer of its own, on its own line number, for the diagnostics' file:line.
+        FileId file = session.sources().addBuffer("<stdin>", std::string(number - 1, '\n') + line, Origin::Scenario);
+        auto begin = static_cast<std::uint32_t>(number - 1);
+        if (passed(line, SourceRange{file, begin, static_cast<std::uint32_t>(begin + line.size())})) continue;
+      }
       report(reader.feedText("<stdin>", number, line));
     }
   }

@@ -1,6 +1,8 @@
 // `humanav plan`: the answer sets of KB + scenario + constraints as maneuver plans (and, with
 // --explain, why each maneuver is what it is). Also defines the flags shared with verify and drive.
 #ifdef HUMANAV_HAVE_PLANNER
+#include <algorithm>
+#include <cstdio>
 #include <ostream>
 
 #include "cli/PlannerFlags.h"
@@ -17,7 +19,52 @@ void addPlannerFlags(ArgParser& args, const std::string& default_horizon) {
   args.option("--traffic", "SIDE", "traffic side", "right").choices({"right", "left"});
   args.option("--kb", "FILE", "use this knowledge base instead of the built-in handbook");
   args.option("--format", "FORMAT", "output format", "text").choices({"text", "json"});
+  args.flag("--stats", "time every parse, ground and solve (standard error; with --format json, a \"stats\" member)");
   addInputFlags(args);
+}
+
+nlohmann::ordered_json statsToJson(const solver::Stats& stats, std::size_t from) {
+  nlohmann::ordered_json calls = nlohmann::ordered_json::array();
+  std::vector<std::pair<std::string, double>> totals;
+  const auto& all = stats.calls();
+  for (std::size_t i = from; i < all.size(); ++i) {
+    const solver::CallStat& call = all[i];
+    nlohmann::ordered_json c;
+    c["phase"] = call.phase;
+    c["what"] = call.what;
+    c["ms"] = call.seconds * 1000.0;
+    if (call.models) c["models"] = *call.models;
+    if (call.ground_atoms) c["atoms"] = *call.ground_atoms;
+    if (call.ground_rules) c["rules"] = *call.ground_rules;
+    calls.push_back(c);
+    auto it = std::find_if(totals.begin(), totals.end(), [&](const auto& t) { return t.first == call.phase; });
+    if (it == totals.end()) totals.emplace_back(call.phase, call.seconds);
+    else it->second += call.seconds;
+  }
+  nlohmann::ordered_json total = nlohmann::ordered_json::object();
+  for (const auto& [phase, seconds] : totals) total[phase] = seconds * 1000.0;
+  nlohmann::ordered_json j;
+  j["calls"] = calls;
+  j["total_ms"] = total;
+  return j;
+}
+
+void printStats(const solver::Stats& stats, std::ostream& err, std::size_t from) {
+  nlohmann::ordered_json j = statsToJson(stats, from);
+  char buffer[64];
+  for (const auto& call : j["calls"]) {
+    std::snprintf(buffer, sizeof buffer, "%-7s %9.3f ms  ", call["phase"].get<std::string>().c_str(),
+                  call["ms"].get<double>());
+    err << "stats: " << buffer << call["what"].get<std::string>();
+    if (call.contains("models")) err << ", " << call["models"].get<std::size_t>() << " model(s)";
+    if (call.contains("atoms"))
+      err << ", program " << call["atoms"].get<std::int64_t>() << " atoms / " << call["rules"].get<std::int64_t>() << " rules";
+    err << "\n";
+  }
+  for (const auto& [phase, ms] : j["total_ms"].items()) {
+    std::snprintf(buffer, sizeof buffer, "%-7s %9.3f ms", phase.c_str(), ms.get<double>());
+    err << "stats: total " << buffer << "\n";
+  }
 }
 
 std::optional<int> horizonFlag(const ArgParser& args) {
@@ -27,8 +74,11 @@ std::optional<int> horizonFlag(const ArgParser& args) {
 }
 
 std::optional<planner::Problem> loadPlannerProblem(const ArgParser& args, Session& session, int& status,
-                                                   std::optional<int> horizon_override) {
+                                                   std::optional<int> horizon_override, solver::Stats* stats,
+                                                   bool kb_ir) {
   planner::ProblemOptions options;
+  options.stats = stats;
+  options.compiled_kb = !kb_ir;
   options.horizon = horizon_override ? *horizon_override : horizonFlag(args).value_or(3);
   options.traffic = args.value("--traffic") == "left" ? planner::Traffic::Left : planner::Traffic::Right;
   options.kb_file = args.value("--kb");
@@ -40,6 +90,7 @@ std::optional<planner::Problem> loadPlannerProblem(const ArgParser& args, Sessio
       return std::nullopt;
     }
     ir::Program program;
+    solver::ScopedStat stat(stats, "parse", path);
     auto parsed = session.parse(*file, std::nullopt, program);
     if (!parsed || !parsed->summary.ok) {
       status = kExitErrors;
@@ -90,7 +141,9 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
 
   Session session(context, *input);
   int status = kExitOk;
-  auto problem = loadPlannerProblem(args, session, status);
+  solver::Stats stats;
+  solver::Stats* timing = args.has("--stats") ? &stats : nullptr;
+  auto problem = loadPlannerProblem(args, session, status, std::nullopt, timing, args.has("--explain"));
   if (!problem) {
     session.finish();
     return status;
@@ -123,8 +176,14 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
   auto result = planner::plan(*problem, session.diagnostics(), *models);
   session.finish();
   if (!result) return kExitErrors;
-  if (json) context.out << planner::dumpJson(planner::planResultToJson(*result)) << "\n";
-  else context.out << planner::planResultToText(*result);
+  if (json) {
+    nlohmann::ordered_json j = planner::planResultToJson(*result);
+    if (timing) j["stats"] = statsToJson(stats);
+    context.out << planner::dumpJson(j) << "\n";
+  } else {
+    context.out << planner::planResultToText(*result);
+    if (timing) printStats(stats, context.err);
+  }
   return result->answer_sets == 0 ? kExitErrors : kExitOk;
 }
 

@@ -41,7 +41,9 @@ int runVerify(const std::vector<std::string>& argv, CommandContext& context) {
 
   Session session(context, *input);
   int status = kExitOk;
-  auto problem = loadPlannerProblem(args, session, status, horizon);
+  solver::Stats stats;
+  solver::Stats* timing = args.has("--stats") ? &stats : nullptr;
+  auto problem = loadPlannerProblem(args, session, status, horizon, timing);
   if (!problem) {
     session.finish();
     return status;
@@ -49,8 +51,14 @@ int runVerify(const std::vector<std::string>& argv, CommandContext& context) {
   auto result = planner::verify(*problem, *expected, session.sources(), session.diagnostics());
   session.finish();
   if (!result) return kExitErrors;
-  if (args.value("--format") == "json") context.out << planner::dumpJson(planner::verifyResultToJson(*result)) << "\n";
-  else context.out << planner::verifyResultToText(*result);
+  if (args.value("--format") == "json") {
+    nlohmann::ordered_json j = planner::verifyResultToJson(*result);
+    if (timing) j["stats"] = statsToJson(stats);
+    context.out << planner::dumpJson(j) << "\n";
+  } else {
+    context.out << planner::verifyResultToText(*result);
+    if (timing) printStats(stats, context.err);
+  }
   return result->verdict == planner::Verdict::Correct ? kExitOk : kExitErrors;
 }
 

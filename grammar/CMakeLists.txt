@@ -17,7 +17,12 @@ add_custom_command(
   COMMAND "${ANTLR4_TOOL}" -Dlanguage=Cpp -no-listener -no-visitor -package humanav_grammar
           -o "${HUMANAV_GRAMMAR_OUT}" -Xexact-output-dir -lib "${HUMANAV_GRAMMAR_OUT}"
           "${CMAKE_CURRENT_SOURCE_DIR}/AspParser.g4"
+  COMMAND ${CMAKE_COMMAND} -DFILE=${HUMANAV_GRAMMAR_OUT}/AspLexer.cpp -DCLASS=AspLexer -DINPUT_TYPE=CharStream
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/lazy_atn.cmake"
+  COMMAND ${CMAKE_COMMAND} -DFILE=${HUMANAV_GRAMMAR_OUT}/AspParser.cpp -DCLASS=AspParser -DINPUT_TYPE=TokenStream
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/lazy_atn.cmake"
   DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/AspLexer.g4" "${CMAKE_CURRENT_SOURCE_DIR}/AspParser.g4"
+          "${CMAKE_CURRENT_SOURCE_DIR}/lazy_atn.cmake"
   COMMENT "Generating the ASP parser with ANTLR"
   VERBATIM)
 

@@ -303,6 +303,23 @@ void DriveSession::passed(int step) {
     if (auto atom = maneuverAtom(*next->maneuver, step)) s.fixed[step] = *atom;
 }
 
+DriveUpdate DriveSession::pass(int step) {
+  auto started = std::chrono::steady_clock::now();
+  Impl& s = *impl_;
+  ++s.events;
+  std::string message;
+  for (int t = s.currentStep(); t <= step && t <= s.problem.horizon(); t = s.currentStep()) {
+    passed(t);
+    if (!s.fixed.count(t)) {
+      message = "passed junction " + std::to_string(step) + ", but the plans do not agree on the maneuver at junction " +
+                std::to_string(t) + "; it stays the next one";
+      break;
+    }
+  }
+  if (message.empty()) message = "passed junction " + std::to_string(step);
+  return s.replan({}, false, std::move(message), started);
+}
+
 nlohmann::ordered_json driveUpdateToJson(const DriveUpdate& update, bool timing) {
   nlohmann::ordered_json j;
   j["event"] = update.event;

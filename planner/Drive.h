@@ -60,6 +60,11 @@ class DriveSession {
   DriveUpdate apply(const std::vector<SensorFact>& facts);
   // The car has passed junction `step` (its maneuver is then fixed to the agreed one).
   void passed(int step);
+  // The `passed` event: the car left junction `step` (1..horizon). Every junction up to it that is
+  // not passed yet is passed with the maneuver all answer sets agree on, and the drive replans from
+  // the next one (`next` moves on). A junction whose maneuver the plans do not agree on stops the
+  // walk: the update's message says so and `next` stays there.
+  DriveUpdate pass(int step);
 
  private:
   struct Impl;

@@ -119,6 +119,7 @@ std::optional<std::vector<PlanExplanation>> explain(const Problem& problem, Sour
 
   GroundProblem ground(problem, diagnostics);
   ground.replaceKb(&twins);
+  ground.keepAtomText();  // the supports are read from the atoms' text
   ground.addText("#show hv_support/3.\n");
   if (!ground.ground()) return std::nullopt;
   PlanResult result = collectPlans(ground, {}, model_limit);

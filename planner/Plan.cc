@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <limits>
 #include <tuple>
 
 namespace humanav::planner {
@@ -66,11 +67,100 @@ void sortPlans(std::vector<Plan>& plans) {
   plans.erase(std::unique(plans.begin(), plans.end()), plans.end());
 }
 
-Plan readPlan(const std::vector<std::string>& atoms, int horizon) {
+namespace {
+
+Plan emptyPlan(int horizon) {
   Plan plan;
   if (horizon < 0) horizon = 0;
   plan.steps.resize(static_cast<std::size_t>(horizon));
   for (int i = 0; i < horizon; ++i) plan.steps[static_cast<std::size_t>(i)].step = i + 1;
+  return plan;
+}
+
+void finishPlan(Plan& plan) {
+  for (auto& step : plan.steps) {
+    std::sort(step.landmarks.begin(), step.landmarks.end());
+    step.landmarks.erase(std::unique(step.landmarks.begin(), step.landmarks.end()), step.landmarks.end());
+    plan.detour = plan.detour || step.detour;
+  }
+}
+
+std::string argText(const solver::ModelArg& arg) {
+  switch (arg.kind) {
+    case solver::ModelArg::Kind::Number: return std::to_string(arg.number);
+    case solver::ModelArg::Kind::Constant: return std::string(arg.name);
+    case solver::ModelArg::Kind::Other: return arg.text;
+  }
+  return arg.text;
+}
+
+}  // namespace
+
+Plan readPlanSymbols(const std::vector<solver::ModelAtom>& atoms, int horizon) {
+  Plan plan = emptyPlan(horizon);
+  horizon = static_cast<int>(plan.steps.size());
+  // The text path reads the atoms sorted, so when a (malformed) knowledge base gives one step two
+  // kinds, maneuvers or exits, the one whose atom text sorts last wins; the same rule here, with
+  // the texts compared only when such a clash happens.
+  struct Seen {
+    const solver::ModelAtom* junction = nullptr;
+    const solver::ModelAtom* maneuver = nullptr;
+    const solver::ModelAtom* exit = nullptr;
+  };
+  std::vector<Seen> seen(plan.steps.size());
+  auto text = [](const solver::ModelAtom& atom) {
+    std::string out(atom.name);
+    out += '(';
+    for (std::size_t i = 0; i < atom.args.size(); ++i) out += (i ? "," : "") + argText(atom.args[i]);
+    return out + ')';
+  };
+  auto later = [&](const solver::ModelAtom*& slot, const solver::ModelAtom& atom) {
+    if (slot && text(*slot) > text(atom)) return false;
+    slot = &atom;
+    return true;
+  };
+  using Kind = solver::ModelArg::Kind;
+  for (const solver::ModelAtom& atom : atoms) {
+    if (atom.negative || atom.args.empty() || atom.args[0].kind != Kind::Number) continue;
+    std::int64_t t = atom.args[0].number;
+    if (t < 1 || t > horizon) continue;
+    PlanStep& step = plan.steps[static_cast<std::size_t>(t - 1)];
+    Seen& slot = seen[static_cast<std::size_t>(t - 1)];
+    std::string_view p = atom.name;
+    std::size_t arity = atom.args.size();
+    std::optional<ir::Action> action;
+    if (p == "junction" && arity == 2) {
+      if (auto kind = ir::parseJunctionKind(argText(atom.args[1])); kind && later(slot.junction, atom)) step.junction = *kind;
+    } else if (p == "cross_left" && arity == 1) {
+      action = ir::Action::Left;
+    } else if (p == "cross_straight" && arity == 1) {
+      action = ir::Action::Straight;
+    } else if (p == "cross_right" && arity == 1) {
+      action = ir::Action::Right;
+    } else if (p == "u_turn" && arity == 1) {
+      action = ir::Action::UTurn;
+    } else if (p == "take_exit" && arity == 2) {
+      if (later(slot.exit, atom)) {
+        const solver::ModelArg& exit = atom.args[1];
+        step.exit = exit.kind == Kind::Number && exit.number >= std::numeric_limits<int>::min() &&
+                            exit.number <= std::numeric_limits<int>::max()
+                        ? std::optional<int>(static_cast<int>(exit.number))
+                        : std::nullopt;
+      }
+    } else if (p == "detour" && arity == 1) {
+      step.detour = true;
+    } else if (p == "landmark" && arity == 2) {
+      step.landmarks.push_back(argText(atom.args[1]));
+    }
+    if (action && later(slot.maneuver, atom)) step.maneuver = action;
+  }
+  finishPlan(plan);
+  return plan;
+}
+
+Plan readPlan(const std::vector<std::string>& atoms, int horizon) {
+  Plan plan = emptyPlan(horizon);
+  horizon = static_cast<int>(plan.steps.size());
   auto at = [&](const std::string& arg) -> PlanStep* {
     auto t = toInt(arg);
     if (!t || *t < 1 || *t > horizon) return nullptr;
@@ -100,11 +190,7 @@ Plan readPlan(const std::vector<std::string>& atoms, int horizon) {
       step->landmarks.push_back(atom->args[1]);
     }
   }
-  for (auto& step : plan.steps) {
-    std::sort(step.landmarks.begin(), step.landmarks.end());
-    step.landmarks.erase(std::unique(step.landmarks.begin(), step.landmarks.end()), step.landmarks.end());
-    plan.detour = plan.detour || step.detour;
-  }
+  finishPlan(plan);
   return plan;
 }
 

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ir/Maneuver.h"
+#include "solver/Solver.h"
 
 namespace humanav::planner {
 
@@ -41,6 +42,8 @@ void sortPlans(std::vector<Plan>& plans);  // sorts and removes duplicates
 
 // Reads the plan out of an answer set's atoms (steps 1..horizon; atoms for other steps are ignored).
 Plan readPlan(const std::vector<std::string>& atoms, int horizon);
+// The same from the model's symbols (no text): equal to readPlan on the atoms' text.
+Plan readPlanSymbols(const std::vector<solver::ModelAtom>& atoms, int horizon);
 
 // The step's maneuver in the words of the JSON output: "left", "straight", "right", "u_turn".
 std::string maneuverWord(const PlanStep& step);

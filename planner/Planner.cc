@@ -22,7 +22,9 @@ std::string inputDefinitions() {
 }
 
 GroundProblem::GroundProblem(const Problem& problem, DiagnosticEngine& diagnostics, solver::SolveOptions options)
-    : problem_(problem), diagnostics_(diagnostics), solver_(std::make_unique<solver::Solver>(diagnostics, options)) {}
+    : problem_(problem), diagnostics_(diagnostics), solver_(std::make_unique<solver::Solver>(diagnostics, options)) {
+  solver_->setStats(problem.stats());
+}
 
 bool GroundProblem::ground() {
   const backend::EmitResult& kb = kb_ ? *kb_ : problem_.kbEmitted();
@@ -61,6 +63,8 @@ PlanResult collectPlans(GroundProblem& ground, const std::vector<std::string>& a
                         bool constraints_on) {
   solver::SolveOptions options;
   options.model_limit = model_limit;
+  options.text_atoms = ground.keepsAtomText();
+  options.symbol_atoms = !options.text_atoms;
   solver::SolveResult solved = ground.solve(options, constraints_on, assumptions);
   PlanResult result;
   result.status = solved.status;
@@ -68,7 +72,9 @@ PlanResult collectPlans(GroundProblem& ground, const std::vector<std::string>& a
   result.exhausted = solved.exhausted;
   int horizon = ground.problem().horizon();
   std::vector<std::pair<Plan, std::vector<std::string>>> found;
-  for (auto& model : solved.models) found.emplace_back(readPlan(model.atoms, horizon), std::move(model.atoms));
+  for (auto& model : solved.models)
+    found.emplace_back(options.text_atoms ? readPlan(model.atoms, horizon) : readPlanSymbols(model.symbols, horizon),
+                       std::move(model.atoms));
   std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return planLess(a.first, b.first); });
   for (auto& [plan, atoms] : found) {
     if (!result.plans.empty() && result.plans.back() == plan) continue;

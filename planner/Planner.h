@@ -34,6 +34,10 @@ class GroundProblem {
   // Grounds `kb` (which must outlive the grounding) instead of the problem's emitted handbook.
   void replaceKb(const backend::EmitResult* kb) { kb_ = kb; }
   bool ground();
+  // Models keep the text of their atoms (PlanResult::models); otherwise plans are read from the
+  // symbols alone, without formatting an atom (what plan, verify and drive need).
+  void keepAtomText() { keep_text_ = true; }
+  bool keepsAtomText() const { return keep_text_; }
   // Solves with the constraint guards on (or off) plus further assumptions.
   solver::SolveResult solve(bool constraints_on, const std::vector<std::string>& assumptions = {});
   solver::SolveResult solve(const solver::SolveOptions& options, bool constraints_on,
@@ -50,6 +54,7 @@ class GroundProblem {
   std::unique_ptr<solver::Solver> solver_;
   std::vector<std::string> extra_;
   bool include_scenario_ = true;
+  bool keep_text_ = false;
   const backend::EmitResult* kb_ = nullptr;
 };
 
@@ -59,6 +64,7 @@ struct PlanResult {
   bool exhausted = true;              // false: stopped at the model limit
   std::vector<Plan> plans;            // sorted, distinct
   std::vector<std::vector<std::string>> models;  // the shown atoms of each answer set, in `plans` order
+                                                 // (only when the grounding keeps atom text)
 };
 
 // Answer sets (all when model_limit is 0) of the ground problem with the constraints on.

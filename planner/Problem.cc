@@ -5,6 +5,7 @@
 #include "frontend/Parser.h"
 #include "frontend/Reply.h"
 #include "kb/KnowledgeBase.h"
+#include "planner/CompiledKb.h"
 
 namespace humanav::planner {
 
@@ -69,62 +70,81 @@ std::optional<Problem> Problem::load(const ProblemOptions& options, SourceManage
   Problem problem;
   problem.horizon_ = std::max(0, options.horizon);
   problem.traffic_ = options.traffic;
+  problem.stats_ = options.stats;
   std::size_t errors_before = diagnostics.errorCount();
+  const bool compiled = options.compiled_kb && options.kb_file.empty();
 
-  // The intrinsic knowledge base.
-  auto handbook = kb::loadHandbook(sources, diagnostics, options.kb_file);
-  if (!handbook) return std::nullopt;
-  problem.kb_program_ = std::move(*handbook);
+  // The intrinsic knowledge base (unless it was compiled at build time: then only its buffer, for
+  // the file:line of notes and explanations).
+  FileId handbook_file = kInvalidFile;
+  if (compiled) {
+    handbook_file = *kb::addHandbookBuffer(sources, diagnostics);
+  } else {
+    solver::ScopedStat stat(options.stats, "parse", options.kb_file.empty() ? std::string(kb::kHandbookName) : options.kb_file);
+    auto handbook = kb::loadHandbook(sources, diagnostics, options.kb_file);
+    if (!handbook) return std::nullopt;
+    problem.kb_program_ = std::move(*handbook);
+  }
 
   // The constraints, statement by statement (a #maxint among them is merged into the horizon's).
   std::int64_t constraint_maxint = 0;
   ir::Program guarded_program;
   std::vector<ir::Program> programs = options.constraint_programs;
   for (FileId file : options.constraint_files) {
+    solver::ScopedStat stat(options.stats, "parse", std::string(sources.buffer(file).name));
     auto parsed = parseConstraintFile(file, options.constraints_dialect, sources, diagnostics);
     if (!parsed) return std::nullopt;
     programs.push_back(std::move(*parsed));
   }
-  for (auto& parsed : programs) {
-    ir::Program* program = &parsed;
-    guarded_program.dialect = program->dialect;
-    constraint_maxint = std::max(constraint_maxint, maxIntOf(*program));
-    for (auto& statement : program->statements) {
-      if (statement.kind == ir::StatementKind::MaxInt) continue;
-      ConstraintStatement constraint;
-      std::size_t index = problem.constraints_.size();
-      constraint.guard = guardAtom(index);
-      constraint.range = statement.range;
-      ir::Program single;
-      single.dialect = program->dialect;
-      single.statements.push_back(statement);
-      backend::EmitResult emitted;
-      if (!emitClingo(single, diagnostics, emitted)) return std::nullopt;
-      constraint.clingo = emitted.text;
-      guarded_program.statements.push_back(withGuard(statement, "hv_on", static_cast<std::int64_t>(index)));
-      constraint.statement = std::move(statement);
-      problem.constraints_.push_back(std::move(constraint));
+  {
+    solver::ScopedStat stat(options.stats, "emit", "the constraints, statement by statement");
+    for (auto& parsed : programs) {
+      ir::Program* program = &parsed;
+      guarded_program.dialect = program->dialect;
+      constraint_maxint = std::max(constraint_maxint, maxIntOf(*program));
+      for (auto& statement : program->statements) {
+        if (statement.kind == ir::StatementKind::MaxInt) continue;
+        ConstraintStatement constraint;
+        std::size_t index = problem.constraints_.size();
+        constraint.guard = guardAtom(index);
+        constraint.range = statement.range;
+        ir::Program single;
+        single.dialect = program->dialect;
+        single.statements.push_back(statement);
+        backend::EmitResult emitted;
+        if (!emitClingo(single, diagnostics, emitted)) return std::nullopt;
+        constraint.clingo = emitted.text;
+        guarded_program.statements.push_back(withGuard(statement, "hv_on", static_cast<std::int64_t>(index)));
+        constraint.statement = std::move(statement);
+        problem.constraints_.push_back(std::move(constraint));
+      }
     }
+    if (!emitClingo(guarded_program, diagnostics, problem.guarded_)) return std::nullopt;
   }
-  if (!emitClingo(guarded_program, diagnostics, problem.guarded_)) return std::nullopt;
 
-  // Horizon and traffic facts, emitted for clingo like the handbook (they carry DLV's #maxint).
-  auto facts_program = kb::horizonFacts(problem.horizon_, sources, diagnostics);
-  if (!facts_program) return std::nullopt;
-  for (auto& statement : facts_program->statements)
-    if (statement.kind == ir::StatementKind::MaxInt) {
-      auto& value = statement.as<ir::MaxIntDecl>().value;
-      value = std::max(value, constraint_maxint);
+  if (compiled) {
+    // The handbook as compiled by the build, with the horizon and traffic facts printed directly.
+    solver::ScopedStat stat(options.stats, "emit", "the compiled handbook and the horizon facts");
+    problem.kb_emitted_ = assembleKb(builtinCompiledKb(), handbook_file, problem.horizon_, constraint_maxint, problem.traffic_, sources);
+  } else {
+    // Horizon and traffic facts, emitted for clingo like the handbook (they carry DLV's #maxint).
+    auto facts_program = kb::horizonFacts(problem.horizon_, sources, diagnostics);
+    if (!facts_program) return std::nullopt;
+    for (auto& statement : facts_program->statements)
+      if (statement.kind == ir::StatementKind::MaxInt) {
+        auto& value = statement.as<ir::MaxIntDecl>().value;
+        value = std::max(value, constraint_maxint);
+      }
+    if (problem.traffic_ == Traffic::Left) {
+      auto traffic = kb::trafficFacts(Traffic::Left, sources, diagnostics);
+      if (!traffic) return std::nullopt;
+      kb::appendProgram(*facts_program, std::move(*traffic));
     }
-  if (problem.traffic_ == Traffic::Left) {
-    auto traffic = kb::trafficFacts(Traffic::Left, sources, diagnostics);
-    if (!traffic) return std::nullopt;
-    kb::appendProgram(*facts_program, std::move(*traffic));
+    // One program with the handbook, so that #int and the #maxint constant are emitted together.
+    kb::appendProgram(problem.kb_program_, std::move(*facts_program));
+    solver::ScopedStat stat(options.stats, "emit", "the knowledge base and the horizon facts");
+    if (!emitClingo(problem.kb_program_, diagnostics, problem.kb_emitted_)) return std::nullopt;
   }
-  // One program with the handbook, so that #int and the #maxint constant are emitted together.
-  kb::appendProgram(problem.kb_program_, std::move(*facts_program));
-
-  if (!emitClingo(problem.kb_program_, diagnostics, problem.kb_emitted_)) return std::nullopt;
 
   problem.scenario_facts_ = options.scenario;
   if (diagnostics.errorCount() > errors_before) return std::nullopt;

@@ -11,6 +11,7 @@
 #include "ir/Diagnostic.h"
 #include "ir/Ir.h"
 #include "kb/KnowledgeBase.h"
+#include "solver/Stats.h"
 
 namespace humanav::planner {
 
@@ -30,6 +31,11 @@ struct ProblemOptions {
   std::vector<SensorFact> scenario;              // --scenario: facts already read by kb::loadScenario
   int horizon = 3;
   Traffic traffic = Traffic::Right;
+  // With the built-in handbook (no kb_file): take its clingo text and source map as compiled at
+  // build time (planner/CompiledKb.h) instead of parsing and emitting it. kbProgram() is then
+  // empty, so explanations (which read the handbook's IR) need this off.
+  bool compiled_kb = false;
+  solver::Stats* stats = nullptr;  // --stats: every parse, emit, add, ground and solve is recorded here
 };
 
 // One constraint-file statement, the unit of guards, explanations and minimal conflicts.
@@ -49,7 +55,9 @@ class Problem {
   int horizon() const { return horizon_; }
   Traffic traffic() const { return traffic_; }
 
+  // The handbook's IR (empty when loaded with compiled_kb).
   const ir::Program& kbProgram() const { return kb_program_; }
+  solver::Stats* stats() const { return stats_; }
   const backend::EmitResult& kbEmitted() const { return kb_emitted_; }
   // The handbook's program holds the horizon and traffic facts too (appended, emitted together);
   // this is any further fixed text (empty today, kept for callers that add it separately).
@@ -68,6 +76,7 @@ class Problem {
  private:
   int horizon_ = 3;
   Traffic traffic_ = Traffic::Right;
+  solver::Stats* stats_ = nullptr;
   ir::Program kb_program_;
   backend::EmitResult kb_emitted_;
   std::string horizon_text_;

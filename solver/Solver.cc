@@ -270,10 +270,37 @@ struct Solver::Impl {
     SolveResult& result;
     std::size_t reported = 0;
 
-    static Model convert(const Clingo::Model& model, bool optimal) {
+    static ModelArg readArg(const Clingo::Symbol& symbol) {
+      ModelArg arg;
+      if (symbol.type() == Clingo::SymbolType::Number) {
+        arg.kind = ModelArg::Kind::Number;
+        arg.number = symbol.number();
+      } else if (symbol.type() == Clingo::SymbolType::Function && !symbol.is_negative() &&
+                 symbol.arguments().empty() && symbol.name()[0] != '\0') {
+        arg.kind = ModelArg::Kind::Constant;
+        arg.name = symbol.name();
+      } else {
+        arg.text = symbol.to_string();
+      }
+      return arg;
+    }
+
+    static ModelAtom atomOf(const Clingo::Symbol& symbol) {
+      ModelAtom atom;
+      if (symbol.type() != Clingo::SymbolType::Function) return atom;
+      atom.name = symbol.name();
+      atom.negative = symbol.is_negative();
+      Clingo::SymbolSpan arguments = symbol.arguments();
+      atom.args.reserve(arguments.size());
+      for (const Clingo::Symbol& argument : arguments) atom.args.push_back(readArg(argument));
+      return atom;
+    }
+
+    Model convert(const Clingo::Model& model, bool optimal) const {
       Model converted;
       for (const Clingo::Symbol& symbol : model.symbols(Clingo::ShowType::Shown)) {
-        converted.atoms.push_back(symbol.to_string());
+        if (options.text_atoms) converted.atoms.push_back(symbol.to_string());
+        if (options.symbol_atoms) converted.symbols.push_back(atomOf(symbol));
       }
       std::sort(converted.atoms.begin(), converted.atoms.end());
       converted.costs = model.cost();
@@ -391,6 +418,7 @@ struct Solver::Impl {
   std::vector<Block> blocks;
   std::uint32_t next_line = 1;
   bool unusable = false;
+  Stats* stats = nullptr;
   Clingo::Control control;  // last: its logger refers to the members above
 };
 
@@ -403,6 +431,7 @@ bool Solver::add(const std::string& text, const backend::SourceMap* map, const s
                  const std::vector<std::string>& params) {
   Impl& impl = *impl_;
   if (!impl.usable()) return false;
+  ScopedStat stat(impl.stats, "add", fmt::format("part '{}', {} bytes", part, text.size()));
   if (!impl.refuseUnsafeDirectives(text, map)) return false;
   const std::string padded = impl.placeBlock(text, map, part);
   if (!impl.parses(
@@ -491,6 +520,9 @@ bool Solver::ground(const std::vector<std::pair<std::string, std::vector<std::st
     }
     arguments.push_back(std::move(symbols));
   }
+  std::string names;
+  for (const auto& [name, params] : parts) names += (names.empty() ? "" : ", ") + name;
+  ScopedStat stat(impl.stats, "ground", "parts " + names);
   std::vector<Clingo::Part> clingo_parts;
   clingo_parts.reserve(parts.size());
   for (std::size_t i = 0; i < parts.size(); ++i) {
@@ -536,13 +568,26 @@ bool Solver::releaseExternal(const std::string& atom) {
   return impl.drainMessages() == 0;
 }
 
-SolveResult Solver::solve(const std::vector<std::string>& assumptions) {
-  return impl_->solve(impl_->defaults, assumptions);
-}
+SolveResult Solver::solve(const std::vector<std::string>& assumptions) { return solve(impl_->defaults, assumptions); }
 
 SolveResult Solver::solve(const SolveOptions& options, const std::vector<std::string>& assumptions) {
-  return impl_->solve(options, assumptions);
+  Impl& impl = *impl_;
+  if (!impl.stats) return impl.solve(options, assumptions);
+  ScopedStat stat(impl.stats, "solve",
+                  fmt::format("{} assumption(s), model limit {}", assumptions.size(), options.model_limit));
+  SolveResult result = impl.solve(options, assumptions);
+  stat.call().models = result.model_count;
+  try {
+    auto lp = impl.control.statistics()["problem"]["lp"];
+    stat.call().ground_atoms = static_cast<std::int64_t>(lp["atoms"].value());
+    stat.call().ground_rules = static_cast<std::int64_t>(lp["rules"].value());
+  } catch (const std::exception&) {
+    // clingo keeps no program statistics for this solve; the times stand alone
+  }
+  return result;
 }
+
+void Solver::setStats(Stats* stats) { impl_->stats = stats; }
 
 SolveResult solveText(const std::string& text, const backend::SourceMap* map, DiagnosticEngine& diagnostics,
                       const SolveOptions& options) {

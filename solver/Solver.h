@@ -6,10 +6,12 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "backend/Emitter.h"
 #include "ir/Diagnostic.h"
+#include "solver/Stats.h"
 
 namespace humanav::solver {
 
@@ -20,10 +22,31 @@ struct SolveOptions {
   double time_limit_seconds = 0;  // 0 = none; on expiry the result is Unknown and [solver-timeout] is reported
   Reasoning reasoning = Reasoning::Enumerate;  // Optimal: only optimal models (for optimisation problems)
   bool allow_scripts = false;                  // otherwise programs containing #script are refused before grounding
+  // How a model's shown atoms are returned: clingo's text (Model::atoms, sorted) and/or as symbols
+  // (Model::symbols, no formatting: what the planner reads plans from).
+  bool text_atoms = true;
+  bool symbol_atoms = false;
+};
+
+// One argument of a shown atom, read from clingo's symbol without formatting it.
+struct ModelArg {
+  enum class Kind : std::uint8_t { Number, Constant, Other };
+  Kind kind = Kind::Other;
+  std::int64_t number = 0;  // Number
+  std::string_view name;    // Constant: the name (clingo's interned string, lives as long as the process)
+  std::string text;         // Other (strings, functions, negative constants): clingo's text of the argument
+};
+
+// A shown atom as a name and arguments (clingo's symbol, not its text).
+struct ModelAtom {
+  std::string_view name;  // clingo's interned string; empty for a shown term that is not a function
+  bool negative = false;  // classically negated (-p(1))
+  std::vector<ModelArg> args;
 };
 
 struct Model {
-  std::vector<std::string> atoms;   // the shown atoms, clingo's text, sorted
+  std::vector<std::string> atoms;   // the shown atoms, clingo's text, sorted (when text_atoms)
+  std::vector<ModelAtom> symbols;   // the shown atoms in clingo's order (when symbol_atoms)
   std::vector<std::int64_t> costs;  // optimisation costs, highest priority first
   bool optimal = false;
 };
@@ -62,6 +85,8 @@ class Solver {
   // Solves under assumptions (atoms as text; a leading '-' or "not " means assumed false).
   SolveResult solve(const std::vector<std::string>& assumptions = {});
   SolveResult solve(const SolveOptions& options, const std::vector<std::string>& assumptions = {});
+  // Records every later add, ground and solve into `stats` (nullptr: none); it must outlive the solver.
+  void setStats(Stats* stats);
 
  private:
   struct Impl;

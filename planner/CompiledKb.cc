@@ -1,0 +1,58 @@
+#include "planner/CompiledKb.h"
+
+#include <algorithm>
+
+namespace humanav::planner {
+
+std::string horizonClingoText(int steps, std::int64_t maxint, kb::TrafficSide traffic) {
+  kb::HorizonLayout layout = kb::horizonLayout(steps);
+  std::string text;
+  if (layout.steps > 0) text += "step(1.." + std::to_string(layout.steps) + ").\n";
+  text += "#const maxint = " + std::to_string(std::max(layout.maxint, maxint)) + ".\n";
+  std::string origin = std::to_string(layout.origin);
+  text += "start(" + origin + "," + origin + ",n).\n";
+  if (traffic == kb::TrafficSide::Left) text += "traffic(left).\n";
+  return text;
+}
+
+namespace {
+
+// Maps the emitted lines of the synthesised facts `dlv` (one statement per line, comments skipped)
+// to their statements, as the parser's ranges do: from the first character to the final '.'.
+void mapFacts(FileId file, std::string_view dlv, std::uint32_t& line, backend::SourceMap& map) {
+  std::size_t begin = 0;
+  while (begin < dlv.size()) {
+    std::size_t newline = dlv.find('\n', begin);
+    std::size_t end = newline == std::string_view::npos ? dlv.size() : newline;
+    std::string_view statement = dlv.substr(begin, end - begin);
+    if (!statement.empty() && statement.front() != '%') {
+      map.add(line, line, SourceRange{file, static_cast<std::uint32_t>(begin), static_cast<std::uint32_t>(end)});
+      ++line;
+    }
+    begin = end + 1;
+  }
+}
+
+}  // namespace
+
+backend::EmitResult assembleKb(const CompiledKb& compiled, FileId handbook, int steps, std::int64_t maxint,
+                               kb::TrafficSide traffic, SourceManager& sources) {
+  backend::EmitResult result;
+  result.text.reserve(compiled.clingo.size() + 96);
+  result.text = compiled.clingo;
+  for (std::size_t i = 0; i < compiled.map_size; ++i) {
+    const CompiledKbLine& entry = compiled.map[i];
+    result.map.add(entry.first_line, entry.last_line, SourceRange{handbook, entry.begin, entry.end});
+  }
+  auto line = static_cast<std::uint32_t>(std::count(compiled.clingo.begin(), compiled.clingo.end(), '\n')) + 1;
+  FileId horizon = sources.addBuffer("<horizon>", kb::horizonFactsText(steps), Origin::Synthesised);
+  mapFacts(horizon, sources.text(horizon), line, result.map);
+  if (traffic == kb::TrafficSide::Left) {
+    FileId side = sources.addBuffer("<traffic>", kb::trafficFactsText(traffic), Origin::Synthesised);
+    mapFacts(side, sources.text(side), line, result.map);
+  }
+  result.text += horizonClingoText(steps, maxint, traffic);
+  return result;
+}
+
+}  // namespace humanav::planner
