@@ -2,15 +2,19 @@
 #pragma once
 
 #include <optional>
+#include <ostream>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "cli/Session.h"
 #include "planner/Problem.h"
+#include "solver/Stats.h"
 
 namespace humanav::cli {
 
-// --constraints, --scenario, --horizon, --traffic, --kb, --format, the input flags and the limit
-// flags (--time-limit, --memory-limit, --no-isolation: cli/Supervisor.h).
+// --constraints, --scenario, --horizon, --traffic, --kb, --format, --stats, the input flags and the
+// limit flags (--time-limit, --memory-limit, --no-isolation: cli/Supervisor.h).
 void addPlannerFlags(ArgParser& args, const std::string& default_horizon);
 // Reads the limit flags and starts the supervised work (false: a usage error was written).
 bool startPlannerWork(const ArgParser& args, const InputOptions& input, std::ostream& err);
@@ -18,9 +22,17 @@ bool startPlannerWork(const ArgParser& args, const InputOptions& input, std::ost
 std::string constraintFiles(const ArgParser& args);
 
 // Reads the constraints, scenario and KB into a Problem. `status` receives the exit code on failure
-// (usage: bad flag values or unreadable files; errors: diagnostics).
+// (usage: bad flag values or unreadable files; errors: diagnostics). `stats` (with --stats) records
+// every parse, emit, add, ground and solve. The built-in handbook is taken as compiled at build
+// time unless `kb_ir` asks for its IR (explanations).
 std::optional<planner::Problem> loadPlannerProblem(const ArgParser& args, Session& session, int& status,
-                                                   std::optional<int> horizon_override = std::nullopt);
+                                                   std::optional<int> horizon_override = std::nullopt,
+                                                   solver::Stats* stats = nullptr, bool kb_ir = false);
+
+// --stats: one line per call ("parse  1.23 ms  ID1.dl") and the totals per phase, for standard error;
+// or the same as JSON {"calls": [...], "total_ms": {...}}. `from`: the first call to include.
+void printStats(const solver::Stats& stats, std::ostream& err, std::size_t from = 0);
+nlohmann::ordered_json statsToJson(const solver::Stats& stats, std::size_t from = 0);
 
 // The horizon flag as a number (nullopt when malformed).
 std::optional<int> horizonFlag(const ArgParser& args);
