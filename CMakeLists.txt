@@ -77,7 +77,11 @@ endif()
 if(HUMANAV_BENCH AND EXISTS "${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt")
   add_subdirectory(bench)
 endif()
-# The parser's libFuzzer target (clang only; scripts/fuzz.sh configures build-fuzz for it).
+# The libFuzzer targets (clang only; scripts/fuzz.sh configures build-fuzz for them): the parser
+# (ASP and LLM replies) and the planner's inputs (scenario JSON lines, events, --expect).
 if(HUMANAV_FUZZ)
   add_subdirectory(frontend/fuzz)
+  if(TARGET humanav_planner)
+    add_subdirectory(planner/fuzz)
+  endif()
 endif()

@@ -1,14 +1,10 @@
 #include "cli/Session.h"
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <istream>
-#include <iterator>
 #include <ostream>
-#include <sstream>
 
 #include "frontend/Reply.h"
+#include "ir/InputFile.h"
 
 namespace humanav::cli {
 
@@ -23,6 +19,7 @@ void addInputFlags(ArgParser& args) {
   args.optionalValue("-Werror", "ID", "turn every warning (or only ID) into an error");
   args.option("--diagnostics-format", "FORMAT", "how diagnostics are written to standard error", "text")
       .choices({"text", "json"});
+  args.option("--max-input-size", "BYTES", "refuse an input file larger than BYTES (suffixes K, M, G)", "64M");
 }
 
 static bool checkIds(const std::vector<std::string>& ids, const ArgParser& args, std::ostream& err,
@@ -56,6 +53,12 @@ std::optional<InputOptions> readInputFlags(const ArgParser& args, std::ostream& 
                                            : ReplyMode::Detect;
   options.diagnostics_format =
       args.value("--diagnostics-format") == "json" ? DiagnosticFormat::Json : DiagnosticFormat::Text;
+  if (!parseByteSize(args.value("--max-input-size"), options.max_input_bytes)) {
+    args.usageError(err, "--max-input-size needs a size in bytes such as 64M or 1G, got '" +
+                             args.value("--max-input-size") + "'");
+    return std::nullopt;
+  }
+  setDefaultMaxInputBytes(options.max_input_bytes);  // also for the library's own reads (--kb, #include)
   options.diagnostics.enable = args.values("--warn");
   options.diagnostics.disable = args.values("--no-warn");
   for (const auto& id : args.values("-Werror")) {
@@ -117,31 +120,30 @@ void Session::useJsonOutput(std::ostream& out) {
 }
 
 std::optional<FileId> Session::read(const std::string& path, Origin origin) {
-  std::string text;
   std::string name = path;
+  ReadResult read;
   if (path == "-") {
     name = kStdinName;
-    if (stdin_used_) {
-      diagnostics_->report(DiagId::IoError, {}, "standard input ('-') can be read only once");
-      return std::nullopt;
-    }
-    stdin_used_ = true;
-    std::ostringstream all;
-    all << context_.in.rdbuf();
-    text = std::move(all).str();
+    if (!claimStdin()) return std::nullopt;
+    read = readInputStream(context_.in, name, options_.max_input_bytes);
   } else {
-    std::ifstream file(path, std::ios::binary);
-    if (!file) {
-      diagnostics_->report(DiagId::IoError, {}, "cannot read '" + path + "': " + std::strerror(errno));
-      return std::nullopt;
-    }
-    text.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
-    if (file.bad()) {
-      diagnostics_->report(DiagId::IoError, {}, "cannot read '" + path + "': " + std::strerror(errno));
-      return std::nullopt;
-    }
+    read = readInputFile(path, "", options_.max_input_bytes);
   }
-  return sources_->addBuffer(std::move(name), std::move(text), origin);
+  if (!read.ok()) {
+    diagnostics_->report(read.status == ReadStatus::TooLarge ? DiagId::LimitExceeded : DiagId::IoError, {},
+                         read.message);
+    return std::nullopt;
+  }
+  return sources_->addBuffer(std::move(name), std::move(read.text), origin);
+}
+
+bool Session::claimStdin() {
+  if (stdin_used_) {
+    diagnostics_->report(DiagId::IoError, {}, "standard input ('-') can be read only once");
+    return false;
+  }
+  stdin_used_ = true;
+  return true;
 }
 
 // Decides whether the buffer is an LLM reply and returns the buffer to parse.

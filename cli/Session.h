@@ -36,6 +36,7 @@ struct InputOptions {
   DiagnosticOptions diagnostics;                                 // --warn, --no-warn, -Werror[=ID]
   ReplyMode reply = ReplyMode::Detect;                           // --reply / --no-reply
   DiagnosticFormat diagnostics_format = DiagnosticFormat::Text;  // --diagnostics-format (emit, solve, ...)
+  std::size_t max_input_bytes = std::size_t{64} << 20;           // --max-input-size, per input file
 };
 
 // Declares --from, --reply, --no-reply, --allow-scripts, --include-path, --warn, --no-warn, -Werror
@@ -82,6 +83,9 @@ class Session {
   // Reads PATH ('-' = standard input, read once) into a new buffer. On failure reports [io-error]
   // and returns nullopt.
   std::optional<FileId> read(const std::string& path, Origin origin = Origin::User);
+  // Marks standard input as used (for a command that reads it line by line itself); false with
+  // [io-error] when an earlier '-' read it.
+  bool claimStdin();
   // Parses one buffer, extracting the code first when it is an LLM reply (by --reply, a `.md` name
   // or frontend::looksLikeReply). `dialect` overrides --from when given.
   std::optional<ParsedFile> parse(FileId file, std::optional<Dialect> dialect, ir::Program& into);

@@ -4,11 +4,27 @@
 #include <ostream>
 
 #include "cli/PlannerFlags.h"
+#include "ir/InputFile.h"
 #include "kb/Scenario.h"
 #include "planner/Drive.h"
 
 namespace humanav::cli {
 namespace {
+
+enum class LineStatus : std::uint8_t { Line, End, TooLong };
+
+// std::getline without a bound would read an endless line into memory.
+LineStatus readBoundedLine(std::istream& in, std::string& line, std::size_t max_bytes) {
+  line.clear();
+  std::streambuf* buffer = in.rdbuf();
+  while (true) {
+    int c = buffer->sbumpc();
+    if (c == std::char_traits<char>::eof()) return line.empty() ? LineStatus::End : LineStatus::Line;
+    if (c == '\n') return LineStatus::Line;
+    if (line.size() >= max_bytes) return LineStatus::TooLong;
+    line.push_back(static_cast<char>(c));
+  }
+}
 
 int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
   ArgParser args("drive", "humanav drive --constraints FILE --events FILE|- [options]",
@@ -30,6 +46,17 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
   if (!models) return args.usageError(context.err, "-n needs a number of models, got '" + args.value("-n") + "'");
   auto input = readInputFlags(args, context.err);
   if (!input) return kExitUsage;
+  std::string events_path = args.value("--events");
+  if (events_path == "-") {
+    // The event stream is read line by line as it arrives: standard input cannot also be a file.
+    std::vector<std::string> others = args.values("--constraints");
+    for (const auto& path : args.values("--scenario")) others.push_back(path);
+    if (args.has("--kb")) others.push_back(args.value("--kb"));
+    for (const auto& path : others)
+      if (path == "-")
+        return args.usageError(context.err, "standard input ('-') is the event stream of --events -; it cannot also "
+                                            "be read as --constraints, --scenario or --kb (give those as files)");
+  }
 
   Session session(context, *input);
   int status = kExitOk;
@@ -44,7 +71,6 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
 
   // An event file is read ahead only to learn the landmark names to declare as externals; the
   // events are still applied one at a time.
-  std::string events_path = args.value("--events");
   std::optional<FileId> events_file;
   std::vector<planner::SensorFact> known;
   if (events_path != "-") {
@@ -88,10 +114,26 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
       begin = end + 1;
     }
   } else {
+    if (!session.claimStdin()) {
+      session.finish();
+      return kExitUsage;
+    }
     std::string line;
     std::uint32_t number = 0;
-    while (std::getline(context.in, line)) {
+    // One event per line; a line is never longer than the input-size limit (an endless line,
+    // such as /dev/zero, ends the drive instead of filling memory).
+    while (true) {
+      LineStatus got = readBoundedLine(context.in, line, input->max_input_bytes);
+      if (got == LineStatus::End) break;
       ++number;
+      if (got == LineStatus::TooLong) {
+        session.diagnostics().report(DiagId::LimitExceeded, {},
+                                     "event " + std::to_string(number) + " of standard input is longer than the "
+                                     "input-size limit of " + formatBytes(input->max_input_bytes) +
+                                     " (raise it with --max-input-size); the drive stops here");
+        session.finish();
+        return kExitUsage;
+      }
       if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
       report(reader.feedText("<stdin>", number, line));
     }

@@ -1,7 +1,7 @@
 // `humanav emit --to D FILE... [-o OUT]`: translate between ASP dialects through the IR.
-#include <fstream>
 #include <ostream>
 
+#include "cli/OutputFile.h"
 #include "cli/Session.h"
 
 namespace humanav::cli {
@@ -13,7 +13,7 @@ int runEmit(const std::vector<std::string>& argv, CommandContext& context) {
                  "meaning; a construct the target cannot express is an error that names it. Diagnostics go\n"
                  "to standard error. Exit status: 0 written, 1 errors, 2 usage or I/O error.");
   args.option("--to", "DIALECT", "target dialect (required)").choices({"clingo", "dlv", "dlv2", "core2"});
-  args.option("-o", "OUT", "write the program to OUT instead of standard output").alias("--output");
+  args.option("-o", "OUT", "write the program to OUT ('-': standard output), replacing it atomically").alias("--output");
   args.flag("--no-comments", "do not copy '%' comments into the output");
   addInputFlags(args);
   args.positionals("FILE", "input files; '-' reads standard input", 1);
@@ -23,7 +23,14 @@ int runEmit(const std::vector<std::string>& argv, CommandContext& context) {
   std::optional<InputOptions> input = readInputFlags(args, context.err);
   if (!input) return kExitUsage;
 
+  std::string out_path = args.has("-o") ? args.value("-o") : "-";
   Session session(context, *input);
+  if (auto same = outputIsInput(out_path, args.positional())) {
+    // Refused before anything is read or written: emit -o F F would destroy F.
+    session.diagnostics().report(DiagId::IoError, {}, *same);
+    session.finish();
+    return kExitUsage;
+  }
   LoadedProgram loaded = session.load(args.positional());
   if (std::optional<int> exit_code = session.stopAfterLoad(loaded)) return *exit_code;
   backend::EmitOptions options;
@@ -34,13 +41,9 @@ int runEmit(const std::vector<std::string>& argv, CommandContext& context) {
     session.finish();
     return kExitErrors;
   }
-  if (args.has("-o")) {
-    std::string path = args.value("-o");
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out << result.text;
-    out.close();
-    if (!out) {
-      session.diagnostics().report(DiagId::IoError, {}, "cannot write '" + path + "'");
+  if (out_path != "-") {
+    if (auto failed = writeFileAtomically(out_path, result.text)) {
+      session.diagnostics().report(DiagId::IoError, {}, *failed);
       session.finish();
       return kExitUsage;
     }

@@ -31,7 +31,15 @@ std::optional<planner::Problem> loadPlannerProblem(const ArgParser& args, Sessio
   planner::ProblemOptions options;
   options.horizon = horizon_override ? *horizon_override : horizonFlag(args).value_or(3);
   options.traffic = args.value("--traffic") == "left" ? planner::Traffic::Left : planner::Traffic::Right;
-  options.kb_file = args.value("--kb");
+  if (args.has("--kb")) {
+    // Read like every other input (size limit, '-', not a directory): an unreadable --kb is exit 2.
+    auto kb_file = session.read(args.value("--kb"), Origin::KnowledgeBase);
+    if (!kb_file) {
+      status = kExitUsage;
+      return std::nullopt;
+    }
+    options.kb_buffer = *kb_file;
+  }
   options.constraints_dialect = session.options().parse.dialect;
   for (const auto& path : args.values("--constraints")) {
     auto file = session.read(path);
@@ -51,12 +59,14 @@ std::optional<planner::Problem> loadPlannerProblem(const ArgParser& args, Sessio
   scenario_options.horizon = options.horizon;
   scenario_options.dialect = session.options().parse.dialect;
   for (const auto& path : args.values("--scenario")) {
-    auto scenario = kb::loadScenarioFile(path, session.sources(), session.diagnostics(), scenario_options);
-    if (!scenario) {
+    // Every input may be '-' (standard input, read once).
+    auto file = session.read(path, Origin::Scenario);
+    if (!file) {
       status = kExitUsage;
       return std::nullopt;
     }
-    for (const auto& fact : scenario->facts) options.scenario.push_back({fact.text(), fact.statement.range});
+    kb::Scenario scenario = kb::loadScenario(*file, session.sources(), session.diagnostics(), scenario_options);
+    for (const auto& fact : scenario.facts) options.scenario.push_back({fact.text(), fact.statement.range});
   }
   if (session.diagnostics().hasErrors()) {
     status = kExitErrors;

@@ -1,11 +1,55 @@
 // The humanav executable: dispatches to the registered subcommands. The only place that exits.
+#include <unistd.h>
+
+#include <cerrno>
+#include <csignal>
+#include <cstring>
 #include <iostream>
+#include <streambuf>
 #include <string>
 #include <vector>
 
 #include "cli/Command.h"
 
 namespace {
+
+// Standard output that remembers why a write failed, so that a closed pipe (`| head -1`, EPIPE)
+// ends quietly and a full disk is an error, instead of SIGPIPE killing the process (exit 141).
+class StdoutBuffer : public std::streambuf {
+ public:
+  StdoutBuffer() { setp(buffer_, buffer_ + sizeof buffer_); }
+  ~StdoutBuffer() override { drain(); }
+  int error() const { return error_; }
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (!drain()) return traits_type::eof();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override { return drain() ? 0 : -1; }
+
+ private:
+  bool drain() {
+    const char* at = pbase();
+    while (at < pptr() && error_ == 0) {
+      ssize_t wrote = ::write(STDOUT_FILENO, at, static_cast<std::size_t>(pptr() - at));
+      if (wrote < 0) {
+        if (errno == EINTR) continue;
+        error_ = errno;
+        break;
+      }
+      at += wrote;
+    }
+    setp(buffer_, buffer_ + sizeof buffer_);  // after an error the rest is dropped
+    return error_ == 0;
+  }
+  char buffer_[1 << 16];
+  int error_ = 0;
+};
 
 void printTopLevelHelp(std::ostream& out) {
   out << "usage: humanav COMMAND [options] [FILE...]\n\n"
@@ -26,6 +70,9 @@ void printTopLevelHelp(std::ostream& out) {
 
 int main(int argc, char** argv) {
   std::ios::sync_with_stdio(false);
+  // A reader that goes away (`humanav plan ... | head -1`) must not kill the process: writes then
+  // fail with EPIPE, which ends the output quietly (docs/cli.md, "Exit status").
+  std::signal(SIGPIPE, SIG_IGN);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
     printTopLevelHelp(std::cerr);
@@ -46,8 +93,14 @@ int main(int argc, char** argv) {
               << "Try 'humanav --help' for the list of commands.\n";
     return humanav::cli::kExitUsage;
   }
-  humanav::cli::CommandContext context{std::cin, std::cout, std::cerr};
+  StdoutBuffer stdout_buffer;
+  std::ostream out(&stdout_buffer);
+  humanav::cli::CommandContext context{std::cin, out, std::cerr};
   int code = command->run(std::vector<std::string>(args.begin() + 1, args.end()), context);
-  std::cout.flush();
+  out.flush();
+  if (int error = stdout_buffer.error(); error != 0 && error != EPIPE) {
+    std::cerr << "humanav: cannot write standard output: " << std::strerror(error) << "\n";
+    return humanav::cli::kExitUsage;
+  }
   return code;
 }

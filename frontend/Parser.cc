@@ -11,6 +11,7 @@
 #include "frontend/FastPath.h"
 #include "frontend/Scanner.h"
 #include "frontend/StatementParser.h"
+#include "ir/InputFile.h"
 
 namespace humanav::frontend {
 namespace {
@@ -385,15 +386,14 @@ class FileParseRun {
           .note("flatten the includes");
       return;
     }
-    std::ifstream in(*resolved, std::ios::binary);
-    std::ostringstream content;
-    content << in.rdbuf();
-    if (!in) {
-      diagnostics_.report(DiagId::IoError, where, fmt::format("cannot read the included file '{}'", key))
-          .note("check that the file exists and is readable");
+    ReadResult content = readInputFile(key, "the included file");
+    if (!content.ok()) {
+      diagnostics_.report(content.status == ReadStatus::TooLarge ? DiagId::LimitExceeded : DiagId::IoError, where,
+                          content.message)
+          .note("check that the file exists, is a regular file and is readable");
       return;
     }
-    FileId included = sources_.addBuffer(key, content.str(), sources_.buffer(where.file).origin);
+    FileId included = sources_.addBuffer(key, std::move(content.text), sources_.buffer(where.file).origin);
     include_stack_.push_back(key);
     parseFile(included);
     include_stack_.pop_back();

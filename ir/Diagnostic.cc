@@ -147,27 +147,100 @@ static std::string locationText(const SourceManager& sources, const SourceRange&
   return fmt::format("{}:{}:{}-{}:{}", b.file, b.line, b.column, e.line, e.column);
 }
 
+namespace {
+
+// One unit of displayed text: a UTF-8 character, or a byte shown escaped.
+struct Unit {
+  std::uint32_t bytes = 1;
+  bool escaped = false;  // a control byte, a C1 control or a byte that is not valid UTF-8
+};
+
+Unit unitAt(std::string_view text, std::size_t at, bool keep_tab) {
+  auto lead = static_cast<unsigned char>(text[at]);
+  std::uint32_t length = utf8SequenceLength(text, at);
+  if (length == 1) {
+    bool control = lead < 0x20 || lead == 0x7f || lead >= 0x80;
+    if (keep_tab && lead == '\t') control = false;
+    return {1, control};
+  }
+  // U+0080..U+009F, the C1 controls (CSI, OSC, ...), encoded as C2 80..C2 9F.
+  bool c1 = length == 2 && lead == 0xc2 && static_cast<unsigned char>(text[at + 1]) <= 0x9f;
+  return {length, c1};
+}
+
+void appendEscaped(std::string& out, std::string_view bytes) {
+  for (char c : bytes) out += fmt::format("\\x{:02x}", static_cast<unsigned char>(c));
+}
+
+// The display width of `text` as printable() writes it (escapes are 4 columns per byte).
+std::size_t displayWidth(std::string_view text) {
+  std::size_t width = 0;
+  for (std::size_t i = 0; i < text.size();) {
+    Unit unit = unitAt(text, i, true);
+    width += unit.escaped ? 4 * unit.bytes : 1;
+    i += unit.bytes;
+  }
+  return width;
+}
+
+// Back to the start of a UTF-8 sequence (a window must not begin inside one).
+std::size_t sequenceStart(std::string_view text, std::size_t at) {
+  for (int back = 0; back < 3 && at > 0 && at < text.size() && (static_cast<unsigned char>(text[at]) & 0xc0) == 0x80; ++back)
+    --at;
+  return at;
+}
+
+}  // namespace
+
+std::string printable(std::string_view text, bool keep_newlines) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    Unit unit = unitAt(text, i, true);
+    if (keep_newlines && text[i] == '\n') unit.escaped = false;
+    if (unit.escaped) appendEscaped(out, text.substr(i, unit.bytes));
+    else out.append(text.substr(i, unit.bytes));
+    i += unit.bytes;
+  }
+  return out;
+}
+
 static void printSnippet(std::ostream& out, const SourceManager& sources, const SourceRange& range) {
   if (!range.valid()) return;
   SourceRange spelled = sources.spelling(range);
   std::uint32_t line = sources.lineOf(spelled.file, spelled.begin);
   std::string_view text = sources.lineText(spelled.file, line);
+  std::string_view all = sources.text(spelled.file);
+  // Where the shown line starts in the buffer (after a byte-order mark on line 1).
+  std::uint32_t line_begin = text.empty() ? sources.lineStart(spelled.file, line)
+                                          : static_cast<std::uint32_t>(text.data() - all.data());
   constexpr std::size_t kMaxShown = 200;  // a 50 MB line is not printed whole
-  std::uint32_t column = spelled.begin - sources.lineStart(spelled.file, line);
-  std::size_t window_start = column > kMaxShown / 2 ? column - kMaxShown / 2 : 0;
-  std::string_view shown = text.substr(std::min(window_start, text.size()), kMaxShown);
+  std::size_t column = spelled.begin > line_begin ? spelled.begin - line_begin : 0;
+  column = std::min(column, text.size());
+  std::size_t window_start = column > kMaxShown / 2 ? sequenceStart(text, column - kMaxShown / 2) : 0;
+  std::size_t window_end = std::min(text.size(), window_start + kMaxShown);
+  if (window_end < text.size()) window_end = sequenceStart(text, window_end);
+  std::string_view shown = text.substr(window_start, window_end - window_start);
   std::string gutter = fmt::format("{:>5}", line);
-  out << gutter << " | " << (window_start > 0 ? "..." : "") << shown << (window_start + kMaxShown < text.size() ? "..." : "")
+  out << gutter << " | " << (window_start > 0 ? "..." : "") << printable(shown) << (window_end < text.size() ? "..." : "")
       << "\n";
   std::string caret(gutter.size(), ' ');
   caret += " | ";
   if (window_start > 0) caret += "   ";
-  for (std::size_t i = window_start; i < column && i - window_start < shown.size(); ++i) caret += (text[i] == '\t' ? '\t' : ' ');
+  // The caret goes under the first character of the range: tabs stay tabs, every other character
+  // (escaped ones included) is as wide as it is printed.
+  for (std::size_t i = window_start; i < column;) {
+    Unit unit = unitAt(text, i, true);
+    if (text[i] == '\t') caret += '\t';
+    else caret.append(unit.escaped ? 4 * unit.bytes : 1, ' ');
+    i += unit.bytes;
+  }
   caret += '^';
-  std::uint32_t line_end = sources.lineStart(spelled.file, line) + static_cast<std::uint32_t>(text.size());
-  std::uint32_t underline_end = std::min(spelled.end, line_end);
-  for (std::uint32_t i = spelled.begin + 1; i < underline_end && caret.size() < gutter.size() + 3 + kMaxShown + 3; ++i)
-    caret += '~';
+  std::size_t underline_end = std::min<std::size_t>(spelled.end > line_begin ? spelled.end - line_begin : 0, window_end);
+  if (underline_end > column) {
+    std::size_t first = column + unitAt(text, column, true).bytes;
+    if (underline_end > first) caret.append(displayWidth(text.substr(first, underline_end - first)), '~');
+  }
   out << caret << "\n";
 }
 
@@ -179,20 +252,23 @@ void TextDiagnosticConsumer::handle(const Diagnostic& d, const SourceManager& so
     start = d.severity >= Severity::Error ? "\033[1;31m" : d.severity == Severity::Warning ? "\033[1;35m" : "\033[1;36m";
     end = "\033[0m";
   }
-  if (!location.empty()) out_ << location << ": ";
-  out_ << start << severityName(d.severity) << ":" << end << " " << d.message << " [" << diagInfo(d.diag).id << "]\n";
+  // Everything that can hold input bytes (file names, messages quoting the input, the source line,
+  // fix-its) is printed with control bytes escaped: the input never drives the terminal.
+  if (!location.empty()) out_ << printable(location) << ": ";
+  out_ << start << severityName(d.severity) << ":" << end << " " << printable(d.message, true) << " ["
+       << diagInfo(d.diag).id << "]\n";
   printSnippet(out_, sources, d.range);
   for (const DiagNote& n : d.notes) {
     std::string where = locationText(sources, n.range);
-    out_ << (where.empty() ? "" : where + ": ") << "note: " << n.message << "\n";
+    out_ << (where.empty() ? "" : printable(where) + ": ") << "note: " << printable(n.message, true) << "\n";
   }
   for (const FixIt& f : d.fixits) {
     if (f.range.begin == f.range.end)
-      out_ << "fix-it: insert '" << f.replacement << "' at " << locationText(sources, f.range) << "\n";
+      out_ << "fix-it: insert '" << printable(f.replacement) << "' at " << printable(locationText(sources, f.range)) << "\n";
     else if (f.replacement.empty())
-      out_ << "fix-it: remove '" << sources.text(f.range) << "'\n";
+      out_ << "fix-it: remove '" << printable(sources.text(f.range)) << "'\n";
     else
-      out_ << "fix-it: replace '" << sources.text(f.range) << "' with '" << f.replacement << "'\n";
+      out_ << "fix-it: replace '" << printable(sources.text(f.range)) << "' with '" << printable(f.replacement) << "'\n";
   }
 }
 
@@ -235,7 +311,8 @@ void JsonDiagnosticConsumer::handle(const Diagnostic& d, const SourceManager& so
   j["fixits"] = std::move(fixits);
   if (d.severity >= Severity::Error) ++errors_;
   if (d.severity == Severity::Warning) ++warnings_;
-  items_.push_back(j.dump());
+  // Input bytes that are not UTF-8 must not make the JSON writer throw: they become U+FFFD.
+  items_.push_back(j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace));
 }
 
 void JsonDiagnosticConsumer::finish(const SourceManager&) {

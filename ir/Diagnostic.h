@@ -99,6 +99,10 @@ class DiagnosticEngine {
   std::size_t delivered_warnings_ = 0;
 };
 
+// `text` with what a terminal would act on escaped as \xNN: C0 controls (tab kept; line feeds kept
+// when `keep_newlines`), DEL, C1 controls and bytes that are not valid UTF-8.
+std::string printable(std::string_view text, bool keep_newlines = false);
+
 // clang/clingo style: "file:line:col-col: severity: message [id]", the source line and a caret.
 class TextDiagnosticConsumer : public DiagnosticConsumer {
  public:

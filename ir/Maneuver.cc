@@ -1,5 +1,7 @@
 #include "ir/Maneuver.h"
 
+#include "ir/ProgramText.h"
+
 #include <cctype>
 #include <charconv>
 
@@ -78,14 +80,14 @@ bool parseAction(std::string_view word, ManeuverStep& step, std::string* error) 
     int exit = 0;
     auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), exit);
     if (number.empty() || ec != std::errc() || end != number.data() + number.size())
-      return setError(error, "'" + std::string(word) + "': expected 'exit N' with a number N");
+      return setError(error, "'" + programtext::displayValue(word) + "': expected 'exit N' with a number N");
     if (exit < 1 || exit > 4)
-      return setError(error, "'" + std::string(word) + "': a four-exit roundabout has exits 1 to 4");
+      return setError(error, "'" + programtext::displayValue(word) + "': a four-exit roundabout has exits 1 to 4");
     step.action = Action::Exit;
     step.exit = exit;
     step.junction = JunctionKind::Roundabout;
   } else {
-    return setError(error, "'" + std::string(word) +
+    return setError(error, "'" + programtext::displayValue(word) +
                                "' is not a maneuver; use left, straight, right, u_turn, exit N or any");
   }
   return true;
@@ -109,10 +111,17 @@ std::optional<ManeuverSequence> parseManeuverList(std::string_view text, std::st
     }
     ManeuverStep step;
     if (auto at = item.find('@'); at != std::string_view::npos) {
-      step.landmark = lower(trim(item.substr(at + 1)));
+      std::string_view written = trim(item.substr(at + 1));
+      step.landmark = programtext::normaliseLandmark(written);
       item = trim(item.substr(0, at));
       if (step.landmark.empty()) {
         setError(error, "'@' must be followed by a landmark name");
+        return std::nullopt;
+      }
+      // The landmark becomes program text (`landmark(T,NAME)`): only a name of the sort passes.
+      if (auto problem = programtext::landmarkProblem(step.landmark)) {
+        setError(error, "'" + programtext::displayValue(written) + "' in the step '" + programtext::displayValue(item) +
+                            "@...' is not a landmark name: " + *problem);
         return std::nullopt;
       }
     }

@@ -57,8 +57,11 @@ const std::vector<std::uint32_t>& SourceManager::lineStarts(FileId file) const {
   Buffer& b = *buffers_.at(file);
   if (b.line_starts.empty()) {
     b.line_starts.push_back(0);
-    for (std::uint32_t i = 0; i < b.text.size(); ++i)
-      if (b.text[i] == '\n') b.line_starts.push_back(i + 1);
+    // A line ends at LF, CRLF or a lone CR (old Mac files; also what a terminal does with it).
+    for (std::uint32_t i = 0; i < b.text.size(); ++i) {
+      char c = b.text[i];
+      if (c == '\n' || (c == '\r' && (i + 1 == b.text.size() || b.text[i + 1] != '\n'))) b.line_starts.push_back(i + 1);
+    }
   }
   return b.line_starts;
 }
@@ -97,7 +100,26 @@ PresumedLocation SourceManager::presumed(FileId file, std::uint32_t offset) cons
   const Buffer& b = buffer(file);
   offset = std::min<std::uint32_t>(offset, b.text.size());
   std::uint32_t line = lineOf(file, offset);
-  return {b.name, line, offset - lineStart(file, line) + 1};
+  std::uint32_t start = lineStart(file, line);
+  // A byte-order mark is not a column.
+  if (line == 1 && std::string_view(b.text).starts_with(kByteOrderMark)) start = std::min<std::uint32_t>(3, offset);
+  return {b.name, line, codePointColumns(std::string_view(b.text).substr(start, offset - start)) + 1};
+}
+
+std::uint32_t utf8SequenceLength(std::string_view text, std::size_t at) {
+  auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  unsigned char lead = byte(at);
+  std::size_t length = lead < 0x80 ? 1 : (lead >> 5) == 0x6 ? 2 : (lead >> 4) == 0xe ? 3 : (lead >> 3) == 0x1e ? 4 : 0;
+  if (length <= 1 || at + length > text.size()) return 1;
+  for (std::size_t i = 1; i < length; ++i)
+    if ((byte(at + i) & 0xc0) != 0x80) return 1;
+  return static_cast<std::uint32_t>(length);
+}
+
+std::uint32_t codePointColumns(std::string_view text) {
+  std::uint32_t columns = 0;
+  for (std::size_t i = 0; i < text.size(); i += utf8SequenceLength(text, i)) ++columns;
+  return columns;
 }
 
 PresumedLocation SourceManager::presumedEnd(const SourceRange& range) const {
@@ -119,11 +141,10 @@ std::string_view SourceManager::lineText(FileId file, std::uint32_t line) const 
   std::string_view all = buffer(file).text;
   std::uint32_t begin = lineStart(file, line);
   if (begin >= all.size()) return {};
-  std::size_t end = all.find('\n', begin);
+  if (line == 1 && all.starts_with(kByteOrderMark)) begin = 3;
+  std::size_t end = all.find_first_of("\r\n", begin);
   if (end == std::string_view::npos) end = all.size();
-  std::string_view text = all.substr(begin, end - begin);
-  if (!text.empty() && text.back() == '\r') text.remove_suffix(1);
-  return text;
+  return all.substr(begin, end - begin);
 }
 
 }  // namespace humanav

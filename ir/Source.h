@@ -26,7 +26,10 @@ struct SourceRange {
   static SourceRange join(const SourceRange& a, const SourceRange& b);
 };
 
-// A position as a person reads it: file name, 1-based line and 1-based byte column.
+// A position as a person reads it: file name, 1-based line and 1-based column. Columns count
+// Unicode code points (UTF-8; a byte that is not valid UTF-8 counts as one), so the caret after
+// `é` is where an editor puts it; a byte-order mark at the start of a file is not counted. Lines end
+// at LF, CRLF or a lone CR. (clingo counts bytes and breaks lines only at LF.) docs/cli.md says so.
 struct PresumedLocation {
   std::string_view file;
   std::uint32_t line = 0;
@@ -50,6 +53,12 @@ struct Buffer {
   std::vector<std::uint32_t> line_starts;  // computed lazily
 };
 
+inline constexpr std::string_view kByteOrderMark = "\xEF\xBB\xBF";
+// Bytes of the UTF-8 sequence starting at `at` (1 for ASCII and for a byte that starts no valid one).
+std::uint32_t utf8SequenceLength(std::string_view text, std::size_t at);
+// Code points in `text` (columns, as above).
+std::uint32_t codePointColumns(std::string_view text);
+
 // Owns every buffer. Diagnostics on extracted code are reported at the parent's line:column.
 class SourceManager {
  public:
@@ -68,7 +77,7 @@ class SourceManager {
   PresumedLocation presumedEnd(const SourceRange& range) const;
   // The range in the outermost buffer (used to print the caret line of the original reply).
   SourceRange spelling(const SourceRange& range) const;
-  // The full text of the line holding `offset` (without the newline).
+  // The text of a line, without its line break (and without a byte-order mark on line 1).
   std::string_view lineText(FileId file, std::uint32_t line) const;
   // 1-based line number of an offset inside the buffer itself (no parent mapping).
   std::uint32_t lineOf(FileId file, std::uint32_t offset) const;

@@ -1,9 +1,7 @@
 #include "kb/KnowledgeBase.h"
 
-#include <fstream>
-#include <sstream>
-
 #include "frontend/Parser.h"
+#include "ir/InputFile.h"
 
 namespace humanav::kb {
 namespace {
@@ -26,18 +24,12 @@ std::optional<FileId> addHandbookBuffer(SourceManager& sources, DiagnosticEngine
                                         const std::string& kb_file) {
   if (kb_file.empty())
     return sources.addBuffer(std::string(kHandbookName), std::string(handbookText()), Origin::KnowledgeBase);
-  std::ifstream in(kb_file, std::ios::binary);
-  if (!in) {
-    diagnostics.report(DiagId::IoError, {}, "cannot open the knowledge base '" + kb_file + "'");
+  ReadResult read = readInputFile(kb_file, "the knowledge base");
+  if (!read.ok()) {
+    diagnostics.report(read.status == ReadStatus::TooLarge ? DiagId::LimitExceeded : DiagId::IoError, {}, read.message);
     return std::nullopt;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) {
-    diagnostics.report(DiagId::IoError, {}, "cannot read the knowledge base '" + kb_file + "'");
-    return std::nullopt;
-  }
-  return sources.addBuffer(kb_file, std::move(text).str(), Origin::KnowledgeBase);
+  return sources.addBuffer(kb_file, std::move(read.text), Origin::KnowledgeBase);
 }
 
 std::optional<ir::Program> loadHandbook(SourceManager& sources, DiagnosticEngine& diagnostics,
@@ -45,6 +37,11 @@ std::optional<ir::Program> loadHandbook(SourceManager& sources, DiagnosticEngine
   std::optional<FileId> file = addHandbookBuffer(sources, diagnostics, kb_file);
   if (!file) return std::nullopt;
   return parseDlv(*file, sources, diagnostics, dialect);
+}
+
+std::optional<ir::Program> loadHandbookBuffer(FileId file, SourceManager& sources, DiagnosticEngine& diagnostics,
+                                              Dialect dialect) {
+  return parseDlv(file, sources, diagnostics, dialect);
 }
 
 

@@ -32,6 +32,9 @@ std::optional<FileId> addHandbookBuffer(SourceManager& sources, DiagnosticEngine
 // `dialect` says so). nullopt when it cannot be read or has syntax errors (diagnosed).
 std::optional<ir::Program> loadHandbook(SourceManager& sources, DiagnosticEngine& diagnostics,
                                         const std::string& kb_file = {}, Dialect dialect = Dialect::Dlv);
+// The same for a knowledge base the caller read already (the CLI reads --kb like every input).
+std::optional<ir::Program> loadHandbookBuffer(FileId file, SourceManager& sources, DiagnosticEngine& diagnostics,
+                                              Dialect dialect = Dialect::Dlv);
 
 // The numbers behind the horizon facts for `steps` junctions: every maneuver moves the car at most
 // two blocks (a detour), so coordinates start at 2N+1 and stay in 1..4N+1 (DLV has no negative

@@ -1,12 +1,14 @@
 #include "kb/Scenario.h"
 
 #include <cctype>
-#include <fstream>
-#include <sstream>
+#include <limits>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
 #include "frontend/Parser.h"
+#include "ir/InputFile.h"
+#include "ir/ProgramText.h"
 
 namespace humanav::kb {
 namespace {
@@ -32,20 +34,57 @@ bool endsWith(std::string_view text, std::string_view suffix) {
   return text.size() >= suffix.size() && text.substr(text.size() - suffix.size()) == suffix;
 }
 
-bool isIdentifier(std::string_view text) {
-  if (text.empty() || !std::islower(static_cast<unsigned char>(text[0]))) return false;
-  for (char c : text)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
-  return true;
-}
+namespace programtext = ir::programtext;
 
+// A term as it is named in a message (never program text: that is programtext's job).
 std::string termText(const ir::Term& term) {
   switch (term.kind) {
     case ir::TermKind::Integer: return std::to_string(term.value);
-    case ir::TermKind::String: return "\"" + std::string(term.name.str()) + "\"";
-    default: return std::string(term.name.str());
+    case ir::TermKind::String: return "\"" + programtext::displayValue(term.name.str()) + "\"";
+    default: return programtext::displayValue(term.name.str());
   }
 }
+
+// A JSON value in a message: short, printable, and never a deep recursion (depth is limited before
+// parsing, and invalid UTF-8 is replaced instead of throwing).
+std::string shortJson(const nlohmann::json& value) {
+  return programtext::displayValue(value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), 60);
+}
+
+// JSON nesting deeper than this is refused before parsing (a report is one flat object).
+constexpr int kMaxJsonDepth = 64;
+
+// The deepest nesting of [ and { outside strings, stopping early once past kMaxJsonDepth; the
+// offset where the limit was passed is stored in `at`.
+int jsonDepth(std::string_view text, std::size_t& at) {
+  int depth = 0;
+  int deepest = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    else if (c == '{' || c == '[') {
+      deepest = std::max(deepest, ++depth);
+      if (deepest > kMaxJsonDepth) {
+        at = i;
+        return deepest;
+      }
+    } else if (c == '}' || c == ']') {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
+// Thrown by the parser callback when an object repeats a key.
+struct DuplicateKey {
+  std::string key;
+};
 
 // The source range of a JSON field's key and of its value inside one line (found by scanning the
 // text, since the JSON library does not keep positions).
@@ -81,14 +120,14 @@ FieldRanges locateField(std::string_view line, FileId file, std::uint32_t line_b
 // A JSON value as an ASP term: integers stay integers, names that are identifiers become
 // constants, other strings stay strings (and then fail the sort check with a clear message).
 std::optional<ir::Term> jsonTerm(const nlohmann::json& value, SourceRange range, bool landmark) {
+  if (value.is_number_unsigned() && value.get<std::uint64_t>() > std::uint64_t(std::numeric_limits<std::int64_t>::max()))
+    return std::nullopt;
   if (value.is_number_integer()) return ir::Term::integer(value.get<std::int64_t>(), range);
   if (!value.is_string()) return std::nullopt;
   std::string text = value.get<std::string>();
-  if (landmark) {
-    // "Gas station" and "gas-station" name the landmark gas_station.
-    for (char& c : text) c = c == ' ' || c == '-' ? '_' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  }
-  if (isIdentifier(text)) return ir::Term::constant(Symbol::intern(text), range);
+  // "Gas station" and "gas-station" name the landmark gas_station.
+  if (landmark) text = programtext::normaliseLandmark(text);
+  if (programtext::isConstantName(text)) return ir::Term::constant(Symbol::intern(text), range);
   return ir::Term::string(Symbol::intern(text), range);
 }
 
@@ -139,16 +178,11 @@ ScenarioFormat detectScenarioFormat(std::string_view name, std::string_view text
 const ir::Atom& ScenarioFact::atom() const { return statement.as<ir::Rule>().head.disjuncts.front().atom; }
 
 std::string ScenarioFact::text() const {
+  if (!atom_text.empty()) return atom_text;
+  // Facts are validated when accepted; one that was built otherwise and cannot be written safely
+  // becomes an atom of no predicate the knowledge base reads, never the raw text.
   const ir::Atom& a = atom();
-  std::string out(a.predicate.str());
-  if (a.args.empty()) return out;
-  out += '(';
-  for (std::size_t i = 0; i < a.args.size(); ++i) {
-    if (i) out += ',';
-    out += termText(a.args[i]);
-  }
-  out += ')';
-  return out;
+  return programtext::groundAtomText(a.predicate.str(), a.args).value_or("hv_unwritable_fact");
 }
 
 std::optional<int> ScenarioFact::step() const {
@@ -192,6 +226,24 @@ bool ScenarioReader::checkArguments(const ir::Atom& atom, const ir::PredicateSig
     if (!term.isGround()) {
       error(DiagId::ScenarioNotAFact, where,
             "a scenario fact must be ground; '" + signature.display() + "' has a variable here");
+      return false;
+    }
+    if (sort == ir::Sort::Landmark) {
+      // A JSON value is always a string: what matters is whether it names a landmark.
+      std::optional<std::string> problem = in_json_ && term.kind == ir::TermKind::String
+                                               ? programtext::landmarkProblem(term.name.str())
+                                               : programtext::sortValueProblem(sort, term, options_.horizon);
+      if (!problem) continue;
+      Diagnostic& d = diagnostics_.report(DiagId::ScenarioBadValue, where,
+                                          "'" + termText(term) + "' is not a landmark name: " + *problem);
+      ++errors_;
+      std::string suggestion = programtext::normaliseLandmark(term.name.str());
+      if (!programtext::landmarkProblem(suggestion) && term.range.valid()) {
+        // A JSON value keeps its quotes; in ASP the name replaces the string.
+        d.fix(term.range, in_json_ ? "\"" + suggestion + "\"" : suggestion);
+      } else {
+        d.note(std::string(programtext::landmarkRule()));
+      }
       return false;
     }
     if (ir::sortAdmits(sort, term, options_.horizon)) continue;
@@ -301,7 +353,14 @@ bool ScenarioReader::accept(ir::Atom atom, SourceRange report, SourceRange value
   }
   if (!checkArguments(atom, *signature, report)) return false;
   if (!checkContradictions(atom, report)) return false;
+  std::string why;
+  std::optional<std::string> text = programtext::groundAtomText(atom.predicate.str(), atom.args, &why);
+  if (!text) {
+    error(DiagId::ScenarioBadValue, atom.range.valid() ? atom.range : report, "this fact cannot be written as a program: " + why);
+    return false;
+  }
   ScenarioFact fact;
+  fact.atom_text = std::move(*text);
   fact.event = events_;
   fact.value_range = value_range.valid() ? value_range : report;
   if (!atom.range.valid()) atom.range = report;
@@ -322,9 +381,47 @@ std::vector<ScenarioFact> ScenarioReader::feedJsonLine(FileId file, std::uint32_
   ++events_;
   SourceRange whole{file, begin, static_cast<std::uint32_t>(begin + line.size())};
 
+  in_json_ = true;
+  struct Reset {
+    bool& flag;
+    ~Reset() { flag = false; }
+  } reset{in_json_};
+  std::size_t too_deep = 0;
+  if (jsonDepth(line, too_deep) > kMaxJsonDepth) {
+    std::uint32_t at = begin + static_cast<std::uint32_t>(too_deep);
+    error(DiagId::LimitExceeded, {file, at, at + 1},
+          "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels; a report is one flat object");
+    return out;
+  }
   nlohmann::json object;
   try {
-    object = nlohmann::json::parse(line);
+    // Duplicate keys are refused (JSON leaves them undefined; the library would keep the last).
+    std::vector<std::set<std::string>> keys;
+    nlohmann::json::parser_callback_t check = [&keys](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+      using Event = nlohmann::json::parse_event_t;
+      if (event == Event::object_start) keys.emplace_back();
+      else if (event == Event::object_end && !keys.empty()) keys.pop_back();
+      else if (event == Event::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second)
+        throw DuplicateKey{parsed.get<std::string>()};
+      return true;
+    };
+    object = nlohmann::json::parse(line, check);
+  } catch (const DuplicateKey& duplicate) {
+    FieldRanges ranges = locateField(line, file, begin, duplicate.key);
+    // locateField finds the first occurrence; point at the second.
+    std::string quoted = "\"" + duplicate.key + "\"";
+    std::size_t first = line.find(quoted);
+    std::size_t second = first == std::string_view::npos ? first : line.find(quoted, first + quoted.size());
+    SourceRange where = second == std::string_view::npos
+                            ? ranges.key
+                            : SourceRange{file, static_cast<std::uint32_t>(begin + second),
+                                          static_cast<std::uint32_t>(begin + second + quoted.size())};
+    Diagnostic& d = diagnostics_.report(DiagId::ScenarioSyntax, where,
+                                        "the key '" + programtext::displayValue(duplicate.key) +
+                                            "' appears twice in one report; give each field once");
+    ++errors_;
+    if (first != std::string_view::npos && second != std::string_view::npos) d.note("the first one is here", ranges.key);
+    return out;
   } catch (const nlohmann::json::parse_error& e) {
     // e.byte is the 1-based position where parsing failed.
     std::uint32_t at = begin + static_cast<std::uint32_t>(std::min<std::size_t>(e.byte ? e.byte - 1 : 0, line.size()));
@@ -358,7 +455,7 @@ std::vector<ScenarioFact> ScenarioReader::feedJsonLine(FileId file, std::uint32_
     field_errors = true;
     FieldRanges ranges = locateField(line, file, begin, key);
     Diagnostic& d = diagnostics_.report(DiagId::ScenarioUnknownField, ranges.key,
-                                        "unknown scenario field '" + key + "'");
+                                        "unknown scenario field '" + programtext::displayValue(key) + "'");
     ++errors_;
     std::string_view best;
     std::size_t best_distance = 0;
@@ -392,7 +489,11 @@ std::vector<ScenarioFact> ScenarioReader::feedJsonLine(FileId file, std::uint32_
     const nlohmann::json& value = object["step"];
     if (!value.is_number_integer()) {
       error(DiagId::ScenarioBadValue, ranges.value,
-            "\"step\" must be a junction number (an integer 1 or more), not " + value.dump());
+            "\"step\" must be a junction number (an integer 1 or more), not " + shortJson(value));
+      return out;
+    }
+    if (value.is_number_unsigned() && value.get<std::uint64_t>() > std::uint64_t(std::numeric_limits<std::int64_t>::max())) {
+      error(DiagId::ScenarioStepOutOfRange, ranges.value, "junction " + value.dump() + " is outside the horizon");
       return out;
     }
     step = ir::Term::integer(value.get<std::int64_t>(), ranges.value);
@@ -417,7 +518,7 @@ std::vector<ScenarioFact> ScenarioReader::feedJsonLine(FileId file, std::uint32_
     if (!term) {
       error(DiagId::ScenarioBadValue, ranges.value,
             "\"" + std::string(field->field) + "\" must be " +
-                (field->field == "closed_exit" ? "an exit number 1..4" : "a name in quotes") + ", not " + value.dump());
+                (field->field == "closed_exit" ? "an exit number 1..4" : "a name in quotes") + ", not " + shortJson(value));
       continue;
     }
     ir::Atom atom;
@@ -499,18 +600,12 @@ Scenario loadScenario(FileId file, SourceManager& sources, DiagnosticEngine& dia
 
 std::optional<Scenario> loadScenarioFile(const std::string& path, SourceManager& sources,
                                          DiagnosticEngine& diagnostics, const ScenarioOptions& options) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    diagnostics.report(DiagId::IoError, {}, "cannot open the scenario '" + path + "'");
+  ReadResult read = readInputFile(path, "the scenario");
+  if (!read.ok()) {
+    diagnostics.report(read.status == ReadStatus::TooLarge ? DiagId::LimitExceeded : DiagId::IoError, {}, read.message);
     return std::nullopt;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) {
-    diagnostics.report(DiagId::IoError, {}, "cannot read the scenario '" + path + "'");
-    return std::nullopt;
-  }
-  FileId file = sources.addBuffer(path, std::move(text).str(), Origin::Scenario);
+  FileId file = sources.addBuffer(path, std::move(read.text), Origin::Scenario);
   return loadScenario(file, sources, diagnostics, options);
 }
 

@@ -40,9 +40,10 @@ struct ScenarioFact {
   ir::Statement statement;   // a ground fact; its range is the whole report
   SourceRange value_range;   // the reported value ("roundabout"), for carets in --explain
   std::size_t event = 0;     // 1-based index of the event (JSON line or ASP fact) it came from
+  std::string atom_text;     // the fact as program text, written by ir::programtext when accepted
 
   const ir::Atom& atom() const;
-  std::string text() const;          // e.g. "sensed(2,roundabout)", valid DLV and clingo
+  std::string text() const;          // e.g. "sensed(2,roundabout)", valid DLV and clingo (atom_text)
   std::optional<int> step() const;   // the junction it is about, when its first argument is a step
 };
 
@@ -95,6 +96,7 @@ class ScenarioReader {
   std::map<std::string, SourceRange> traffic_; // traffic side -> where it was reported
   std::size_t events_ = 0;
   std::size_t errors_ = 0;
+  bool in_json_ = false;  // reading a JSON line (a fix-it keeps the value's quotes)
 };
 
 // Reads a whole scenario buffer (format from options or detected).

@@ -72,7 +72,9 @@ std::optional<Problem> Problem::load(const ProblemOptions& options, SourceManage
   std::size_t errors_before = diagnostics.errorCount();
 
   // The intrinsic knowledge base.
-  auto handbook = kb::loadHandbook(sources, diagnostics, options.kb_file);
+  auto handbook = options.kb_buffer != kInvalidFile
+                      ? kb::loadHandbookBuffer(options.kb_buffer, sources, diagnostics)
+                      : kb::loadHandbook(sources, diagnostics, options.kb_file);
   if (!handbook) return std::nullopt;
   problem.kb_program_ = std::move(*handbook);
 

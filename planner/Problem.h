@@ -24,6 +24,7 @@ struct SensorFact {
 
 struct ProblemOptions {
   std::string kb_file;                           // --kb FILE; empty: the embedded handbook
+  FileId kb_buffer = kInvalidFile;               // --kb already read by the caller (wins over kb_file)
   std::vector<FileId> constraint_files;          // constraints or raw LLM replies (parsed by load)
   std::vector<ir::Program> constraint_programs;  // constraints the caller parsed already (the CLI)
   Dialect constraints_dialect = Dialect::Auto;   // --from

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "ir/ProgramText.h"
 #include "planner/Planner.h"
 #include "solver/Solver.h"
 
@@ -29,7 +30,16 @@ std::string expectedProgram(const ir::ManeuverSequence& expected) {
       text += ":- hv_expect, not take_exit(" + t + "," + std::to_string(*step.exit) + ").\n";
     if (step.junction != ir::JunctionKind::Unknown)
       text += ":- hv_expect, not junction(" + t + "," + std::string(ir::junctionKindName(step.junction)) + ").\n";
-    if (!step.landmark.empty()) text += ":- hv_expect, not landmark(" + t + "," + step.landmark + ").\n";
+    if (!step.landmark.empty()) {
+      // The landmark is a value from the user: only a name of the landmark sort becomes text
+      // (verify refuses the rest before it gets here; a library caller that did not gets a
+      // constraint that no plan meets, never the text itself).
+      ir::Term args[] = {ir::Term::integer(static_cast<std::int64_t>(i + 1)),
+                         ir::Term::constant(Symbol::intern(step.landmark))};
+      std::optional<std::string> atom;
+      if (!ir::programtext::landmarkProblem(step.landmark)) atom = ir::programtext::groundAtomText("landmark", args);
+      text += atom ? ":- hv_expect, not " + *atom + ".\n" : std::string(":- hv_expect.\n");
+    }
   }
   return text;
 }
@@ -75,6 +85,14 @@ std::vector<ConflictEntry> findConflict(const Problem& problem, const SourceMana
 
 std::optional<VerifyResult> verify(const Problem& problem, const ir::ManeuverSequence& expected,
                                    SourceManager& sources, DiagnosticEngine& diagnostics) {
+  for (const ir::ManeuverStep& step : expected.steps) {
+    if (step.landmark.empty()) continue;
+    if (auto problem_text = ir::programtext::landmarkProblem(step.landmark)) {
+      diagnostics.report(DiagId::ScenarioBadValue, step.range,
+                         "'" + ir::programtext::displayValue(step.landmark) + "' is not a landmark name: " + *problem_text);
+      return std::nullopt;
+    }
+  }
   GroundProblem ground(problem, diagnostics);
   ground.addText(expectedProgram(expected));
   if (!ground.ground()) return std::nullopt;

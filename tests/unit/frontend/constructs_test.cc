@@ -156,7 +156,7 @@ TEST(Ranges, StatementAndTermRangesAreByteOffsets) {
   EXPECT_EQ(p.sources->text(head.args[2].range), "12");  // after a non-ASCII string: code points vs bytes
   auto loc = p.sources->presumedBegin(head.args[2].range);
   EXPECT_EQ(loc.line, 2u);
-  EXPECT_EQ(loc.column, 14u);
+  EXPECT_EQ(loc.column, 13u);  // ranges are bytes, columns code points (ü is one column)
 }
 
 }  // namespace

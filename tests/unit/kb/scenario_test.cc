@@ -166,10 +166,38 @@ TEST(ScenarioJson, ContradictoryReportsAboutOneJunction) {
   EXPECT_EQ(fine->facts(), (Facts{"sensed(1,intersection)", "sensed(2,roundabout)"}));
 }
 
+// A landmark is a name of the landmark sort, never a string pasted into the program.
+TEST(ScenarioAsp, AStringIsNoLandmark) {
+  auto s = load("scene.lp", "landmark(3,\"gas station\").\nlandmark(1,\"a\\\").sensed(1,roundabout).x(\\\"\").\n");
+  EXPECT_TRUE(s->facts().empty());
+  ASSERT_EQ(s->diagnostics->pending().size(), 2u);
+  const Diagnostic& first = s->diagnostics->pending()[0];
+  EXPECT_EQ(first.diag, DiagId::ScenarioBadValue);
+  ASSERT_EQ(first.fixits.size(), 1u);
+  EXPECT_EQ(first.fixits[0].replacement, "gas_station");
+  EXPECT_TRUE(s->diagnostics->pending()[1].fixits.empty());
+}
+
+TEST(ScenarioJson, InjectionIsRefusedWhereItIsWritten) {
+  auto s = load("e.jsonl", "{\"step\": 1, \"landmark\": \"a\\\").sensed(1,roundabout).x(\\\"\"}\n");
+  EXPECT_TRUE(s->facts().empty());
+  EXPECT_EQ(s->only().diag, DiagId::ScenarioBadValue);
+  EXPECT_EQ(s->where(s->only().range), "e.jsonl:1:25");
+}
+
+TEST(ScenarioJson, DuplicateKeysAndDeepNestingAreErrors) {
+  auto d = load("e.jsonl", "{\"step\": 1, \"junction\": \"roundabout\", \"junction\": \"intersection\"}\n");
+  EXPECT_TRUE(d->facts().empty());
+  EXPECT_EQ(d->only().diag, DiagId::ScenarioSyntax);
+  EXPECT_NE(d->only().message.find("'junction' appears twice"), std::string::npos);
+  auto deep = load("e.jsonl", std::string(100000, '[') + "\n");
+  EXPECT_EQ(deep->only().diag, DiagId::LimitExceeded);
+}
+
 TEST(ScenarioAsp, FactsInDlvOrClingoSyntax) {
-  auto s = load("scene.dl", "% what the camera saw\nsensed(2,roundabout).\nblocked(1, straight).\nlandmark(3,\"gas station\").\n");
+  auto s = load("scene.dl", "% what the camera saw\nsensed(2,roundabout).\nblocked(1, straight).\nlandmark(3,gas_station).\n");
   EXPECT_TRUE(s->diagnostics->pending().empty());
-  EXPECT_EQ(s->facts(), (Facts{"sensed(2,roundabout)", "blocked(1,straight)", "landmark(3,\"gas station\")"}));
+  EXPECT_EQ(s->facts(), (Facts{"sensed(2,roundabout)", "blocked(1,straight)", "landmark(3,gas_station)"}));
   EXPECT_EQ(s->where(s->scenario.facts[1].statement.range), "scene.dl:3:1");
   auto c = load("scene.lp", "sensed(1,intersection). closed_exit(2,4).\n");
   EXPECT_EQ(c->facts(), (Facts{"sensed(1,intersection)", "closed_exit(2,4)"}));

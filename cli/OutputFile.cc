@@ -1,0 +1,131 @@
+#include "cli/OutputFile.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <climits>
+#include <cstdlib>
+#include <cstring>
+
+namespace humanav::cli {
+namespace {
+
+std::string writeError(const std::string& path, int error) {
+  return "cannot write '" + path + "': " + std::strerror(error);
+}
+
+// The file a write to `path` lands in: symlinks followed (a dangling one: its target path).
+std::string resolveTarget(const std::string& path) {
+  std::string current = path;
+  for (int hops = 0; hops < 40; ++hops) {
+    struct stat info {};
+    if (::lstat(current.c_str(), &info) != 0 || !S_ISLNK(info.st_mode)) return current;
+    char buffer[PATH_MAX];
+    ssize_t length = ::readlink(current.c_str(), buffer, sizeof buffer - 1);
+    if (length < 0) return current;
+    std::string target(buffer, static_cast<std::size_t>(length));
+    if (target.empty() || target[0] != '/') {
+      std::size_t slash = current.rfind('/');
+      if (slash != std::string::npos) target = current.substr(0, slash + 1) + target;
+    }
+    current = target;
+  }
+  return current;
+}
+
+std::string directoryOf(const std::string& path) {
+  std::size_t slash = path.rfind('/');
+  if (slash == std::string::npos) return ".";
+  if (slash == 0) return "/";
+  return path.substr(0, slash);
+}
+
+bool writeAll(int fd, const std::string& text) {
+  std::size_t done = 0;
+  while (done < text.size()) {
+    ssize_t wrote = ::write(fd, text.data() + done, text.size() - done);
+    if (wrote < 0) {
+      if (errno == EINTR) continue;
+      return false;
+    }
+    done += static_cast<std::size_t>(wrote);
+  }
+  return true;
+}
+
+}  // namespace
+
+std::optional<std::string> outputIsInput(const std::string& out, const std::vector<std::string>& inputs) {
+  if (out == "-") return std::nullopt;
+  struct stat out_info {};
+  if (::stat(out.c_str(), &out_info) != 0) return std::nullopt;  // does not exist yet: no input
+  for (const auto& input : inputs) {
+    if (input == "-") continue;
+    struct stat in_info {};
+    if (::stat(input.c_str(), &in_info) != 0) continue;
+    if (in_info.st_dev == out_info.st_dev && in_info.st_ino == out_info.st_ino)
+      return "the output '" + out + "' is the input '" + input +
+             "' (the same file" + (out == input ? "" : ", through a link") + "); write to another file";
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> writeFileAtomically(const std::string& path, const std::string& text) {
+  std::string target = resolveTarget(path);
+  struct stat old_info {};
+  bool exists = ::stat(target.c_str(), &old_info) == 0;
+  if (exists && S_ISDIR(old_info.st_mode)) return "cannot write '" + path + "': it is a directory";
+  if (exists && !S_ISREG(old_info.st_mode)) {
+    // A device or a pipe (-o /dev/null, -o /dev/stderr) cannot be replaced: write into it.
+    int fd = ::open(target.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
+    if (fd < 0) return writeError(path, errno);
+    bool wrote = writeAll(fd, text);
+    int error = errno;
+    if (::close(fd) != 0 && wrote) {
+      wrote = false;
+      error = errno;
+    }
+    return wrote ? std::nullopt : std::optional<std::string>(writeError(path, error));
+  }
+  std::string temp_name = directoryOf(target) + "/.humanav-XXXXXX";
+  int fd = ::mkstemp(temp_name.data());
+  if (fd < 0) return "cannot write '" + path + "' (no temporary file next to it): " + std::strerror(errno);
+  auto fail = [&](int error) {
+    ::close(fd);
+    ::unlink(temp_name.c_str());
+    return writeError(path, error);
+  };
+  // The new file gets the old one's permissions, or the usual ones for a new file.
+  mode_t mode = 0666;
+  if (exists) {
+    mode = old_info.st_mode & 07777;
+  } else {
+    mode_t mask = ::umask(0);
+    ::umask(mask);
+    mode &= ~mask;
+  }
+  if (::fchmod(fd, mode) != 0) return fail(errno);
+  if (!writeAll(fd, text)) return fail(errno);
+  if (::fsync(fd) != 0) return fail(errno);
+  if (::close(fd) != 0) {
+    int error = errno;
+    ::unlink(temp_name.c_str());
+    return writeError(path, error);
+  }
+  if (::rename(temp_name.c_str(), target.c_str()) != 0) {
+    int error = errno;
+    ::unlink(temp_name.c_str());
+    return writeError(path, error);
+  }
+  // Make the rename itself durable.
+  int dir = ::open(directoryOf(target).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir >= 0) {
+    ::fsync(dir);
+    ::close(dir);
+  }
+  return std::nullopt;
+}
+
+}  // namespace humanav::cli

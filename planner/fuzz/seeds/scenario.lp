@@ -1,0 +1,3 @@
+sensed(2,roundabout).
+landmark(1,bus_stop).
+blocked(1,straight).

@@ -1,0 +1,27 @@
+# Security cases (tests/security/, docs/SECURITY.md): run through the real humanav binary by
+# tests/security/run_security.py, one ctest case per case file plus one for the breakout matrix.
+# Case files other engineers add to tests/security/cases/ are picked up (the glob re-runs).
+if(NOT TARGET humanav)
+  message(STATUS "security tests: the humanav CLI is not built; skipped")
+  return()
+endif()
+find_package(Python3 COMPONENTS Interpreter)
+if(NOT Python3_Interpreter_FOUND)
+  message(STATUS "security tests: no python3; skipped")
+  return()
+endif()
+find_program(HUMANAV_SECURITY_CLINGO clingo)
+if(NOT HUMANAV_SECURITY_CLINGO)
+  set(HUMANAV_SECURITY_CLINGO clingo)
+endif()
+set(runner "${CMAKE_CURRENT_SOURCE_DIR}/security/run_security.py")
+file(GLOB security_cases CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/security/cases/*.json")
+foreach(case_file IN LISTS security_cases)
+  get_filename_component(name "${case_file}" NAME_WE)
+  add_test(NAME "security/${name}"
+           COMMAND ${Python3_EXECUTABLE} ${runner} $<TARGET_FILE:humanav> ${HUMANAV_SECURITY_CLINGO} ${case_file})
+  set_tests_properties("security/${name}" PROPERTIES LABELS "security" TIMEOUT 900)
+endforeach()
+add_test(NAME "security/breakouts"
+         COMMAND ${Python3_EXECUTABLE} ${runner} $<TARGET_FILE:humanav> ${HUMANAV_SECURITY_CLINGO} --breakouts)
+set_tests_properties("security/breakouts" PROPERTIES LABELS "security" TIMEOUT 900)
