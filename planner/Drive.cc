@@ -4,6 +4,7 @@
 #include <chrono>
 #include <map>
 
+#include "ir/ProgramText.h"
 #include "ir/Sort.h"
 #include "kb/Schema.h"
 
@@ -17,7 +18,9 @@ std::vector<std::string> sortValues(ir::Sort sort, int horizon, const std::set<s
   if (sort == ir::Sort::Step) {
     for (int t = 1; t <= horizon; ++t) values.push_back(std::to_string(t));
   } else if (sort == ir::Sort::Landmark) {
-    values.assign(landmarks.begin(), landmarks.end());
+    // These become program text (`#external hv_in(landmark(T,L)).`): only names of the sort.
+    for (const auto& landmark : landmarks)
+      if (!ir::programtext::landmarkProblem(landmark)) values.push_back(landmark);
   } else if (sort == ir::Sort::Exit) {
     for (int n = 1; n <= 4; ++n) values.push_back(std::to_string(n));
   } else {
