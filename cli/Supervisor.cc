@@ -158,6 +158,7 @@ void handleMessage(Watch& watch, const std::string& line) {
   } else if (tag == "E" && parts.size() == 4) {
     watch.event = Event{parts[1], static_cast<std::uint32_t>(std::strtoul(parts[2].c_str(), nullptr, 10)), parts[3]};
     watch.phrase = "replanning after this event";
+    watch.where.clear();
     watch.idle = false;
     watch.unit_start = Clock::now();
   } else if (tag == "I") {
@@ -249,7 +250,7 @@ int reportOutcome(const Watch& watch, int status, CommandContext& context) {
                      fmt::format("{} took longer than --time-limit {}{}; stopped", during(watch),
                                  limitText(watch.time_limit), drive_event ? " (the limit of each event)" : ""),
                      {"raise it with --time-limit SECONDS, or 0 for none; clingo cannot interrupt its grounder, so "
-                      "humanav stopped the process that grounded"},
+                      "humanav stops the whole solver process at the limit"},
                      err);
     return kExitErrors;
   }

@@ -6,7 +6,7 @@ printf 'p(1..100000).\nq(X,Y) :- p(X), p(Y).\n' >"$WORK/join.lp"
 run_case "ground blow-up, --time-limit 2" 1 "took longer than --time-limit 2 s" \
   "$HUMANAV" solve --time-limit 2 "$WORK/join.lp"
 grep -qF "[solver-timeout]" "$WORK/err" || fail "the ground blow-up is not [solver-timeout]"
-run_case "ground blow-up as JSON diagnostics" 1 '"id": "solver-timeout"' \
+run_case "ground blow-up as JSON diagnostics" 1 '"id":"solver-timeout"' \
   "$HUMANAV" solve --time-limit 1 --diagnostics-format json "$WORK/join.lp"
 if command -v python3 >/dev/null; then
   python3 -m json.tool "$WORK/err" >/dev/null || fail "the JSON diagnostics of a stopped child are not one document"
