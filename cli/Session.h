@@ -1,15 +1,20 @@
 // What every subcommand that reads ASP input shares: the input flags, reading files (and `-`),
 // recognising and extracting LLM replies, parsing, emitting for clingo and reporting diagnostics.
 //
+// clang-format off
 //   ArgParser args("plan", "humanav plan --constraints FILE [options]", "...");
-//   addInputFlags(args);                       // --from, --reply, --allow-scripts, --include-path, -W...
-//   if (auto status = args.parse(argv, context.err); status != ArgStatus::Ok) return args.exitCode(status,
-//   context.out); auto input = readInputFlags(args, context.err); if (!input) return kExitUsage; Session
-//   session(context, *input);          // diagnostics go to context.err as text LoadedProgram loaded =
-//   session.load({args.value("--constraints")}); if (loaded.io_failed) { session.finish(); return kExitUsage; }
+//   addInputFlags(args);         // --from, --reply, --allow-scripts, --include-path, -W...
+//   if (auto status = args.parse(argv, context.err); status != ArgStatus::Ok)
+//     return args.exitCode(status, context.out);
+//   auto input = readInputFlags(args, context.err);
+//   if (!input) return kExitUsage;
+//   Session session(context, *input);   // diagnostics go to context.err as text
+//   LoadedProgram loaded = session.load({args.value("--constraints")});
+//   if (auto code = session.stopAfterLoad(loaded)) return *code;
 //   ...
-//   session.finish();                          // prints the diagnostics, sorted
+//   session.finish();                   // prints the diagnostics, sorted
 //   return session.diagnostics().hasErrors() ? kExitErrors : kExitOk;
+// clang-format on
 #pragma once
 
 #include <functional>
@@ -111,17 +116,6 @@ class Session {
   bool stdin_used_ = false;
   bool finished_ = false;
 };
-
-// Extra checks that `humanav check` runs on a parsed program (the passes layer's pipeline, wired in by
-// a cmd_*.cc file of this library, since passes/ may not depend on the CLI). Run in registration
-// order, after parsing succeeded without errors.
-using ProgramCheck = std::function<void(const ir::Program& program, Session& session)>;
-bool registerProgramCheck(std::string name, ProgramCheck check);
-struct NamedProgramCheck {
-  std::string name;
-  ProgramCheck check;
-};
-const std::vector<NamedProgramCheck>& programChecks();
 
 // True when a file name says "markdown" (a saved chat reply).
 bool hasMarkdownExtension(std::string_view path);
