@@ -60,3 +60,24 @@ if(TARGET humanav_backend AND TARGET humanav_frontend)
   set_tests_properties(conformance.roundtrip_dlv2 PROPERTIES LABELS "conformance" SKIP_RETURN_CODE 77 TIMEOUT 3000)
 endif()
 # ------------------------------------------------------------------------- end of block (be)
+
+# ---------------------------------------------------------------------------------------------
+# conformance: no false alarms from the checks (owner: lint)
+# `humanav check` must report no error on a clingo example that clingo grounds, nor on a DLV2
+# corpus program whose .printed form clingo grounds; prints the warnings per id. Skipped (77)
+# when the clingo binary is absent; each corpus is skipped on its own when absent.
+if(TARGET humanav)
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  find_program(HUMANAV_LINT_CLINGO clingo)
+  if(NOT HUMANAV_LINT_CLINGO)
+    set(HUMANAV_LINT_CLINGO /usr/bin/clingo)
+  endif()
+  add_test(NAME conformance.lint_no_false_alarms
+    COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/conformance/lint_corpus_test.py"
+            --humanav $<TARGET_FILE:humanav> --clingo "${HUMANAV_LINT_CLINGO}"
+            --cases "${CMAKE_CURRENT_SOURCE_DIR}/conformance/roundtrip_cases.txt"
+            --corpus "${PROJECT_SOURCE_DIR}/../shared/corpora/dlv2-parser" --jobs 2)
+  set_tests_properties(conformance.lint_no_false_alarms PROPERTIES LABELS "conformance" SKIP_RETURN_CODE 77
+    TIMEOUT 3000 PROCESSORS 2)
+endif()
+# ------------------------------------------------------------------------- end of block (lint)

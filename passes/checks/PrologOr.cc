@@ -2,6 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
+#include "ir/Visitor.h"
+
 namespace humanav::passes {
 
 namespace {
@@ -16,6 +20,22 @@ std::size_t semicolonBetween(std::string_view gap) {
   }
   return std::string_view::npos;
 }
+std::vector<Symbol> variables(const ir::Literal& l) {
+  std::vector<Symbol> out;
+  ir::visit(l, ir::Occurrence{}, [&](const ir::Term& t) {
+    if (t.kind == ir::TermKind::Variable && std::find(out.begin(), out.end(), t.name) == out.end()) out.push_back(t.name);
+  });
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool alternatives(const ir::Literal& a, const ir::Literal& b) {
+  if (a.kind != ir::LiteralKind::Atom || b.kind != ir::LiteralKind::Atom || a.sign != b.sign || b.conditional) return false;
+  if (a.atom.predicate == b.atom.predicate && a.atom.arity() == b.atom.arity()) return true;
+  std::vector<Symbol> va = variables(a), vb = variables(b);
+  return !va.empty() && va == vb;
+}
+
 }  // namespace
 
 void PrologOrCheck::runOnStatement(const ir::Statement& s, PassContext& context) {
@@ -27,6 +47,9 @@ void PrologOrCheck::runOnStatement(const ir::Statement& s, PassContext& context)
     if (l.conditional || !l.range.valid() || !next.range.valid() || l.range.file != next.range.file ||
         next.range.begin < l.range.end)
       continue;
+    // clingo code writes ';' for 'and' too; it reads as Prolog's 'or' when both sides are
+    // alternatives: plain atoms over the same variables (`cross_left(T) ; cross_right(T)`).
+    if (!alternatives(l, next)) continue;
     SourceRange gap{l.range.file, l.range.end, next.range.begin};
     std::size_t at = semicolonBetween(context.sources.text(gap));
     if (at == std::string_view::npos) continue;

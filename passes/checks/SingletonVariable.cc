@@ -52,6 +52,10 @@ const Seen* meantInstead(const Seen& single, const std::vector<Seen>& all) {
 void SingletonVariableCheck::runOnStatement(const ir::Statement& s, PassContext& context) {
   // A fact has no variables unless it is unsafe, which [unsafe-variable] reports.
   if (s.kind == ir::StatementKind::Rule && s.as<ir::Rule>().isFact()) return;
+  // The alternatives of a pool each see only some occurrences: `vertex(X) :- edge(X,Y;Y,X).`
+  bool pooled = s.range.valid() && s.range.file == last_.file && s.range.begin == last_.begin;
+  last_ = s.range;
+  if (pooled || s.features.has(Feature::Pool)) return;
   if (s.kind == ir::StatementKind::Script || s.kind == ir::StatementKind::Const) return;
   // A DLV weak constraint counts every ground instance: its variables matter even when single.
   if (s.kind == ir::StatementKind::WeakConstraint && s.as<ir::WeakConstraint>().dlv_style) return;

@@ -11,6 +11,9 @@ namespace humanav::passes {
 class SingletonVariableCheck : public Pass {
  public:
   void runOnStatement(const ir::Statement& statement, PassContext& context) override;
+
+ private:
+  SourceRange last_;  // a pool `edge(X,Y;Y,X)` becomes several statements with one range
 };
 
 }  // namespace humanav::passes

@@ -28,6 +28,7 @@ bool definedOtherwise(const PredicateKey& key, const DefUseIndex& index, const K
 void UndefinedPredicateCheck::finish(PassContext& context) {
   const DefUseIndex& index = context.analyses.get<DefUseIndex>();
   const Knowledge* knowledge = context.knowledge;
+  if (index.hasScripts()) return;  // a script may add any fact (Control::add, ground)
   for (std::size_t i = 0; i < index.predicates().size(); ++i) {
     const PredicateKey& key = index.predicates().key(i);
     const DefUseIndex::Entry& e = index.predicates().value(i);

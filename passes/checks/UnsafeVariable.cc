@@ -20,7 +20,7 @@ using ir::TermKind;
 using VarSet = std::set<std::string_view>;
 
 // Variables a positive atom argument binds. Like gringo, only terms it can match: variables,
-// function/tuple structure and +/- with one unknown side; not *, /, intervals' insides, etc.
+// function/tuple structure and +, - and * with one unknown side; not /, intervals' insides, etc.
 void bindingVariables(const Term& t, VarSet& out) {
   switch (t.kind) {
     case TermKind::Variable: out.insert(t.name.str()); break;
@@ -33,7 +33,8 @@ void bindingVariables(const Term& t, VarSet& out) {
       if (t.unary_op == ir::UnaryOp::Minus) bindingVariables(t.args[0], out);
       break;
     case TermKind::Binary:
-      if (t.binary_op == ir::BinaryOp::Add || t.binary_op == ir::BinaryOp::Sub) {
+      // clingo also solves `20 = A*4` (a product with a ground factor); not / or \\.
+      if (t.binary_op == ir::BinaryOp::Add || t.binary_op == ir::BinaryOp::Sub || t.binary_op == ir::BinaryOp::Mul) {
         bool left_ground = t.args[0].isGround();
         bool right_ground = t.args[1].isGround();
         if (right_ground) bindingVariables(t.args[0], out);

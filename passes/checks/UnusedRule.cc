@@ -23,6 +23,10 @@ void UnusedRuleCheck::finish(PassContext& context) {
       const PredicateKey& k = graph.node(v).key;
       if (!k.negated && knowledge->knows(k.name, k.arity)) roots.push_back(v);
     }
+  // A predicate in a negative cycle (`fail :- not sol, not fail.`) can remove answer sets: it acts
+  // as a constraint, so it and what it reads are needed.
+  for (const DependencyGraph::Component& c : graph.components())
+    if (c.negative_cycle) roots.insert(roots.end(), c.nodes.begin(), c.nodes.end());
   std::vector<bool> needed = graph.reachableFrom(roots);
   for (std::uint32_t v = 0; v < graph.size(); ++v) {
     if (needed[v]) continue;

@@ -20,6 +20,7 @@ import concurrent.futures
 import json
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 SKIP = 77
@@ -28,9 +29,11 @@ REFUSALS = {"unsupported-construct", "theory-unsupported", "limit-exceeded", "in
 
 
 def clingo_accepts(clingo, files, extra, timeout):
+    # Some examples' scripts write files into the working directory: give them a scratch one.
     try:
-        proc = subprocess.run([clingo, "--mode=gringo", "--text", *extra, *map(str, files)], capture_output=True,
-                              timeout=timeout)
+        with tempfile.TemporaryDirectory() as scratch:
+            proc = subprocess.run([clingo, "--mode=gringo", "--text", *extra, *[str(Path(f).resolve()) for f in files]],
+                                  capture_output=True, timeout=timeout, cwd=scratch)
     except subprocess.TimeoutExpired:
         return True  # grounding took long but did not fail: accepted
     return proc.returncode in (0, 10, 20, 30) and b"error" not in proc.stderr
