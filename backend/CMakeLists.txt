@@ -1,4 +1,4 @@
 # The emitters read only the IR: they need nothing from the frontend or the knowledge base.
 humanav_library(humanav_backend
-  SOURCES Emitter.cc EmitContext.cc Lowering.cc TextPrinter.cc
+  SOURCES Emitter.cc EmitContext.cc Lowering.cc TextPrinter.cc ManeuverLowering.cc
   DEPS humanav_ir fmt::fmt)

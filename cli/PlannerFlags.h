@@ -14,8 +14,10 @@ void addPlannerFlags(ArgParser& args, const std::string& default_horizon);
 
 // Reads the constraints, scenario and KB into a Problem. `status` receives the exit code on failure
 // (usage: bad flag values or unreadable files; errors: diagnostics).
+// `extra` (the constraints of --instruction) is added to the constraint files.
 std::optional<planner::Problem> loadPlannerProblem(const ArgParser& args, Session& session, int& status,
-                                                   std::optional<int> horizon_override = std::nullopt);
+                                                   std::optional<int> horizon_override = std::nullopt,
+                                                   const ir::Program* extra = nullptr);
 
 // The horizon flag as a number (nullopt when malformed).
 std::optional<int> horizonFlag(const ArgParser& args);

@@ -3,7 +3,10 @@
 #ifdef HUMANAV_HAVE_PLANNER
 #include <ostream>
 
+#include "backend/ManeuverLowering.h"
+#include "cli/InstructionInput.h"
 #include "cli/PlannerFlags.h"
+#include "frontend/Instruction.h"
 #include "kb/Scenario.h"
 #include "planner/Explain.h"
 #include "planner/Planner.h"
@@ -27,7 +30,7 @@ std::optional<int> horizonFlag(const ArgParser& args) {
 }
 
 std::optional<planner::Problem> loadPlannerProblem(const ArgParser& args, Session& session, int& status,
-                                                   std::optional<int> horizon_override) {
+                                                   std::optional<int> horizon_override, const ir::Program* extra) {
   planner::ProblemOptions options;
   options.horizon = horizon_override ? *horizon_override : horizonFlag(args).value_or(3);
   options.traffic = args.value("--traffic") == "left" ? planner::Traffic::Left : planner::Traffic::Right;
@@ -47,6 +50,7 @@ std::optional<planner::Problem> loadPlannerProblem(const ArgParser& args, Sessio
     }
     options.constraint_programs.push_back(std::move(program));
   }
+  if (extra) options.constraint_programs.push_back(*extra);
   kb::ScenarioOptions scenario_options;
   scenario_options.horizon = options.horizon;
   scenario_options.dialect = session.options().parse.dialect;
@@ -70,7 +74,7 @@ std::optional<planner::Problem> loadPlannerProblem(const ArgParser& args, Sessio
 namespace {
 
 int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
-  ArgParser args("plan", "humanav plan --constraints FILE [--scenario FILE] [--horizon N] [options]",
+  ArgParser args("plan", "humanav plan (--constraints FILE | --instruction TEXT) [--scenario FILE] [--horizon N] [options]",
                  "Plans maneuvers: the answer sets of the driving knowledge base, the scenario's sensor facts\n"
                  "and the constraints, one plan per answer set (junction kind, maneuver, exit, detour per step),\n"
                  "sorted. --explain says for each maneuver which KB rules and sensor facts support it and which\n"
@@ -79,6 +83,7 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
   addPlannerFlags(args, "3");
   // A cap, not "all": a long horizon with unknown junctions has 2^H plans, and plan must not hang.
   args.option("-n", "N", "compute at most N answer sets (0 = all)", "1000").alias("--models");
+  args.option("--instruction", "TEXT", "plan from this driving instruction (the built-in compiler; '-' reads standard input)");
   args.flag("--explain", "explain every maneuver of every plan");
   args.flag("--emit-program", "print the clingo program (KB + horizon + scenario + constraints) instead of solving");
   if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok) return args.exitCode(status, context.out);
@@ -90,7 +95,19 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
 
   Session session(context, *input);
   int status = kExitOk;
-  auto problem = loadPlannerProblem(args, session, status);
+  std::optional<ir::Program> instruction;
+  std::optional<int> horizon;
+  if (args.has("--instruction")) {
+    auto sequence = compileInstructionArgument(session, args.value("--instruction"));
+    if (!sequence) {
+      session.finish();
+      return kExitErrors;
+    }
+    instruction = backend::lowerManeuvers(*sequence);
+    if (!args.has("--horizon"))
+      horizon = frontend::sequenceJunctions(*sequence).value_or(std::max<int>(3, static_cast<int>(sequence->steps.size()) + 1));
+  }
+  auto problem = loadPlannerProblem(args, session, status, horizon, instruction ? &*instruction : nullptr);
   if (!problem) {
     session.finish();
     return status;

@@ -2,6 +2,7 @@
 #ifdef HUMANAV_HAVE_PLANNER
 #include <ostream>
 
+#include "cli/InstructionInput.h"
 #include "cli/PlannerFlags.h"
 #include "planner/Verify.h"
 
@@ -9,7 +10,7 @@ namespace humanav::cli {
 namespace {
 
 int runVerify(const std::vector<std::string>& argv, CommandContext& context) {
-  ArgParser args("verify", "humanav verify --constraints FILE --expect left,straight,right [options]",
+  ArgParser args("verify", "humanav verify --constraints FILE (--expect left,straight,right | --instruction TEXT) [options]",
                  "Checks that the constraints mean the expected maneuver sequence under the knowledge base:\n"
                  "sound (every answer set follows the sequence) and complete (every realisation of the\n"
                  "sequence over the possible junction kinds and the scenario is an answer set). Verdicts:\n"
@@ -21,12 +22,31 @@ int runVerify(const std::vector<std::string>& argv, CommandContext& context) {
                  "Exit status: 0 correct, 1 any other verdict or errors, 2 usage or I/O error.");
   addPlannerFlags(args, "");
   args.option("--expect", "STEPS", "the intended maneuvers, comma-separated");
+  args.option("--instruction", "TEXT", "the intended maneuvers as a driving instruction (the built-in compiler)");
   if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok) return args.exitCode(status, context.out);
-  if (!args.has("--expect")) return args.usageError(context.err, "--expect is required");
+  if (args.has("--expect") == args.has("--instruction"))
+    return args.usageError(context.err, "give the intended maneuvers with --expect or --instruction (one of them)");
   if (!args.has("--constraints")) return args.usageError(context.err, "--constraints is required");
+  auto input = readInputFlags(args, context.err);
+  if (!input) return kExitUsage;
+  Session session(context, *input);
   std::string error;
-  auto expected = ir::parseManeuverList(args.value("--expect"), &error);
-  if (!expected) return args.usageError(context.err, "--expect: " + error);
+  std::optional<ir::ManeuverSequence> expected;
+  if (args.has("--expect")) {
+    expected = ir::parseManeuverList(args.value("--expect"), &error);
+    if (!expected) return args.usageError(context.err, "--expect: " + error);
+  } else {
+    auto compiled = compileInstructionArgument(session, args.value("--instruction"));
+    if (!compiled) {
+      session.finish();
+      return kExitErrors;
+    }
+    expected = placeInstruction(*compiled, args.values("--scenario"), &error);
+    if (!expected) {
+      session.finish();
+      return args.usageError(context.err, "--instruction: " + error);
+    }
+  }
   int horizon = static_cast<int>(expected->steps.size());
   if (args.has("--horizon")) {
     auto given = horizonFlag(args);
@@ -36,10 +56,6 @@ int runVerify(const std::vector<std::string>& argv, CommandContext& context) {
                                               std::to_string(horizon) + " expected steps");
     horizon = *given;
   }
-  auto input = readInputFlags(args, context.err);
-  if (!input) return kExitUsage;
-
-  Session session(context, *input);
   int status = kExitOk;
   auto problem = loadPlannerProblem(args, session, status, horizon);
   if (!problem) {

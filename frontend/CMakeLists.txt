@@ -5,7 +5,10 @@ set(HUMANAV_FRONTEND_SOURCES
   FastPath.cc
   StatementParser.cc
   DialectAdvice.cc
-  Parser.cc)
+  Parser.cc
+  InstructionLexer.cc
+  InstructionBuilder.cc
+  Instruction.cc)
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Reply.cc")
   list(APPEND HUMANAV_FRONTEND_SOURCES Reply.cc)
 endif()

@@ -7,5 +7,5 @@ foreach(required humanav_frontend humanav_kb humanav_backend humanav_solver)
   endif()
 endforeach()
 humanav_library(humanav_planner
-  SOURCES Plan.cc Problem.cc Planner.cc Verify.cc Drive.cc Explain.cc
+  SOURCES Plan.cc Problem.cc Planner.cc Verify.cc Drive.cc Explain.cc Describe.cc
   DEPS humanav_solver humanav_kb humanav_backend humanav_frontend)

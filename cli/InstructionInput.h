@@ -1,0 +1,29 @@
+// The built-in instruction compiler as the CLI uses it: `translate TEXT`, `--instruction TEXT` of
+// plan and verify. The text is one buffer of the session (named "<instruction>", or the file it was
+// read from), so diagnostics underline its words.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/Session.h"
+#include "ir/Maneuver.h"
+
+namespace humanav::cli {
+
+// Reads TEXT ('-': standard input) into a buffer and compiles it. nullopt after diagnosing.
+std::optional<ir::ManeuverSequence> compileInstructionArgument(Session& session, const std::string& text,
+                                                               bool is_file = false);
+
+// Where the scenario files put each landmark (their first junction), read quietly (the planner
+// reads and diagnoses the same files again).
+std::map<std::string, int> scenarioLandmarks(const std::vector<std::string>& paths);
+
+// The instruction with its landmark placed by the scenario; nullopt and `error` when it cannot be.
+std::optional<ir::ManeuverSequence> placeInstruction(const ir::ManeuverSequence& sequence,
+                                                     const std::vector<std::string>& scenario_paths,
+                                                     std::string* error);
+
+}  // namespace humanav::cli

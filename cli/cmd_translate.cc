@@ -1,0 +1,148 @@
+// `humanav translate TEXT`: a driving instruction in English to constraints (DLV or clingo), by the
+// built-in compiler (frontend/Instruction.h), checked through the solver: the constraints are
+// verified against the instruction's own maneuver sequence before they are printed.
+#ifdef HUMANAV_HAVE_PLANNER
+#include <fstream>
+#include <iostream>
+#include <ostream>
+
+#include "backend/ManeuverLowering.h"
+#include "cli/InstructionInput.h"
+#include "cli/PlannerFlags.h"
+#include "frontend/Instruction.h"
+#include "kb/Scenario.h"
+#include "planner/Verify.h"
+
+namespace humanav::cli {
+namespace {
+
+nlohmann::ordered_json stepsToJson(const ir::ManeuverSequence& sequence) {
+  nlohmann::ordered_json steps = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < sequence.steps.size(); ++i) {
+    const ir::ManeuverStep& step = sequence.steps[i];
+    nlohmann::ordered_json j;
+    auto junction = frontend::stepJunction(sequence, i);
+    j["step"] = junction ? nlohmann::ordered_json(*junction) : nlohmann::ordered_json(nullptr);
+    j["maneuver"] = std::string(ir::actionName(step.action));
+    if (step.action == ir::Action::Exit && step.exit) j["exit"] = *step.exit;
+    if (step.junction != ir::JunctionKind::Unknown) j["junction"] = std::string(ir::junctionKindName(step.junction));
+    if (!step.landmark.empty()) j["landmark"] = step.landmark;
+    steps.push_back(std::move(j));
+  }
+  return steps;
+}
+
+int runTranslate(const std::vector<std::string>& argv, CommandContext& context) {
+  ArgParser args("translate", "humanav translate TEXT [--to dlv|clingo] [--format text|json] [-o OUT]",
+                 "Translates a driving instruction in English into constraints over the knowledge base, with\n"
+                 "the built-in compiler (docs/instructions.md: what it reads and what each phrase means).\n"
+                 "TEXT '-' reads standard input; --file reads a file (lines starting with '%' are comments).\n"
+                 "The constraints are verified through the solver against the instruction's own maneuver\n"
+                 "sequence (the verdict); an instruction placed at a landmark is verified when --scenario\n"
+                 "says where the landmark is. Words it does not understand are underlined with what it\n"
+                 "expected; impossible or ambiguous instructions are refused with the reason.\n"
+                 "The LLM path (--llm) is not implemented.\n"
+                 "Exit status: 0 translated (and correct), 1 not understood, refused or not verified correct,\n"
+                 "2 usage or I/O error.");
+  args.option("--to", "DIALECT", "the dialect of the constraints", "dlv").choices({"dlv", "clingo"});
+  args.option("--format", "FORMAT", "output format", "text").choices({"text", "json"});
+  args.option("-o", "OUT", "write the output to OUT instead of standard output").alias("--output");
+  args.option("--file", "FILE", "read the instruction from FILE");
+  args.repeated("--scenario", "FILE", "sensor facts (where a landmark is) for the verification");
+  args.option("--traffic", "SIDE", "traffic side for the verification", "right").choices({"right", "left"});
+  addInputFlags(args);
+  args.positionals("TEXT", "the instruction ('-' reads standard input)");
+  if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok) return args.exitCode(status, context.out);
+  if (args.positional().size() > 1)
+    return args.usageError(context.err, "give the instruction as one argument (quote it)");
+  if (args.positional().empty() == !args.has("--file"))
+    return args.usageError(context.err, "give the instruction as TEXT or with --file FILE (one of them)");
+  auto input = readInputFlags(args, context.err);
+  if (!input) return kExitUsage;
+
+  Session session(context, *input);
+  std::string text = args.has("--file") ? args.value("--file") : args.positional().front();
+  auto sequence = compileInstructionArgument(session, text, args.has("--file"));
+  if (!sequence) {
+    bool io = session.diagnostics().hasErrors() && !session.diagnostics().pending().empty() &&
+              session.diagnostics().pending().front().diag == DiagId::IoError;
+    session.finish();
+    return io ? kExitUsage : kExitErrors;
+  }
+  Dialect target = args.value("--to") == "clingo" ? Dialect::Clingo : Dialect::Dlv;
+  backend::EmitResult emitted = backend::emitManeuvers(*sequence, target, session.diagnostics());
+
+  // The verification: the lowered IR under the knowledge base against the sequence itself.
+  std::string place_error;
+  auto placed = placeInstruction(*sequence, args.values("--scenario"), &place_error);
+  std::optional<planner::VerifyResult> verdict;
+  if (placed) {
+    planner::ProblemOptions options;
+    options.horizon = std::max<int>(1, static_cast<int>(placed->steps.size()));
+    options.traffic = args.value("--traffic") == "left" ? planner::Traffic::Left : planner::Traffic::Right;
+    options.constraint_programs.push_back(backend::lowerManeuvers(*sequence));
+    kb::ScenarioOptions scenario_options;
+    scenario_options.horizon = options.horizon;
+    for (const auto& path : args.values("--scenario")) {
+      auto scenario = kb::loadScenarioFile(path, session.sources(), session.diagnostics(), scenario_options);
+      if (!scenario) {
+        session.finish();
+        return kExitUsage;
+      }
+      for (const auto& fact : scenario->facts) options.scenario.push_back({fact.text(), fact.statement.range});
+    }
+    if (!session.diagnostics().hasErrors()) {
+      auto problem = planner::Problem::load(options, session.sources(), session.diagnostics());
+      if (problem) verdict = planner::verify(*problem, *placed, session.sources(), session.diagnostics());
+    }
+  }
+  bool errors = session.diagnostics().hasErrors() || !emitted.ok;
+  session.finish();
+  if (errors) return kExitErrors;
+
+  std::string maneuvers = ir::formatManeuverSequence(placed ? *placed : *sequence);
+  std::string out;
+  if (args.value("--format") == "json") {
+    nlohmann::ordered_json j;
+    j["instruction"] = std::string(session.sources().text(sequence->range.file));
+    j["maneuvers"] = maneuvers;
+    j["steps"] = stepsToJson(placed ? *placed : *sequence);
+    j["dialect"] = target == Dialect::Dlv ? "dlv" : "clingo";
+    j["constraints"] = emitted.text;
+    j["source"] = "builtin";
+    j["verdict"] = verdict ? nlohmann::ordered_json(std::string(planner::verdictName(verdict->verdict)))
+                           : nlohmann::ordered_json(nullptr);
+    if (!verdict) j["unverified"] = place_error.empty() ? "the verification failed" : place_error;
+    j["rounds"] = nlohmann::ordered_json::array();
+    out = planner::dumpJson(j) + "\n";
+  } else {
+    out = "% humanav translate (built-in): " + maneuvers + "\n";
+    out += verdict ? "% verified: " + std::string(planner::verdictName(verdict->verdict)) + "\n"
+                   : "% not verified: " + place_error + "\n";
+    out += emitted.text;
+    if (!out.empty() && out.back() != '\n') out += '\n';
+  }
+  if (args.has("-o")) {
+    std::ofstream file(args.value("-o"), std::ios::binary);
+    file << out;
+    if (!file) {
+      context.err << "humanav translate: cannot write '" << args.value("-o") << "'\n";
+      return kExitUsage;
+    }
+  } else {
+    context.out << out;
+  }
+  if (verdict && verdict->verdict != planner::Verdict::Correct) {
+    context.err << "humanav translate: the constraints are " << planner::verdictName(verdict->verdict)
+                << " for " << maneuvers << " (an internal error of the built-in compiler)\n";
+    return kExitErrors;
+  }
+  return kExitOk;
+}
+
+const bool registered = registerCommand(
+    {"translate", "translate a driving instruction in English into verified constraints", runTranslate});
+
+}  // namespace
+}  // namespace humanav::cli
+#endif  // HUMANAV_HAVE_PLANNER

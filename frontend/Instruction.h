@@ -1,0 +1,66 @@
+// The built-in instruction compiler: driving instructions in plain English ("turn left at the next
+// junction, then go straight, then turn right") read into the Maneuver IR (ir/Maneuver.h). A
+// hand-written, case-insensitive lexer and recursive-descent parser; docs/instructions.md gives the
+// grammar and the meaning of every anchor. The backend lowers the IR to constraints
+// (backend/ManeuverLowering.h); nothing of the user's text reaches program text except landmark
+// names, which are checked to be identifiers of the landmark sort.
+//
+// Meaning, in short: every step happens at one junction. "At the Nth junction" counts junctions
+// from the car (1 = the next one); junctions that the instruction passes over ("after the first
+// junction", "past two junctions", "skip the first junction", "for three junctions") are crossed
+// straight on, as the paper's ID2 reads "turn right after the first junction". A kind word at the
+// junction of a maneuver ("at the next intersection") requires that kind; on junctions that are only
+// passed it counts them without requiring the kind (the paper's gas-station story: the first
+// intersection turned out to be a roundabout). "At the gas station" anchors a step at the junction
+// where that landmark is reported; the junctions before it are crossed straight on.
+//
+// Errors: [instruction-syntax] underlines the words not understood and says what was expected;
+// [instruction-refused] refuses an instruction that is impossible ("the zeroth junction", two
+// maneuvers at one junction) or ambiguous ("keep left"), with the reason. Never a guessed plan.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ir/Diagnostic.h"
+#include "ir/Maneuver.h"
+
+namespace humanav::frontend {
+
+struct InstructionLimits {
+  std::size_t max_bytes = 16 * 1024;  // longer text is refused ([limit-exceeded])
+  int max_junctions = 50;             // no step beyond this junction
+};
+
+// Compiles the whole buffer `file` (lines starting with '%' are comments). Returns nullopt after
+// reporting at least one error.
+std::optional<ir::ManeuverSequence> compileInstruction(FileId file, const SourceManager& sources,
+                                                       DiagnosticEngine& diagnostics,
+                                                       const InstructionLimits& limits = {});
+
+// Where step `index` happens: its junction counted from the car, or nullopt when it is placed
+// relative to a landmark whose junction is not known yet.
+std::optional<int> stepJunction(const ir::ManeuverSequence& sequence, std::size_t index);
+// The landmark the sequence is anchored to (empty when it has none).
+std::string anchorLandmark(const ir::ManeuverSequence& sequence);
+// The number of junctions the sequence covers when every step has a known junction.
+std::optional<int> sequenceJunctions(const ir::ManeuverSequence& sequence);
+
+// The sequence with every step at its junction from the car, given the junction of each landmark
+// (from a scenario). Junctions before a landmark anchor are crossed straight on. nullopt (and
+// `error`) when the landmark's junction is not given or comes too early.
+std::optional<ir::ManeuverSequence> resolveLandmarks(const ir::ManeuverSequence& sequence,
+                                                     const std::map<std::string, int>& landmark_junction,
+                                                     std::string* error = nullptr);
+
+// The sequence in words that compileInstruction reads back to the same sequence (positional
+// sequences, as `describe` produces them): "turn left at the first junction, then go straight".
+std::string sequenceToWords(const ir::ManeuverSequence& sequence);
+
+// "first", "second", ... ("21st" past the words).
+std::string ordinalWord(int n);
+
+}  // namespace humanav::frontend

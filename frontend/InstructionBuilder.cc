@@ -1,0 +1,400 @@
+#include "frontend/InstructionBuilder.h"
+
+#include <fmt/format.h>
+
+#include "ir/Sort.h"
+
+namespace humanav::frontend {
+
+namespace instruction {
+
+namespace {
+
+std::string actionWords(const ir::ManeuverStep& step) {
+  switch (step.action) {
+    case ir::Action::Left: return "turn left";
+    case ir::Action::Right: return "turn right";
+    case ir::Action::Straight: return "go straight";
+    case ir::Action::UTurn: return "make a U-turn";
+    case ir::Action::Exit: return "take the " + ordinalWord(step.exit.value_or(0)) + " exit";
+    case ir::Action::Any: return "go any way";
+  }
+  return "go any way";
+}
+
+bool isIdentifier(const std::string& text) {
+  if (text.empty() || text.size() > 64 || !(text[0] >= 'a' && text[0] <= 'z')) return false;
+  for (char c : text)
+    if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_')) return false;
+  return true;
+}
+
+}  // namespace
+
+void Builder::refuse(SourceRange range, const std::string& reason) {
+  failed_ = true;
+  diagnostics_.report(DiagId::InstructionRefused, range, "refused: " + reason);
+}
+
+std::string Builder::describeLast() const {
+  if (steps_.empty()) return "";
+  return "'" + words_.back() + "'";
+}
+
+bool Builder::checkJunction(int n, SourceRange range) {
+  if (n <= 0) {
+    refuse(range, "there is no zeroth junction: junctions are counted from 1, the next one ahead");
+    return false;
+  }
+  if (n > limits_.max_junctions) {
+    refuse(range, fmt::format("junction {} is too far ahead: instructions reach at most {} junctions", n,
+                              limits_.max_junctions));
+    return false;
+  }
+  return true;
+}
+
+void Builder::pushStraight(SourceRange range) {
+  ir::ManeuverStep step;
+  step.action = ir::Action::Straight;
+  step.anchor = ir::AnchorKind::Next;
+  step.range = range;
+  steps_.push_back(step);
+  words_.push_back("go straight");
+  ++cur_;
+}
+
+bool Builder::passTo(int junction, SourceRange range) {
+  if (landmark_mode_) {
+    refuse(range, "after the " + landmark_ +
+                      " the junctions are not counted from the car; say 'the next junction' or 'two junctions'");
+    return false;
+  }
+  if (junction < cur_) {
+    refuse(range, fmt::format("junction {} is already behind the car: the previous maneuver ({}) is at junction {}",
+                              junction, describeLast(), cur_));
+    return false;
+  }
+  while (cur_ < junction) pushStraight(range);
+  return true;
+}
+
+bool Builder::pass(const Target& target, SourceRange range) {
+  switch (target.kind) {
+    case Target::Next: pushStraight(range); return true;
+    case Target::Count:
+      if (target.n <= 0) {
+        refuse(range, "passing zero junctions says nothing; leave it out or name the junction");
+        return false;
+      }
+      if (!checkJunction(cur_ + target.n, range)) return false;
+      for (int i = 0; i < target.n; ++i) pushStraight(range);
+      return true;
+    case Target::Nth:
+    case Target::FirstCount:
+      if (!checkJunction(target.n, range)) return false;
+      return passTo(target.n, range);
+    case Target::Same:
+      refuse(range, "'after the same junction' names no junction; say 'at the next junction'");
+      return false;
+    case Target::Landmark: {
+      if (landmark_mode_) {
+        refuse(range, "only one landmark per instruction is supported (the " + landmark_ + " is one already)");
+        return false;
+      }
+      ir::ManeuverStep step;
+      step.action = ir::Action::Straight;
+      step.anchor = ir::AnchorKind::Landmark;
+      step.landmark = target.landmark;
+      step.range = range;
+      steps_.push_back(step);
+      words_.push_back("go straight");
+      landmark_mode_ = true;
+      landmark_ = target.landmark;
+      cur_ = 0;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool Builder::place(const Target& target, ir::ManeuverStep step, SourceRange anchor_range, bool explicit_anchor) {
+  SourceRange where = explicit_anchor ? anchor_range : step.range;
+  // The kind of junction the maneuver needs.
+  if (target.junction != ir::JunctionKind::Unknown) {
+    if (step.action == ir::Action::Exit && target.junction == ir::JunctionKind::Intersection) {
+      refuse(SourceRange::join(step.range, anchor_range),
+             "an intersection has no numbered exits; only roundabouts do (say 'at the roundabout')");
+      return false;
+    }
+    if (step.action == ir::Action::UTurn && target.junction == ir::JunctionKind::Intersection) {
+      refuse(SourceRange::join(step.range, anchor_range),
+             "the knowledge base allows U-turns only at roundabouts, never at an intersection");
+      return false;
+    }
+    step.junction = target.junction;
+  }
+  if (step.action == ir::Action::Exit) step.junction = ir::JunctionKind::Roundabout;
+  if (step.action == ir::Action::UTurn) step.junction = ir::JunctionKind::Unknown;  // implied by the handbook
+  std::string words = actionWords(step);
+  switch (target.kind) {
+    case Target::Next:
+      if (!checkJunction(cur_ + 1, where)) return false;
+      step.anchor = explicit_anchor && !landmark_mode_ && steps_.empty() ? ir::AnchorKind::AtStep : step.anchor;
+      break;
+    case Target::Nth:
+      if (!checkJunction(target.n, where)) return false;
+      if (landmark_mode_) {
+        refuse(where, "after the " + landmark_ +
+                          " the junctions are not counted from the car; say 'at the next junction'");
+        return false;
+      }
+      if (target.n == cur_) {
+        refuse(where, fmt::format("two maneuvers at junction {}: {} and '{}'; the car does one maneuver at a junction",
+                                  target.n, describeLast(), words));
+        return false;
+      }
+      if (target.n < cur_) {
+        refuse(where, fmt::format("junction {} is already behind the car: the previous maneuver ({}) is at junction "
+                                  "{}; say 'at the next junction' to count from there",
+                                  target.n, describeLast(), cur_));
+        return false;
+      }
+      while (cur_ < target.n - 1) pushStraight(anchor_range);
+      step.anchor = ir::AnchorKind::AtStep;
+      step.anchor_step = target.n;
+      break;
+    case Target::Same:
+      if (steps_.empty()) {
+        refuse(where, "'the same junction' names no junction: no maneuver comes before it");
+        return false;
+      }
+      refuse(SourceRange::join(step.range, anchor_range),
+             fmt::format("two maneuvers at the same junction: {} and '{}'; the car does one maneuver at a junction",
+                         describeLast(), words));
+      return false;
+    case Target::Count:
+    case Target::FirstCount:
+      refuse(where, "a maneuver happens at one junction, not at several; say 'after the first two junctions' or "
+                    "'at the third junction'");
+      return false;
+    case Target::Landmark:
+      if (landmark_mode_) {
+        if (target.landmark == landmark_ && cur_ == 0) {
+          refuse(where, fmt::format("two maneuvers at the {}: {} and '{}'; the car does one maneuver at a junction",
+                                    landmark_, describeLast(), words));
+          return false;
+        }
+        refuse(where, "only one landmark per instruction is supported (the " + landmark_ + " is one already)");
+        return false;
+      }
+      if (!isIdentifier(target.landmark) ||
+          !ir::sortAdmits(ir::Sort::Landmark, ir::Term::constant(Symbol::intern(target.landmark)))) {
+        refuse(target.range, "'" + target.landmark + "' cannot name a landmark");
+        return false;
+      }
+      step.anchor = ir::AnchorKind::Landmark;
+      step.landmark = target.landmark;
+      steps_.push_back(step);
+      words_.push_back(words);
+      landmark_mode_ = true;
+      landmark_ = target.landmark;
+      cur_ = 0;
+      return true;
+  }
+  steps_.push_back(step);
+  words_.push_back(words);
+  ++cur_;
+  return true;
+}
+
+bool Builder::add(const Phrase& p, const std::vector<Anchor>& anchors) {
+  if (failed_) return false;
+  if (stopped_) {
+    refuse(p.clause_range, "nothing can follow 'stop': the car has stopped");
+    return false;
+  }
+  if (p.action == ir::Action::Exit) {
+    int exit = p.exit.value_or(0);
+    if (exit == 0) {
+      refuse(p.exit_range, "there is no zeroth exit: roundabout exits are counted from 1");
+      return false;
+    }
+    if (exit > 4) {
+      refuse(p.exit_range, fmt::format("the roundabouts of the knowledge base have four exits; there is no exit {}", exit));
+      return false;
+    }
+  }
+  const Anchor* at = nullptr;
+  for (const Anchor& a : anchors) {
+    if (a.relation == Anchor::After) {
+      if (!pass(a.target, a.range)) return false;
+    } else if (at) {
+      refuse(SourceRange::join(at->range, a.range), "one maneuver is placed at two junctions; name one of them");
+      return false;
+    } else {
+      at = &a;
+    }
+  }
+  if (p.skip) {
+    if (at) {
+      if (!pass(at->target, at->range)) return false;
+    } else if (anchors.empty()) {
+      pass(Target{}, p.range);  // "skip": the next junction
+    }
+    return !failed_;
+  }
+  if (p.counted > 0) {  // "take the second left"
+    if (at) {
+      refuse(SourceRange::join(p.counted_range, at->range), "the junction is named twice; say one of them");
+      return false;
+    }
+    if (!checkJunction(cur_ + p.counted, p.counted_range)) return false;
+    for (int i = 1; i < p.counted; ++i) pushStraight(p.counted_range);
+  }
+  ir::ManeuverStep step;
+  step.action = p.action;
+  step.exit = p.exit;
+  step.range = p.clause_range;
+  if (!anchors.empty() && anchors.back().relation == Anchor::After && !at) {
+    step.anchor = ir::AnchorKind::After;
+    if (!landmark_mode_) step.anchor_step = cur_;
+  }
+  if (p.stop) {
+    stopped_ = true;
+    if (!at) return true;
+    // "stop at the next roundabout": the car reaches it (of that kind, at that landmark), does nothing there.
+    step.action = ir::Action::Any;
+    if (at->target.kind == Target::Landmark || at->target.junction != ir::JunctionKind::Unknown)
+      return place(at->target, step, at->range, true);
+    if (at->target.kind == Target::Nth) {
+      if (!checkJunction(at->target.n, at->range)) return false;
+      return passTo(at->target.n - 1, at->range);
+    }
+    return true;
+  }
+  if (p.count > 0) {
+    if (p.action != ir::Action::Straight) {
+      refuse(SourceRange::join(p.range, p.count_range),
+             "'for N junctions' goes with going straight; a turn happens at one junction");
+      return false;
+    }
+    if (at) {
+      refuse(SourceRange::join(at->range, p.count_range), "the junctions are named twice; say one of them");
+      return false;
+    }
+    if (!checkJunction(cur_ + p.count, p.count_range)) return false;
+    for (int i = 0; i < p.count; ++i) pushStraight(p.clause_range);
+    return true;
+  }
+  if (at) return place(at->target, step, at->range, true);
+  return place(Target{}, step, p.range, false);
+}
+
+std::optional<ir::ManeuverSequence> Builder::finish(SourceRange whole) {
+  if (failed_) return std::nullopt;
+  if (steps_.empty()) {
+    refuse(whole, "the instruction asks for no maneuver at any junction: there is nothing to plan");
+    return std::nullopt;
+  }
+  ir::ManeuverSequence sequence;
+  sequence.steps = std::move(steps_);
+  sequence.range = whole;
+  return sequence;
+}
+
+}  // namespace instruction
+
+// ---------------------------------------------------------------- helpers of Instruction.h
+
+std::string ordinalWord(int n) {
+  static const char* words[] = {"zeroth", "first", "second", "third", "fourth", "fifth", "sixth",
+                                "seventh", "eighth", "ninth", "tenth", "eleventh", "twelfth"};
+  if (n >= 0 && n <= 12) return words[n];
+  int last = n % 10, tens = n % 100;
+  const char* suffix = (tens >= 11 && tens <= 13) ? "th" : last == 1 ? "st" : last == 2 ? "nd" : last == 3 ? "rd" : "th";
+  return std::to_string(n) + suffix;
+}
+
+std::optional<int> stepJunction(const ir::ManeuverSequence& sequence, std::size_t index) {
+  int junction = 0;
+  for (std::size_t i = 0; i <= index && i < sequence.steps.size(); ++i) {
+    if (sequence.steps[i].anchor == ir::AnchorKind::Landmark) return std::nullopt;
+    ++junction;
+  }
+  if (index >= sequence.steps.size()) return std::nullopt;
+  return junction;
+}
+
+std::string anchorLandmark(const ir::ManeuverSequence& sequence) {
+  for (const auto& step : sequence.steps)
+    if (step.anchor == ir::AnchorKind::Landmark) return step.landmark;
+  return "";
+}
+
+std::optional<int> sequenceJunctions(const ir::ManeuverSequence& sequence) {
+  if (!anchorLandmark(sequence).empty()) return std::nullopt;
+  return static_cast<int>(sequence.steps.size());
+}
+
+std::optional<ir::ManeuverSequence> resolveLandmarks(const ir::ManeuverSequence& sequence,
+                                                     const std::map<std::string, int>& landmark_junction,
+                                                     std::string* error) {
+  ir::ManeuverSequence out;
+  out.range = sequence.range;
+  for (std::size_t i = 0; i < sequence.steps.size(); ++i) {
+    const ir::ManeuverStep& step = sequence.steps[i];
+    if (step.anchor != ir::AnchorKind::Landmark) {
+      out.steps.push_back(step);
+      continue;
+    }
+    auto found = landmark_junction.find(step.landmark);
+    if (found == landmark_junction.end()) {
+      if (error)
+        *error = "the instruction acts at the " + step.landmark + ", but the scenario does not say at which junction it "
+                 "is; give --scenario with {\"step\": N, \"landmark\": \"" + step.landmark + "\"}";
+      return std::nullopt;
+    }
+    int junction = found->second;
+    if (junction <= static_cast<int>(out.steps.size())) {
+      if (error)
+        *error = fmt::format("the {} is at junction {}, but the instruction reaches it only after junction {}",
+                             step.landmark, junction, out.steps.size());
+      return std::nullopt;
+    }
+    while (static_cast<int>(out.steps.size()) < junction - 1) {
+      ir::ManeuverStep straight;
+      straight.action = ir::Action::Straight;
+      straight.range = step.range;
+      out.steps.push_back(straight);
+    }
+    ir::ManeuverStep placed = step;
+    placed.anchor = ir::AnchorKind::AtStep;
+    placed.anchor_step = junction;
+    out.steps.push_back(placed);
+  }
+  return out;
+}
+
+std::string sequenceToWords(const ir::ManeuverSequence& sequence) {
+  std::string out;
+  for (std::size_t i = 0; i < sequence.steps.size(); ++i) {
+    const ir::ManeuverStep& step = sequence.steps[i];
+    bool kind_implied = step.action == ir::Action::Exit || step.action == ir::Action::UTurn;
+    std::string noun = step.junction == ir::JunctionKind::Unknown || kind_implied
+                           ? "junction"
+                           : std::string(ir::junctionKindName(step.junction));
+    std::string words = instruction::actionWords(step);
+    if (i == 0) {
+      words += " at the first " + noun;
+    } else {
+      out += ", then ";
+      if (noun != "junction") words += " at the next " + noun;
+    }
+    out += words;
+    if (!step.landmark.empty()) out += " (at the " + step.landmark + ")";
+  }
+  return out;
+}
+
+}  // namespace humanav::frontend

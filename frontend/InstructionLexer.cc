@@ -1,0 +1,110 @@
+#include "frontend/InstructionLexer.h"
+
+#include <array>
+#include <cctype>
+
+namespace humanav::frontend::instruction {
+
+namespace {
+
+bool isLetter(char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; }
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+constexpr std::array<std::string_view, 13> kCardinals = {"zero", "one", "two", "three", "four", "five", "six",
+                                                         "seven", "eight", "nine", "ten", "eleven", "twelve"};
+constexpr std::array<std::string_view, 13> kOrdinals = {"zeroth", "first", "second", "third", "fourth",
+                                                        "fifth",  "sixth", "seventh", "eighth", "ninth",
+                                                        "tenth",  "eleventh", "twelfth"};
+
+}  // namespace
+
+std::optional<int> cardinalWord(std::string_view word) {
+  if (word == "a" || word == "an" || word == "single") return 1;
+  for (std::size_t i = 0; i < kCardinals.size(); ++i)
+    if (kCardinals[i] == word) return static_cast<int>(i);
+  return std::nullopt;
+}
+
+std::optional<int> ordinalWordValue(std::string_view word) {
+  for (std::size_t i = 0; i < kOrdinals.size(); ++i)
+    if (kOrdinals[i] == word) return static_cast<int>(i);
+  return std::nullopt;
+}
+
+std::vector<Token> lex(std::string_view text) {
+  std::vector<Token> out;
+  std::size_t i = 0;
+  bool line_start = true;
+  while (i < text.size()) {
+    char c = text[i];
+    if (c == '\n') {
+      line_start = true;
+      ++i;
+      continue;
+    }
+    if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
+      ++i;
+      continue;
+    }
+    if (c == '%' && line_start) {  // a comment line (instruction files)
+      while (i < text.size() && text[i] != '\n') ++i;
+      continue;
+    }
+    line_start = false;
+    Token token;
+    token.begin = static_cast<std::uint32_t>(i);
+    if (isLetter(c)) {
+      std::size_t j = i + 1;
+      while (j < text.size() &&
+             (isLetter(text[j]) || ((text[j] == '-' || text[j] == '\'') && j + 1 < text.size() && isLetter(text[j + 1]))))
+        ++j;
+      token.kind = Tok::Word;
+      for (std::size_t k = i; k < j; ++k) token.text += static_cast<char>(std::tolower(static_cast<unsigned char>(text[k])));
+      i = j;
+    } else if (isDigit(c)) {
+      std::size_t j = i;
+      std::int64_t value = 0;
+      while (j < text.size() && isDigit(text[j])) {
+        value = value * 10 + (text[j] - '0');
+        if (value > kNumberCap) value = kNumberCap;
+        ++j;
+      }
+      token.kind = Tok::Number;
+      token.value = value;
+      // 1st, 2nd, 3rd, 4th (any of the four suffixes is accepted: "2th" still says "second").
+      if (j + 1 < text.size() + 1 && j + 2 <= text.size()) {
+        std::string suffix;
+        suffix += static_cast<char>(std::tolower(static_cast<unsigned char>(text[j])));
+        suffix += static_cast<char>(std::tolower(static_cast<unsigned char>(text[j + 1])));
+        bool word_ends = j + 2 == text.size() || !isLetter(text[j + 2]);
+        if (word_ends && (suffix == "st" || suffix == "nd" || suffix == "rd" || suffix == "th")) {
+          token.ordinal = true;
+          j += 2;
+        }
+      }
+      token.text = std::string(text.substr(i, j - i));
+      i = j;
+    } else if (c == ',' || c == ';' || c == '.' || c == '!' || c == '?' || c == ':') {
+      token.kind = c == ',' ? Tok::Comma : (c == ';' || c == ':') ? Tok::Semicolon : Tok::Period;
+      token.text = std::string(1, c);
+      ++i;
+    } else {
+      // One character (a whole UTF-8 sequence counts as one).
+      std::size_t j = i + 1;
+      if (static_cast<unsigned char>(c) >= 0xC0)
+        while (j < text.size() && (static_cast<unsigned char>(text[j]) & 0xC0) == 0x80) ++j;
+      token.kind = Tok::Other;
+      token.text = std::string(text.substr(i, j - i));
+      i = j;
+    }
+    token.end = static_cast<std::uint32_t>(i);
+    out.push_back(std::move(token));
+  }
+  Token end;
+  end.kind = Tok::End;
+  end.begin = end.end = static_cast<std::uint32_t>(text.size());
+  out.push_back(end);
+  return out;
+}
+
+}  // namespace humanav::frontend::instruction
