@@ -185,7 +185,10 @@ std::string describeResultToText(const DescribeResult& result) {
     const Reading& reading = result.alternatives[i];
     out += "  " + std::to_string(i + 1) + ". " + ir::formatManeuverSequence(reading.maneuvers) + "  (" +
            std::to_string(reading.plans) + (reading.plans == 1 ? " plan" : " plans") + "; junctions: ";
-    for (std::size_t k = 0; k < reading.junctions.size(); ++k) out += (k ? " | " : "") + reading.junctions[k];
+    std::size_t steps = reading.maneuvers.steps.size();
+    if (steps < 20 && reading.junctions.size() == (std::size_t{1} << steps)) out += "any kinds";
+    else
+      for (std::size_t k = 0; k < reading.junctions.size(); ++k) out += (k ? " | " : "") + reading.junctions[k];
     out += ")\n";
   }
   if (result.readings > result.alternatives.size())
