@@ -24,10 +24,12 @@ std::string constraintFiles(const ArgParser& args);
 // Reads the constraints, scenario and KB into a Problem. `status` receives the exit code on failure
 // (usage: bad flag values or unreadable files; errors: diagnostics). `stats` (with --stats) records
 // every parse, emit, add, ground and solve. The built-in handbook is taken as compiled at build
-// time unless `kb_ir` asks for its IR (explanations).
+// time unless `kb_ir` asks for its IR (explanations). `extra` (the constraints of --instruction) is
+// added to the constraint files.
 std::optional<planner::Problem> loadPlannerProblem(const ArgParser& args, Session& session, int& status,
                                                    std::optional<int> horizon_override = std::nullopt,
-                                                   solver::Stats* stats = nullptr, bool kb_ir = false);
+                                                   solver::Stats* stats = nullptr, bool kb_ir = false,
+                                                   const ir::Program* extra = nullptr);
 
 // --stats: one line per call ("parse  1.23 ms  ID1.dl") and the totals per phase, for standard error;
 // or the same as JSON {"calls": [...], "total_ms": {...}}. `from`: the first call to include.
