@@ -6,6 +6,7 @@
 
 #include "backend/EmitContext.h"
 #include "ir/Printer.h"
+#include "ir/ProgramText.h"
 
 namespace humanav::backend::detail {
 
@@ -54,22 +55,13 @@ std::string_view builtinText(BuiltinKind k) {
   return ir::spelling(k);
 }
 
+// Strings go through the one function that writes values as program text (ir/ProgramText.h).
 std::string quote(std::string_view s, Family family, EmitContext& context, SourceRange range) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\' || c == '\n') {
-      if (family != Family::Clingo) {
-        // DLV2 strings have no escapes: a quote or backslash inside would end or change the string.
-        context.notExpressible(range, "a string with a quote, backslash or newline",
-                               "DLV and ASP-Core-2 strings have no escapes");
-        return out + "\"";
-      }
-      out += c == '\n' ? std::string("\\n") : std::string("\\") + c;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
+  std::string why;
+  auto style = family == Family::Clingo ? ir::programtext::StringStyle::Clingo : ir::programtext::StringStyle::NoEscapes;
+  if (std::optional<std::string> text = ir::programtext::quoteString(s, style, &why)) return *text;
+  context.notExpressible(range, "a string with a quote, backslash, line break, control byte or NUL", why);
+  return "\"\"";
 }
 
 class Printer {
