@@ -32,6 +32,7 @@ int runDescribe(const std::vector<std::string>& argv, CommandContext& context) {
     return args.usageError(context.err, "-n needs a positive number of answer sets, got '" + args.value("-n") + "'");
   auto input = readInputFlags(args, context.err);
   if (!input) return kExitUsage;
+  if (!startPlannerWork(args, *input, context.err)) return kExitUsage;
 
   Session session(context, *input);
   int status = kExitOk;
@@ -51,7 +52,8 @@ int runDescribe(const std::vector<std::string>& argv, CommandContext& context) {
 }
 
 const bool registered =
-    registerCommand({"describe", "read constraints back into words (the maneuvers they mean)", runDescribe});
+    registerCommand({"describe", "read constraints back into words (the maneuvers they mean)", runDescribe,
+                     /*supervised=*/true});
 
 }  // namespace
 }  // namespace humanav::cli

@@ -9,6 +9,7 @@
 #include "backend/ManeuverLowering.h"
 #include "cli/InstructionInput.h"
 #include "cli/PlannerFlags.h"
+#include "cli/Supervisor.h"
 #include "frontend/Instruction.h"
 #include "kb/Scenario.h"
 #include "planner/Verify.h"
@@ -51,6 +52,7 @@ int runTranslate(const std::vector<std::string>& argv, CommandContext& context) 
   args.repeated("--scenario", "FILE", "sensor facts (where a landmark is) for the verification");
   args.option("--traffic", "SIDE", "traffic side for the verification", "right").choices({"right", "left"});
   addInputFlags(args);
+  addLimitFlags(args, "stop the verification after SECONDS");
   args.positionals("TEXT", "the instruction ('-' reads standard input)");
   if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok) return args.exitCode(status, context.out);
   if (args.positional().size() > 1)
@@ -59,6 +61,9 @@ int runTranslate(const std::vector<std::string>& argv, CommandContext& context) 
     return args.usageError(context.err, "give the instruction as TEXT or with --file FILE (one of them)");
   auto input = readInputFlags(args, context.err);
   if (!input) return kExitUsage;
+  auto limits = readLimitFlags(args, context.err);
+  if (!limits) return kExitUsage;
+  startSupervisedWork(*limits, input->diagnostics_format == DiagnosticFormat::Json);
 
   Session session(context, *input);
   std::string text = args.has("--file") ? args.value("--file") : args.positional().front();
@@ -141,7 +146,8 @@ int runTranslate(const std::vector<std::string>& argv, CommandContext& context) 
 }
 
 const bool registered = registerCommand(
-    {"translate", "translate a driving instruction in English into verified constraints", runTranslate});
+    {"translate", "translate a driving instruction in English into verified constraints", runTranslate,
+     /*supervised=*/true});
 
 }  // namespace
 }  // namespace humanav::cli
