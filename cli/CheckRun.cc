@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <ostream>
 #include <sstream>
 
@@ -89,6 +90,12 @@ CheckRun runChecks(Session& session, const CheckFlags& flags, const std::vector<
   if (flags.kb == "builtin") {
     run.knowledge = passes::Knowledge::builtin();
   } else if (!flags.kb.empty()) {
+    std::error_code error;
+    if (std::filesystem::is_directory(flags.kb, error)) {
+      session.diagnostics().report(DiagId::IoError, {}, "cannot read the knowledge base '" + flags.kb + "': it is a directory");
+      run.io_failed = true;
+      return run;
+    }
     auto program = kb::loadHandbook(session.sources(), session.diagnostics(), flags.kb, Dialect::Auto);
     if (!program) {
       run.io_failed = true;

@@ -70,4 +70,21 @@ expect_exit 1 "$HUMANAV" check -Werror "$WORK/empty.lp"
 expect_exit 1 "$HUMANAV" check -Werror=empty-input "$WORK/empty.lp"
 expect_exit 0 "$HUMANAV" check --no-warn=empty-input "$WORK/empty.lp"
 expect_empty "$WORK/out"
+# The check flags (issue 9): --kb, --horizon, --to, --passes none, --time-passes.
+printf ':- not go_straight(2).\n' > "$WORK/kb.lp"
+expect_exit 0 "$HUMANAV" check "$WORK/kb.lp"                 # without --kb: a warning
+expect_contains "$WORK/out" "[undefined-predicate]"
+expect_exit 1 "$HUMANAV" check --kb builtin "$WORK/kb.lp"    # with --kb: an error, and the KB's name
+expect_contains "$WORK/out" "did you mean 'cross_straight/1'?"
+expect_exit 0 "$HUMANAV" check --passes none "$WORK/kb.lp"  # parse only
+expect_empty "$WORK/out"
+expect_exit 2 "$HUMANAV" check --kb "$WORK" "$WORK/kb.lp"    # a directory is no knowledge base
+expect_exit 2 "$HUMANAV" check --kb "$WORK/none.dl" "$WORK/kb.lp"
+expect_exit 2 "$HUMANAV" check --horizon 0 "$WORK/kb.lp"
+expect_exit 2 "$HUMANAV" check --horizon 99999999999999999999 "$WORK/kb.lp"
+expect_exit 2 "$HUMANAV" check --to prolog "$WORK/kb.lp"
+expect_exit 2 "$HUMANAV" check --passes no-such-check "$WORK/kb.lp"
+expect_exit 0 "$HUMANAV" check --time-passes "$WORK/good.lp"
+expect_contains "$WORK/err" "time per check"
+
 finish
