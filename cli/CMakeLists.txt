@@ -9,7 +9,7 @@ foreach(required humanav_frontend humanav_backend humanav_solver)
 endforeach()
 
 file(GLOB humanav_cli_commands CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cc")
-add_library(humanav_cli_lib OBJECT Args.cc Command.cc Session.cc SolveOutput.cc ${humanav_cli_commands})
+add_library(humanav_cli_lib OBJECT Args.cc Command.cc Session.cc SolveOutput.cc KbFlags.cc FileWrite.cc ${humanav_cli_commands})
 target_include_directories(humanav_cli_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(humanav_cli_lib PRIVATE ${HUMANAV_WARNINGS})
 target_compile_definitions(humanav_cli_lib PRIVATE HUMANAV_VERSION="${PROJECT_VERSION}")

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <istream>
 #include <iterator>
@@ -9,6 +10,7 @@
 #include <sstream>
 
 #include "frontend/Reply.h"
+#include "ir/Sarif.h"
 
 namespace humanav::cli {
 
@@ -22,7 +24,7 @@ void addInputFlags(ArgParser& args) {
   args.repeated("--no-warn", "ID", "silence the warning or note ID");
   args.optionalValue("-Werror", "ID", "turn every warning (or only ID) into an error");
   args.option("--diagnostics-format", "FORMAT", "how diagnostics are written to standard error", "text")
-      .choices({"text", "json"});
+      .choices({"text", "json", "sarif"});
 }
 
 static bool checkIds(const std::vector<std::string>& ids, const ArgParser& args, std::ostream& err,
@@ -54,8 +56,10 @@ std::optional<InputOptions> readInputFlags(const ArgParser& args, std::ostream& 
   options.reply = args.has("--reply")      ? ReplyMode::Always
                   : args.has("--no-reply") ? ReplyMode::Never
                                            : ReplyMode::Detect;
-  options.diagnostics_format =
-      args.value("--diagnostics-format") == "json" ? DiagnosticFormat::Json : DiagnosticFormat::Text;
+  std::string format = args.value("--diagnostics-format");
+  options.diagnostics_format = format == "json"    ? DiagnosticFormat::Json
+                               : format == "sarif" ? DiagnosticFormat::Sarif
+                                                   : DiagnosticFormat::Text;
   options.diagnostics.enable = args.values("--warn");
   options.diagnostics.disable = args.values("--no-warn");
   for (const auto& id : args.values("-Werror")) {
@@ -97,6 +101,8 @@ Session::Session(CommandContext& context, InputOptions options)
       diagnostics_(std::make_unique<DiagnosticEngine>(*sources_, options_.diagnostics)) {
   if (options_.diagnostics_format == DiagnosticFormat::Json)
     useJsonOutput(context_.err);
+  else if (options_.diagnostics_format == DiagnosticFormat::Sarif)
+    useSarifOutput(context_.err);
   else
     useTextOutput(context_.err);
 }
@@ -113,6 +119,17 @@ void Session::useTextOutput(std::ostream& out) {
 void Session::useJsonOutput(std::ostream& out) {
   diagnostics_ = std::make_unique<DiagnosticEngine>(*sources_, options_.diagnostics);
   consumer_ = std::make_unique<JsonDiagnosticConsumer>(out);
+  diagnostics_->addConsumer(consumer_.get());
+}
+
+void Session::useSarifOutput(std::ostream& out) {
+  diagnostics_ = std::make_unique<DiagnosticEngine>(*sources_, options_.diagnostics);
+  SarifToolInfo tool;
+  tool.version = HUMANAV_VERSION;
+  std::error_code error;
+  std::filesystem::path cwd = std::filesystem::current_path(error);
+  if (!error) tool.working_directory = cwd.string();
+  consumer_ = std::make_unique<SarifDiagnosticConsumer>(out, std::move(tool));
   diagnostics_->addConsumer(consumer_.get());
 }
 

@@ -29,7 +29,7 @@
 namespace humanav::cli {
 
 enum class ReplyMode : std::uint8_t { Detect, Always, Never };
-enum class DiagnosticFormat : std::uint8_t { Text, Json };
+enum class DiagnosticFormat : std::uint8_t { Text, Json, Sarif };
 
 struct InputOptions {
   frontend::ParseOptions parse;                                  // --from, --allow-scripts, --include-path
@@ -73,6 +73,7 @@ class Session {
 
   void useTextOutput(std::ostream& out);
   void useJsonOutput(std::ostream& out);
+  void useSarifOutput(std::ostream& out);  // SARIF 2.1.0 (ir/Sarif.h), written on finish()
 
   SourceManager& sources() { return *sources_; }
   DiagnosticEngine& diagnostics() { return *diagnostics_; }

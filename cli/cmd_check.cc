@@ -25,7 +25,7 @@ int runCheck(const std::vector<std::string>& argv, CommandContext& context) {
                  "Parses ASP programs (DLV, DLV2/ASP-Core-2, clingo) or raw LLM replies, runs the checks and\n"
                  "reports every problem found at the line and column of the file as given. Diagnostics go\n"
                  "to standard output. Exit status: 0 no errors, 1 errors, 2 usage or I/O error.");
-  args.option("--format", "FORMAT", "diagnostic format", "text").choices({"text", "json"});
+  args.option("--format", "FORMAT", "diagnostic format", "text").choices({"text", "json", "sarif"});
   args.repeated("--passes", "A,B", "run only these checks (names as in --list-passes)");
   args.repeated("--disable-pass", "NAME", "do not run the check NAME");
   args.flag("--list-passes", "print the available checks and exit");
@@ -63,6 +63,8 @@ int runCheck(const std::vector<std::string>& argv, CommandContext& context) {
   Session session(context, *input);
   if (args.value("--format") == "json")
     session.useJsonOutput(context.out);
+  else if (args.value("--format") == "sarif")
+    session.useSarifOutput(context.out);
   else
     session.useTextOutput(context.out);
 

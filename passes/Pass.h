@@ -10,10 +10,13 @@
 
 namespace humanav::passes {
 
+struct SolverContext;  // passes/SolverAnalysis.h
+
 struct PassContext {
   const SourceManager& sources;
   DiagnosticEngine& diagnostics;
   Dialect dialect = Dialect::Auto;  // the dialect the program was read as
+  SolverContext* solver = nullptr;  // with --kb: the knowledge base and scenarios (solver-backed checks)
 };
 
 class Pass {

@@ -59,6 +59,8 @@ struct CaseSpec {
   std::vector<std::string> command = {"check"};
   std::vector<std::string> args;
   std::optional<int> exit_code;
+  std::vector<std::string> fix_args;  // humanav-fix-args: for the NAME.fixed sidecar
+  std::string expect;                 // humanav-expect: the sequence `verify` must call NAME.fixed correct for
 };
 
 std::string readFile(const fs::path& path) {
@@ -95,6 +97,12 @@ CaseSpec readSpec(const std::string& text) {
       spec.command = splitWords(directive(line, "humanav-command:"));
     if (line.find("humanav-args:") != std::string::npos) spec.args = splitWords(directive(line, "humanav-args:"));
     if (line.find("humanav-exit:") != std::string::npos) spec.exit_code = std::stoi(directive(line, "humanav-exit:"));
+    if (line.find("humanav-fix-args:") != std::string::npos)
+      spec.fix_args = splitWords(directive(line, "humanav-fix-args:"));
+    if (line.find("humanav-expect:") != std::string::npos) {
+      auto words = splitWords(directive(line, "humanav-expect:"));
+      if (!words.empty()) spec.expect = words.front();
+    }
     for (std::sregex_iterator it(line.begin(), line.end(), expectation), end; it != end; ++it) {
       const std::smatch& m = *it;
       Expectation e;
@@ -263,7 +271,9 @@ int main(int argc, char** argv) {
   // 1. Diagnostics, as JSON.
   // The format flag goes right after the subcommand, so that the case's own flags may end with one
   // that takes the case file as its value (`--constraints`).
-  bool is_check = spec.command.front() == "check";
+  // check and gate print their diagnostics on standard output with --format json; the others on
+  // standard error with --diagnostics-format json.
+  bool is_check = spec.command.front() == "check" || spec.command.front() == "gate";
   std::vector<std::string> command = {humanav.string(), spec.command.front()};
   if (is_check)
     command.insert(command.end(), {"--format", "json"});
@@ -352,6 +362,31 @@ int main(int argc, char** argv) {
       compareSidecar(stem.string() + ".sol", ours, update, failures);
       if (argc == 4) checkWithClingo(argv[3], humanav, spec, name, directory, doc, ours, failures);
     }
+  }
+  // NAME.fixed: the program `humanav fix` writes; with humanav-expect, `verify` must call it correct.
+  fs::path fixed = stem.string() + ".fixed";
+  if (fs::exists(fixed)) {
+    std::vector<std::string> c = {humanav.string(), "fix"};
+    c.insert(c.end(), spec.fix_args.begin(), spec.fix_args.end());
+    c.push_back(name);
+    Run r = run(c, directory);
+    if (r.status != 0 && r.status != 1) {
+      ++failures;
+      std::cout << "FAIL: fix exited " << r.status << ":\n" << r.err;
+    } else {
+      compareSidecar(fixed, r.out, update, failures);
+    }
+    if (!spec.expect.empty()) {
+      Run v = run({humanav.string(), "verify", "--constraints", fixed.filename().string(), "--expect", spec.expect}, directory);
+      if (v.status != 0) {
+        ++failures;
+        std::cout << "FAIL: verify does not call " << fixed.filename().string() << " correct for " << spec.expect
+                  << " (exit " << v.status << "):\n" << v.out << v.err;
+      }
+    }
+  } else if (!spec.expect.empty()) {
+    ++failures;
+    std::cout << "FAIL: humanav-expect without a " << fixed.filename().string() << " sidecar\n";
   }
   if (failures == 0) std::cout << "PASS: " << name << "\n";
   return failures == 0 ? 0 : 1;

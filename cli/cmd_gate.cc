@@ -1,0 +1,295 @@
+// `humanav gate`: the check a CI job or a vehicle's deployment step runs before constraints go to
+// the car. Stages: parse (in the target dialect), lint (every check, with the knowledge base),
+// consistent (a plan exists with the KB in every scenario), meaning (with --expect: the verdict of
+// `verify` is "correct" in every scenario). Exit 0 when every stage passed, 1 when one failed, 2 usage.
+#ifdef HUMANAV_HAVE_PLANNER
+#include <ostream>
+#include <sstream>
+
+#include "cli/KbFlags.h"
+#include "planner/Planner.h"
+#include "planner/Verify.h"
+#include "solver/Solver.h"
+
+namespace humanav::cli {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+struct Stage {
+  std::string name;
+  bool passed = false;
+  bool skipped = false;
+  std::string summary;  // one line for the text report
+  std::vector<std::string> lines;  // further lines (conflicts, counterexamples)
+  Json detail;
+};
+
+Json scenarioName(const std::string& name) { return name.empty() ? Json(nullptr) : Json(name); }
+std::string inScenario(const std::string& name) { return name.empty() ? "" : " (scenario " + name + ")"; }
+
+// The statements of the smallest set that leaves no plan (constraints first, else scenario facts).
+std::vector<planner::ConflictEntry> conflictOf(const planner::Problem& problem, Session& session) {
+  // The statements are solved here without their source map: their warnings were reported, with
+  // locations, by the solve that found no plan; errors and time-outs are passed on.
+  DiagnosticEngine quiet(session.sources());
+  CollectingDiagnosticConsumer collected;
+  quiet.addConsumer(&collected);
+  auto forward = [&] {
+    quiet.flush();
+    for (const Diagnostic& d : collected.diagnostics)
+      if (d.severity >= Severity::Error || d.diag == DiagId::SolverTimeout)
+        session.diagnostics().report(d.diag, d.range, d.message).notes = d.notes;
+    collected.diagnostics.clear();
+  };
+  std::vector<planner::ConflictEntry> conflict;
+  std::string kb = problem.kbEmitted().text + "\n" + problem.horizonText() + "\n" + planner::inputDefinitions();
+  std::vector<std::string> groups;
+  for (const auto& constraint : problem.constraints()) groups.push_back(constraint.clingo);
+  auto core = solver::minimalConflict(kb + "\n" + problem.scenarioText(), groups, quiet);
+  forward();
+  if (core && !core->empty()) {
+    for (std::size_t index : *core)
+      conflict.push_back(planner::conflictEntry(problem.constraints()[index].range, session.sources()));
+    return conflict;
+  }
+  std::vector<std::string> facts;
+  for (const auto& fact : problem.scenarioFacts()) facts.push_back(fact.atom + ".");
+  auto fact_core = solver::minimalConflict(kb, facts, quiet);
+  forward();
+  if (fact_core)
+    for (std::size_t index : *fact_core)
+      conflict.push_back(planner::conflictEntry(problem.scenarioFacts()[index].range, session.sources()));
+  return conflict;
+}
+
+Stage consistentStage(KbSetup& setup, Session& session) {
+  Stage stage{"consistent", true, false, "", {}, Json::array()};
+  std::size_t failed = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < setup.problems.size(); ++i) {
+    if (setup.longer_route[i]) continue;  // only for the subsumed and no-effect checks
+    ++n;
+    const planner::Problem& problem = setup.problems[i];
+    const std::string& name = setup.scenario_names[i];
+    planner::GroundProblem ground(problem, session.diagnostics());
+    Json entry;
+    entry["scenario"] = scenarioName(name);
+    if (!ground.ground()) {
+      entry["consistent"] = false;
+      entry["error"] = "the program could not be grounded";
+      stage.lines.push_back("the program could not be grounded" + inScenario(name));
+      stage.passed = false;
+      ++failed;
+      stage.detail.push_back(entry);
+      continue;
+    }
+    auto plans = planner::collectPlans(ground, {}, 1);
+    bool consistent = plans.status == solver::SolveStatus::Satisfiable;
+    entry["consistent"] = consistent;
+    if (!consistent) {
+      stage.passed = false;
+      ++failed;
+      auto conflict = conflictOf(problem, session);
+      entry["conflict"] = planner::conflictToJson(conflict);
+      stage.lines.push_back("no plan with the knowledge base" + inScenario(name) + "; smallest conflicting set:");
+      for (const auto& c : conflict) stage.lines.push_back("  " + planner::conflictEntryToText(c));
+    }
+    stage.detail.push_back(entry);
+  }
+  stage.summary = stage.passed ? (n == 1 ? "a plan exists with the knowledge base"
+                                         : "a plan exists with the knowledge base in each of the " + std::to_string(n) + " scenarios")
+                               : (n == 1 ? "no plan exists with the knowledge base"
+                                         : "no plan in " + std::to_string(failed) + " of the " + std::to_string(n) + " scenarios");
+  return stage;
+}
+
+Stage meaningStage(KbSetup& setup, Session& session, const ir::ManeuverSequence& expected, const std::string& text) {
+  Stage stage{"meaning", true, false, "", {}, Json::array()};
+  std::vector<std::string> verdicts;
+  for (std::size_t i = 0; i < setup.problems.size(); ++i) {
+    if (setup.longer_route[i]) continue;
+    const std::string& name = setup.scenario_names[i];
+    auto result = planner::verify(setup.problems[i], expected, session.sources(), session.diagnostics());
+    Json entry;
+    entry["scenario"] = scenarioName(name);
+    if (!result) {
+      entry["verdict"] = nullptr;
+      stage.passed = false;
+      stage.lines.push_back("the verification could not be completed" + inScenario(name));
+      stage.detail.push_back(entry);
+      continue;
+    }
+    Json verdict = planner::verifyResultToJson(*result);
+    for (auto& [key, value] : verdict.items()) entry[key] = value;
+    stage.detail.push_back(entry);
+    verdicts.push_back(std::string(planner::verdictName(result->verdict)));
+    if (result->verdict != planner::Verdict::Correct) {
+      stage.passed = false;
+      std::string report = planner::verifyResultToText(*result);
+      std::istringstream lines(report);
+      bool first = true;
+      for (std::string line; std::getline(lines, line);) {
+        stage.lines.push_back((first ? "" : "  ") + line + (first ? inScenario(name) : ""));
+        first = false;
+      }
+    }
+  }
+  stage.summary = stage.passed ? "the constraints mean " + text + " (verdict: correct)"
+                               : "the constraints do not mean " + text;
+  return stage;
+}
+
+void printText(std::ostream& out, bool passed, const std::vector<Stage>& stages) {
+  std::size_t failed = 0;
+  for (const auto& s : stages) failed += (!s.passed && !s.skipped) ? 1 : 0;
+  out << "gate: " << (passed ? "passed" : "FAILED");
+  if (!passed) out << " (" << failed << " of " << stages.size() << " stages failed)";
+  out << "\n";
+  for (const auto& s : stages) {
+    std::string name = s.name + std::string(s.name.size() < 11 ? 11 - s.name.size() : 1, ' ');
+    out << "  " << name << (s.skipped ? "skipped" : s.passed ? "passed " : "FAILED ") << "  " << s.summary << "\n";
+    for (const auto& line : s.lines) out << "               " << line << "\n";
+  }
+}
+
+Json stagesJson(const std::vector<Stage>& stages) {
+  Json all = Json::array();
+  for (const auto& s : stages) {
+    Json j;
+    j["name"] = s.name;
+    j["passed"] = s.passed;
+    if (s.skipped) j["skipped"] = true;
+    j["summary"] = s.summary;
+    j["detail"] = s.detail;
+    all.push_back(std::move(j));
+  }
+  return all;
+}
+
+int runGate(const std::vector<std::string>& argv, CommandContext& context) {
+  ArgParser args("gate", "humanav gate --constraints FILE [--expect SEQ] [--scenario FILE]... [options]",
+                 "The deployment gate: passes only when the constraints parse in the target dialect with no\n"
+                 "error (warnings too with -Werror), pass every check with the knowledge base, leave a plan\n"
+                 "in every scenario given (or with no scenario), and, with --expect, mean the intended sequence\n"
+                 "(the verdict of 'verify' is 'correct' in every scenario). Stages: parse, lint, consistent,\n"
+                 "meaning. The horizon defaults to the length of --expect or the largest junction the\n"
+                 "constraints name. Exit status: 0 passed, 1 failed, 2 usage or I/O error.");
+  args.repeated("--constraints", "FILE", "constraints (any dialect, or a raw LLM reply); '-' reads standard input");
+  args.option("--expect", "STEPS", "the intended maneuvers, comma-separated (as for verify)");
+  args.option("--to", "DIALECT", "the target dialect the constraints must parse in").choices({"clingo", "dlv", "dlv2", "core2"});
+  args.option("--format", "FORMAT", "report format", "text").choices({"text", "json", "sarif"});
+  addKbFlags(args, "builtin");
+  addInputFlags(args);
+  if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok) return args.exitCode(status, context.out);
+  if (!args.has("--constraints")) return args.usageError(context.err, "--constraints is required");
+  std::optional<ir::ManeuverSequence> expected;
+  if (args.has("--expect")) {
+    std::string error;
+    expected = ir::parseManeuverList(args.value("--expect"), &error);
+    if (!expected) return args.usageError(context.err, "--expect: " + error);
+  }
+  if (args.has("--horizon") && !parseCount(args.value("--horizon")))
+    return args.usageError(context.err, "--horizon needs a number of junctions, got '" + args.value("--horizon") + "'");
+  auto input = readInputFlags(args, context.err);
+  if (!input) return kExitUsage;
+  std::optional<Dialect> target;
+  if (args.has("--to")) target = parseDialect(args.value("--to"));
+
+  std::string format = args.value("--format");
+  std::ostringstream diagnostics_text;
+  Session session(context, *input);
+  if (format == "json") session.useJsonOutput(diagnostics_text);
+  else if (format == "sarif") session.useSarifOutput(diagnostics_text);
+  else session.useTextOutput(diagnostics_text);
+
+  std::vector<Stage> stages;
+  ir::Program program;
+  bool io_failed = false;
+  std::size_t before = session.diagnostics().errorCount();
+  for (const auto& path : args.values("--constraints")) {
+    auto file = session.read(path);
+    if (!file) {
+      io_failed = true;
+      continue;
+    }
+    session.parse(*file, target, program);
+  }
+  if (io_failed) {
+    session.finish();
+    context.err << diagnostics_text.str();
+    return kExitUsage;
+  }
+  Stage parse{"parse", session.diagnostics().errorCount() == before, false, "", {}, Json()};
+  std::string dialect(dialectName(target ? *target : program.dialect));
+  parse.detail = Json{{"statements", program.statements.size()}, {"dialect", dialect},
+                      {"errors", session.diagnostics().errorCount() - before}};
+  parse.summary = parse.passed ? std::to_string(program.statements.size()) + " statements read as " + dialect
+                               : std::to_string(session.diagnostics().errorCount() - before) + " errors reading them as " + dialect;
+  stages.push_back(parse);
+
+  int status = kExitOk;
+  int at_least = expected ? static_cast<int>(expected->steps.size()) : 1;
+  std::optional<KbSetup> setup;
+  if (parse.passed) {
+    auto horizon = horizonOf(args, program, at_least);
+    if (horizon && expected && *horizon < at_least)
+      return args.usageError(context.err, "--horizon " + std::to_string(*horizon) + " is shorter than the " +
+                                              std::to_string(at_least) + " expected steps");
+    setup = loadKbSetup(args, session, program, horizon.value_or(at_least), status);
+    if (!setup && status == kExitUsage) {
+      session.finish();
+      context.err << diagnostics_text.str();
+      return kExitUsage;
+    }
+  }
+  if (setup) {
+    std::size_t errors_before = session.diagnostics().errorCount();
+    std::size_t warnings_before = session.diagnostics().warningCount();
+    runAllChecks(program, session, &setup->solverContext());
+    std::size_t errors = session.diagnostics().errorCount() - errors_before;
+    std::size_t warnings = session.diagnostics().warningCount() - warnings_before;
+    Stage lint{"lint", errors == 0, false, "", {}, Json{{"errors", errors}, {"warnings", warnings}}};
+    lint.summary = std::to_string(errors) + " errors, " + std::to_string(warnings) + " warnings (horizon " +
+                   std::to_string(setup->horizon) + ")";
+    stages.push_back(lint);
+    stages.push_back(consistentStage(*setup, session));
+    if (expected) stages.push_back(meaningStage(*setup, session, *expected, ir::formatManeuverSequence(*expected)));
+  } else {
+    std::string why = parse.passed ? "the knowledge base or a scenario could not be loaded" : "the parse stage failed";
+    for (const char* name : {"lint", "consistent", "meaning"}) {
+      if (std::string(name) == "meaning" && !expected) continue;
+      stages.push_back(Stage{name, false, true, "not run: " + why, {}, Json(nullptr)});
+    }
+  }
+  bool passed = std::all_of(stages.begin(), stages.end(), [](const Stage& s) { return s.passed; });
+  session.finish();
+
+  if (format == "text") {
+    context.out << diagnostics_text.str();
+    printText(context.out, passed, stages);
+  } else if (format == "json") {
+    Json doc = Json::parse(diagnostics_text.str(), nullptr, false);
+    Json out;
+    out["passed"] = passed;
+    out["stages"] = stagesJson(stages);
+    out["diagnostics"] = doc.is_discarded() ? Json::array() : doc["diagnostics"];
+    context.out << out.dump(2) << "\n";
+  } else {
+    Json log = Json::parse(diagnostics_text.str(), nullptr, false);
+    if (!log.is_discarded() && log.contains("runs")) {
+      Json& run = log["runs"][0];
+      run["invocations"] = Json::array({Json{{"executionSuccessful", true}, {"exitCode", passed ? 0 : 1}}});
+      run["properties"] = Json{{"passed", passed}, {"stages", stagesJson(stages)}};
+    }
+    context.out << log.dump(2) << "\n";
+  }
+  return passed ? kExitOk : kExitErrors;
+}
+
+const bool registered =
+    registerCommand({"gate", "the deployment gate: parse, lint, consistency and meaning of constraints", runGate});
+
+}  // namespace
+}  // namespace humanav::cli
+#endif  // HUMANAV_HAVE_PLANNER

@@ -1,0 +1,41 @@
+#include "passes/checks/SubsumedConstraint.h"
+
+#include <fmt/format.h>
+
+#include "passes/SolverAnalysis.h"
+
+namespace humanav::passes {
+namespace {
+
+class SubsumedConstraintCheck : public Pass {
+ public:
+  std::string_view name() const override { return "subsumed-constraint"; }
+  std::string_view description() const override {
+    return "constraints implied by other constraints or by the knowledge base (with --kb)";
+  }
+  std::vector<DiagId> reports() const override { return {DiagId::SubsumedConstraint}; }
+
+  void runOnProgram(ir::Program& program, PassContext& context) override {
+    if (!context.solver) return;
+    const SolverFindings& findings = context.solver->findings(program.dialect, context.diagnostics);
+    for (const StatementFinding& f : findings.subsumed) {
+      bool by_kb = f.because.empty();
+      auto& d = context.diagnostics.report(
+          DiagId::SubsumedConstraint, f.range,
+          by_kb ? "this constraint is implied by the knowledge base: it never removes an answer set"
+                : fmt::format("this constraint is implied by {}: it never removes an answer set they leave",
+                              f.because.size() == 1 ? "another statement" : "other statements"));
+      for (const SourceRange& other : f.because)
+        d.note(fmt::format("implied by '{}'", context.sources.text(other)), other);
+      if (by_kb) d.note(f.reason);
+      d.note("removing it leaves the same answer sets ('humanav fix' removes it)");
+      d.fix(f.range, "");
+    }
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Pass> createSubsumedConstraintCheck() { return std::make_unique<SubsumedConstraintCheck>(); }
+
+}  // namespace humanav::passes

@@ -1,0 +1,80 @@
+# `humanav gate`: the paper's Listing 1 passes, the reversed ID1 and the Groq-style contradiction
+# fail with the reason; JSON and SARIF reports; usage errors.
+. "$(dirname "$0")/lib.sh"
+ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+PAPER="$ROOT/examples/paper"
+
+expect_exit 0 "$HUMANAV" gate --constraints "$PAPER/ID1.dl" --expect left,straight,right
+expect_contains "$WORK/out" "gate: passed"
+expect_contains "$WORK/out" "meaning    passed"
+expect_contains "$WORK/out" "(verdict: correct)"
+
+# Reversed order: parses, is consistent, but means something else.
+expect_exit 1 "$HUMANAV" gate --constraints "$PAPER/ID1-reversed.dl" --expect left,straight,right
+expect_contains "$WORK/out" "gate: FAILED (1 of 4 stages failed)"
+expect_contains "$WORK/out" "consistent passed"
+expect_contains "$WORK/out" "meaning    FAILED"
+expect_contains "$WORK/out" "verdict: wrong"
+expect_contains "$WORK/out" "counterexample (admitted, breaks the sequence): 1 intersection: right"
+
+# Groq-style: straight and right both demanded at junction 1 leaves no plan.
+expect_exit 1 "$HUMANAV" gate --constraints "$PAPER/ID0-contradiction.dl" --expect straight,right
+expect_contains "$WORK/out" "consistent FAILED"
+expect_contains "$WORK/out" "no plan with the knowledge base; smallest conflicting set:"
+expect_contains "$WORK/out" "ID0-contradiction.dl:3: :- not cross_straight(1)."
+expect_contains "$WORK/out" "ID0-contradiction.dl:5: :- not cross_right(1)."
+expect_contains "$WORK/out" "[contradiction]"
+
+# JSON: the documented shape.
+expect_exit 1 "$HUMANAV" gate --format json --constraints "$PAPER/ID1-reversed.dl" --expect left,straight,right
+expect_json "$WORK/out"
+if have_python; then
+  python3 - "$WORK/out" <<'PY' || fail "gate JSON differs from the documented shape"
+import json, sys
+doc = json.load(open(sys.argv[1]))
+assert set(doc) == {"passed", "stages", "diagnostics"}, set(doc)
+assert doc["passed"] is False
+names = [s["name"] for s in doc["stages"]]
+assert names == ["parse", "lint", "consistent", "meaning"], names
+for s in doc["stages"]:
+    assert {"name", "passed", "detail"} <= set(s), s
+meaning = doc["stages"][3]
+assert meaning["passed"] is False and meaning["detail"][0]["verdict"] == "wrong", meaning
+PY
+fi
+expect_exit 0 "$HUMANAV" gate --format json --constraints "$PAPER/ID1.dl" --expect left,straight,right
+expect_contains "$WORK/out" '"passed": true'
+
+# Without --expect there is no meaning stage.
+expect_exit 0 "$HUMANAV" gate --constraints "$PAPER/ID2.dl"
+if grep -q "meaning" "$WORK/out"; then fail "a meaning stage without --expect"; fi
+
+# The target dialect: ID1 is DLV; read as clingo its #count{...} spacing is fine but DLV-only
+# syntax is not. A DLV disjunction fails the parse stage for clingo.
+printf 'cross_left(1) v cross_right(1) :- step(1).\n' > "$WORK/disj.dl"
+expect_exit 1 "$HUMANAV" gate --to clingo --constraints "$WORK/disj.dl"
+expect_contains "$WORK/out" "parse      FAILED"
+expect_contains "$WORK/out" "lint       skipped"
+
+# -Werror: a warning fails the lint stage. A constraint that can never fire (junction 7 of 3).
+printf ':- not cross_left(1).\n:- cross_right(7), step(3).\n' > "$WORK/vacuous.lp"
+expect_exit 0 "$HUMANAV" gate --horizon 3 --constraints "$WORK/vacuous.lp"
+expect_contains "$WORK/out" "[vacuous-constraint]"
+expect_exit 1 "$HUMANAV" gate -Werror --horizon 3 --constraints "$WORK/vacuous.lp"
+expect_contains "$WORK/out" "lint       FAILED"
+
+# Scenarios: consistent in each one; a roundabout-only "exit 5" cannot happen.
+expect_exit 0 "$HUMANAV" gate --constraints "$PAPER/ID1.dl" --expect left,straight,right \
+  --scenario "$ROOT/examples/scenarios/roundabout-ahead.jsonl"
+expect_contains "$WORK/out" "gate: passed"
+
+# Usage errors: exit 2.
+expect_exit 2 "$HUMANAV" gate
+expect_exit 2 "$HUMANAV" gate --constraints "$PAPER/ID1.dl" --expect sideways
+expect_exit 2 "$HUMANAV" gate --constraints "$WORK/missing.dl"
+expect_exit 2 "$HUMANAV" gate --constraints "$PAPER/ID1.dl" --horizon many
+expect_exit 2 "$HUMANAV" gate --constraints "$PAPER/ID1.dl" --expect left,straight,right --horizon 2
+expect_exit 2 "$HUMANAV" gate --constraints "$PAPER/ID1.dl" --scenario "$WORK/missing.jsonl"
+expect_exit 2 "$HUMANAV" gate --constraints "$WORK"
+
+finish
