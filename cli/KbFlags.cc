@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "kb/Scenario.h"
 #include "kb/Schema.h"
 #include "passes/PassManager.h"
 
@@ -15,17 +14,17 @@ void addKbFlags(ArgParser& args, const std::string& kb_default) {
   args.option("--traffic", "SIDE", "traffic side", "right").choices({"right", "left"});
 }
 
-std::string kbFileOf(const ArgParser& args) {
-  std::string kb = args.value("--kb");
-  return kb == "builtin" ? std::string() : kb;
+std::string kbFileOf(const std::string& kb) { return kb == "builtin" ? std::string() : kb; }
+
+std::optional<int> kbHorizonFlag(const ArgParser& args) {
+  if (!args.has("--horizon")) return 0;
+  auto value = parseCount(args.value("--horizon"));
+  if (!value || *value < 1 || *value > 10000) return std::nullopt;
+  return static_cast<int>(*value);
 }
 
-std::optional<int> horizonOf(const ArgParser& args, const ir::Program& program, int at_least) {
-  if (args.has("--horizon")) {
-    auto value = parseCount(args.value("--horizon"));
-    if (!value || *value > 10000) return std::nullopt;
-    return static_cast<int>(*value);
-  }
+int horizonOf(int given, const ir::Program& program, int at_least) {
+  if (given > 0) return given;
   std::int64_t largest = std::max(1, at_least);
   const kb::Schema& schema = kb::Schema::builtin();
   for (const auto& statement : program.statements)
@@ -41,6 +40,12 @@ std::optional<int> horizonOf(const ArgParser& args, const ir::Program& program, 
   return static_cast<int>(largest);
 }
 
+std::vector<planner::SensorFact> sensorFacts(const kb::Scenario& scenario) {
+  std::vector<planner::SensorFact> facts;
+  for (const auto& fact : scenario.facts) facts.push_back({fact.text(), fact.statement.range});
+  return facts;
+}
+
 passes::SolverContext& KbSetup::solverContext() {
   if (!context_) {
     context_.emplace();
@@ -51,45 +56,24 @@ passes::SolverContext& KbSetup::solverContext() {
   return *context_;
 }
 
-std::optional<KbSetup> loadKbSetup(const ArgParser& args, Session& session, const ir::Program& program, int horizon,
-                                   int& status) {
+std::optional<KbSetup> loadKbSetup(Session& session, const ir::Program& program, const KbRequest& request) {
   KbSetup setup;
-  setup.horizon = horizon;
+  setup.horizon = request.horizon;
   planner::ProblemOptions base;
-  base.horizon = horizon;
-  base.kb_file = kbFileOf(args);
-  base.traffic = args.value("--traffic") == "left" ? planner::Traffic::Left : planner::Traffic::Right;
+  base.horizon = request.horizon;
+  base.kb_file = kbFileOf(request.kb);
+  base.traffic = request.traffic;
   base.constraints_dialect = program.dialect;
   base.constraint_programs.push_back(program);
-  kb::ScenarioOptions scenario_options;
-  scenario_options.horizon = horizon;
-  scenario_options.dialect = session.options().parse.dialect;
-  std::vector<std::pair<std::string, std::vector<planner::SensorFact>>> scenarios;
-  for (const auto& path : args.values("--scenario")) {
-    auto scenario = kb::loadScenarioFile(path, session.sources(), session.diagnostics(), scenario_options);
-    if (!scenario) {
-      status = kExitUsage;
-      return std::nullopt;
-    }
-    std::vector<planner::SensorFact> facts;
-    for (const auto& fact : scenario->facts) facts.push_back({fact.text(), fact.statement.range});
-    scenarios.emplace_back(path, std::move(facts));
-  }
-  if (session.diagnostics().hasErrors()) {
-    status = kExitErrors;
-    return std::nullopt;
-  }
+  auto scenarios = request.scenarios;
   if (scenarios.empty()) scenarios.emplace_back("", std::vector<planner::SensorFact>{});
   for (bool longer : {false, true})
-    for (auto& [name, facts] : scenarios) {
+    for (const auto& [name, facts] : scenarios) {
       planner::ProblemOptions options = base;
       options.scenario = facts;
-      if (longer) options.horizon = horizon + 2;
+      if (longer) options.horizon = request.horizon + 2;
       auto problem = planner::Problem::load(options, session.sources(), session.diagnostics());
-      if (!problem) {
-        status = kExitErrors;
-        return std::nullopt;
-      }
+      if (!problem) return std::nullopt;
       setup.problems.push_back(std::move(*problem));
       setup.scenario_names.push_back(name);
       setup.longer_route.push_back(longer);
@@ -97,16 +81,39 @@ std::optional<KbSetup> loadKbSetup(const ArgParser& args, Session& session, cons
   return setup;
 }
 
-}  // namespace humanav::cli
+std::optional<KbRequest> kbRequestFromFlags(const ArgParser& args, Session& session, int horizon) {
+  KbRequest request;
+  request.kb = args.value("--kb").empty() ? "builtin" : args.value("--kb");
+  request.horizon = horizon;
+  request.traffic = args.value("--traffic") == "left" ? planner::Traffic::Left : planner::Traffic::Right;
+  kb::ScenarioOptions scenario_options;
+  scenario_options.horizon = horizon;
+  scenario_options.dialect = session.options().parse.dialect;
+  for (const auto& path : args.values("--scenario")) {
+    auto scenario = kb::loadScenarioFile(path, session.sources(), session.diagnostics(), scenario_options);
+    if (!scenario) return std::nullopt;
+    request.scenarios.emplace_back(path, sensorFacts(*scenario));
+  }
+  return request;
+}
 
-namespace humanav::cli {
-
-std::size_t runAllChecks(ir::Program& program, Session& session, passes::SolverContext* solver) {
+std::size_t runAllChecks(ir::Program& program, Session& session, const passes::Knowledge* knowledge,
+                         passes::SolverContext* solver, std::optional<Dialect> target, int horizon) {
   std::size_t before = session.diagnostics().errorCount();
-  auto manager = passes::PassManager::create({});
+  passes::PassManagerOptions options;
+  options.diagnostics = &session.options().diagnostics;
+  auto manager = passes::PassManager::create(options);
   if (!manager) return 0;
-  passes::PassContext context{session.sources(), session.diagnostics(), program.dialect, solver};
-  manager->runOnProgram(program, context);
+  passes::AnalysisManager analyses;
+  passes::PassContext context{session.sources(), session.diagnostics(), analyses, Dialect::Auto, Dialect::Auto, std::nullopt, nullptr, 0, false, nullptr};
+  context.dialect = program.dialect;
+  context.requested = session.options().parse.dialect;
+  context.target = target;
+  context.knowledge = knowledge;
+  context.horizon = horizon;
+  context.allow_scripts = session.options().parse.allow_scripts;
+  context.solver = solver;
+  manager->run(program, context);
   return session.diagnostics().errorCount() - before;
 }
 

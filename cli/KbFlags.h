@@ -1,28 +1,44 @@
-// The knowledge-base flags of `fix` and `gate` (--kb builtin|FILE, --horizon N, --scenario FILE...,
-// --traffic) and the solver context of the solver-backed checks built from them: one planner
-// problem per scenario (or one without), each holding the whole program.
+// The knowledge-base problems of the solver-backed checks, for `check`, `fix` and `gate` with --kb:
+// one planner problem per scenario (or one without) holding the whole program, and one more per
+// scenario on a route two junctions longer (for the subsumed and no-effect checks). Also the flags
+// fix and gate add for them, and one run of every check over a program in memory.
 #pragma once
 
 #include <deque>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cli/Session.h"
+#include "kb/Scenario.h"
+#include "passes/Knowledge.h"
 #include "passes/SolverAnalysis.h"
 #include "planner/Problem.h"
 
 namespace humanav::cli {
 
-// --kb, --horizon, --scenario, --traffic. `kb_default` is shown in --help ("" = no KB checks).
+// --kb, --horizon, --scenario, --traffic (fix and gate). `kb_default` is shown in --help.
 void addKbFlags(ArgParser& args, const std::string& kb_default);
 
-// The horizon: --horizon when given, else the largest junction number in a KB step argument of the
+// The horizon: `given` when > 0, else the largest junction number in a KB step argument of the
 // program (`cross_left(3)` names junction 3), at least `at_least` and at least 1.
-std::optional<int> horizonOf(const ArgParser& args, const ir::Program& program, int at_least = 1);
+int horizonOf(int given, const ir::Program& program, int at_least = 1);
+// --horizon as a number: 0 when not given, nullopt when malformed.
+std::optional<int> kbHorizonFlag(const ArgParser& args);
 
 // The KB file of --kb: "" for the built-in handbook ("builtin" or not given).
-std::string kbFileOf(const ArgParser& args);
+std::string kbFileOf(const std::string& kb);
+
+struct KbRequest {
+  std::string kb;  // "builtin" or a file
+  int horizon = 1;
+  planner::Traffic traffic = planner::Traffic::Right;
+  std::vector<std::pair<std::string, std::vector<planner::SensorFact>>> scenarios;  // name, facts
+};
+
+// The facts of a loaded scenario, for a KbRequest.
+std::vector<planner::SensorFact> sensorFacts(const kb::Scenario& scenario);
 
 struct KbSetup {
   std::deque<planner::Problem> problems;  // stable addresses for the context
@@ -37,18 +53,15 @@ struct KbSetup {
   std::optional<passes::SolverContext> context_;
 };
 
-// Loads the KB and the scenarios and builds one Problem per scenario holding `program`, and one more
-// per scenario on a route two junctions longer (for the subsumed and no-effect checks). Reports
-// errors through the session; nullopt on failure with `status` set (usage: unreadable scenario file).
-std::optional<KbSetup> loadKbSetup(const ArgParser& args, Session& session, const ir::Program& program, int horizon,
-                                   int& status);
+// Builds the problems; errors go to the session; nullopt when the KB or a problem does not load.
+std::optional<KbSetup> loadKbSetup(Session& session, const ir::Program& program, const KbRequest& request);
 
-}  // namespace humanav::cli
+// Reads --scenario files for a request; nullopt (and [io-error] or scenario diagnostics) on failure.
+std::optional<KbRequest> kbRequestFromFlags(const ArgParser& args, Session& session, int horizon);
 
-namespace humanav::cli {
-
-// Runs every registered check on `program` (the solver-backed ones only when `solver` is given);
-// diagnostics go to the session. Returns the number of errors the checks added.
-std::size_t runAllChecks(ir::Program& program, Session& session, passes::SolverContext* solver);
+// Runs every check on `program` (with the knowledge and the solver context when given, the target
+// dialect when given); diagnostics go to the session. Returns the number of errors the checks added.
+std::size_t runAllChecks(ir::Program& program, Session& session, const passes::Knowledge* knowledge,
+                         passes::SolverContext* solver, std::optional<Dialect> target, int horizon);
 
 }  // namespace humanav::cli

@@ -22,7 +22,9 @@
 #include "cli/KbFlags.h"
 #include "frontend/Reply.h"
 #include "ir/Printer.h"
+#include "kb/KnowledgeBase.h"
 #include "kb/Schema.h"
+#include "passes/PassManager.h"
 
 namespace humanav::cli {
 namespace {
@@ -58,11 +60,14 @@ Change changeAt(const SourceManager& sources, const SourceRange& range, std::str
   return Change{std::string(at.file), at.line, at.column, std::move(id), std::move(what)};
 }
 
-// Ids whose fix-its restate what the parser already understood: applying them keeps the meaning.
-bool textRepair(DiagId id) {
+// Ids whose fix-its restate what the parser already understood (applying them keeps the meaning),
+// and, with --kb, undefined-predicate's rename to the one KB predicate that fits (which changes the
+// answer sets on purpose: an undefined predicate is never true; the change line says so).
+bool textRepair(DiagId id, bool with_kb) {
   static const std::set<std::string_view> ids = {"missing-period", "prolog-syntax", "gringo3-syntax", "dialect-feature",
                                                  "dialect-mixing"};
-  return ids.count(diagInfo(id).id) > 0;
+  std::string_view name = diagInfo(id).id;
+  return ids.count(name) > 0 || (with_kb && name == "undefined-predicate");
 }
 
 struct Round {
@@ -71,7 +76,10 @@ struct Round {
   std::vector<Diagnostic> diagnostics;
 };
 
-Round parseRound(FileId code, SourceManager& sources, const frontend::ParseOptions& options) {
+// Parses the buffer and, when it parses, runs the static checks (with the knowledge base when given)
+// into a private engine: their fix-its are what the round may apply.
+Round parseRound(FileId code, SourceManager& sources, const frontend::ParseOptions& options,
+                 const passes::Knowledge* knowledge, std::optional<Dialect> target) {
   Round round;
   DiagnosticEngine engine(sources);
   CollectingDiagnosticConsumer collect;
@@ -79,6 +87,17 @@ Round parseRound(FileId code, SourceManager& sources, const frontend::ParseOptio
   frontend::ParseSummary summary;
   round.program = frontend::parseProgram(code, sources, engine, options, &summary);
   round.parse_ok = summary.ok;
+  if (summary.ok) {
+    auto manager = passes::PassManager::create({});
+    passes::AnalysisManager analyses;
+    passes::PassContext context{sources, engine, analyses, Dialect::Auto, Dialect::Auto, std::nullopt, nullptr, 0, false, nullptr};
+    context.dialect = round.program.dialect;
+    context.requested = options.dialect;
+    context.target = target;
+    context.knowledge = knowledge;
+    context.allow_scripts = options.allow_scripts;
+    if (manager) manager->run(round.program, context);
+  }
   engine.flush();
   round.diagnostics = std::move(collect.diagnostics);
   return round;
@@ -86,136 +105,50 @@ Round parseRound(FileId code, SourceManager& sources, const frontend::ParseOptio
 
 // Applies the non-overlapping text fix-its of `round` inside `code`; returns the new text, or
 // nullopt when there is nothing to apply.
-std::optional<std::string> applyTextFixes(const Round& round, FileId code, const SourceManager& sources,
+std::optional<std::string> applyTextFixes(const Round& round, FileId code, const SourceManager& sources, bool with_kb,
                                           std::vector<Change>& changes) {
   struct Edit {
     std::uint32_t begin, end;
     std::string text;
-    const Diagnostic* from;
   };
-  std::vector<Edit> edits;
-  for (const Diagnostic& d : round.diagnostics) {
-    if (!textRepair(d.diag) || d.fixits.empty()) continue;
-    if (!std::all_of(d.fixits.begin(), d.fixits.end(), [&](const FixIt& f) { return f.range.file == code; })) continue;
-    for (const FixIt& f : d.fixits) edits.push_back({f.range.begin, f.range.end, f.replacement, &d});
-  }
-  std::sort(edits.begin(), edits.end(), [](const Edit& a, const Edit& b) { return std::tie(a.begin, a.end) < std::tie(b.begin, b.end); });
-  std::vector<Edit> kept;
-  for (auto& e : edits)
-    if (kept.empty() || e.begin >= kept.back().end) kept.push_back(std::move(e));  // overlapping: next round
-  if (kept.empty()) return std::nullopt;
+  // The fix-its of one diagnostic go together or not at all; one that overlaps an edit already
+  // taken waits for the next round.
+  std::vector<Edit> taken;
+  auto overlaps = [&](const FixIt& f) {
+    return std::any_of(taken.begin(), taken.end(), [&](const Edit& e) {
+      return (f.range.begin < e.end && e.begin < f.range.end) ||
+             (f.range.begin == f.range.end && e.begin == e.end && f.range.begin == e.begin);
+    });
+  };
   std::string_view text = sources.text(code);
+  for (const Diagnostic& d : round.diagnostics) {
+    if (!textRepair(d.diag, with_kb) || d.fixits.empty()) continue;
+    bool usable = std::all_of(d.fixits.begin(), d.fixits.end(),
+                              [&](const FixIt& f) { return f.range.file == code && f.range.end <= text.size() && !overlaps(f); });
+    if (!usable) continue;
+    const FixIt& first = d.fixits.front();
+    std::string old(text.substr(first.range.begin, first.range.end - first.range.begin));
+    std::string what = first.range.begin == first.range.end ? "inserted '" + first.replacement + "'"
+                       : first.replacement.empty()          ? "removed '" + old + "'"
+                                                            : "replaced '" + old + "' with '" + first.replacement + "'";
+    if (d.fixits.size() > 1) what += " (and " + std::to_string(d.fixits.size() - 1) + " more of the same)";
+    if (d.diag == DiagId::UndefinedPredicate)
+      what += ": the one knowledge-base predicate that fits; this changes the answer sets (an undefined predicate is "
+              "never true)";
+    changes.push_back(changeAt(sources, first.range, std::string(diagInfo(d.diag).id), what));
+    for (const FixIt& f : d.fixits) taken.push_back({f.range.begin, f.range.end, f.replacement});
+  }
+  if (taken.empty()) return std::nullopt;
+  std::sort(taken.begin(), taken.end(), [](const Edit& a, const Edit& b) { return std::tie(a.begin, a.end) < std::tie(b.begin, b.end); });
   std::string out;
   std::uint32_t at = 0;
-  std::set<const Diagnostic*> reported;
-  for (const Edit& e : kept) {
+  for (const Edit& e : taken) {
     out.append(text.substr(at, e.begin - at));
     out += e.text;
     at = e.end;
-    if (reported.insert(e.from).second) {
-      std::string old(text.substr(e.begin, e.end - e.begin));
-      std::string what = e.begin == e.end ? "inserted '" + e.text + "'"
-                         : e.text.empty() ? "removed '" + old + "'"
-                                          : "replaced '" + old + "' with '" + e.text + "'";
-      changes.push_back(changeAt(sources, SourceRange{code, e.begin, e.end}, std::string(diagInfo(e.from->diag).id), what));
-    }
   }
   out.append(text.substr(at));
   return out;
-}
-
-// The predicates the program defines (heads, #external) as name/arity.
-std::set<std::pair<std::string, std::size_t>> definedPredicates(const ir::Program& program) {
-  std::set<std::pair<std::string, std::size_t>> defined;
-  for (const auto& statement : program.statements) {
-    if (statement.kind == ir::StatementKind::External) {
-      const auto& atom = statement.as<ir::ExternalDecl>().atom;
-      defined.emplace(std::string(atom.predicate.str()), atom.arity());
-    }
-    ir::forEachAtom(statement, [&](const ir::Atom& atom, bool in_head, bool) {
-      if (in_head) defined.emplace(std::string(atom.predicate.str()), atom.arity());
-    });
-  }
-  return defined;
-}
-
-std::string lastWord(std::string_view name) {
-  auto underscore = name.rfind('_');
-  return std::string(underscore == std::string_view::npos ? name : name.substr(underscore + 1));
-}
-
-// The one KB predicate that fits an undefined name/arity, or nullptr when none or several do.
-const ir::PredicateSignature* renameTarget(std::string_view name, std::size_t arity) {
-  const kb::Schema& schema = kb::Schema::builtin();
-  std::vector<const ir::PredicateSignature*> fits;
-  for (const auto& signature : schema.signatures()) {
-    if (signature.arity() != arity || signature.role == ir::PredicateRole::Internal) continue;
-    std::string_view other = signature.name.str();
-    std::size_t distance = kb::editDistance(name, other);
-    bool close = distance * 3 <= std::max(name.size(), other.size());
-    bool same_word = lastWord(name) == lastWord(other) && lastWord(name).size() >= 4;
-    if (close || same_word) fits.push_back(&signature);
-  }
-  return fits.size() == 1 ? fits.front() : nullptr;
-}
-
-void renameAtoms(ir::Statement& statement, const std::map<std::pair<std::string, std::size_t>, Symbol>& renames);
-
-void renameLiterals(std::vector<ir::Literal>& literals, const std::map<std::pair<std::string, std::size_t>, Symbol>& r);
-
-void renameAtom(ir::Atom& atom, const std::map<std::pair<std::string, std::size_t>, Symbol>& renames) {
-  auto it = renames.find({std::string(atom.predicate.str()), atom.arity()});
-  if (it != renames.end()) atom.predicate = it->second;
-}
-
-void renameLiteral(ir::Literal& literal, const std::map<std::pair<std::string, std::size_t>, Symbol>& r) {
-  if (literal.kind == ir::LiteralKind::Atom) renameAtom(literal.atom, r);
-  if (literal.kind == ir::LiteralKind::Aggregate)
-    for (auto& element : literal.aggregate.elements) renameLiterals(element.condition, r);
-  renameLiterals(literal.condition, r);
-}
-
-void renameLiterals(std::vector<ir::Literal>& literals, const std::map<std::pair<std::string, std::size_t>, Symbol>& r) {
-  for (auto& literal : literals) renameLiteral(literal, r);
-}
-
-void renameAtoms(ir::Statement& statement, const std::map<std::pair<std::string, std::size_t>, Symbol>& r) {
-  switch (statement.kind) {
-    case ir::StatementKind::Rule: {
-      auto& rule = statement.as<ir::Rule>();
-      renameLiterals(rule.head.disjuncts, r);
-      for (auto& choice : rule.head.choices) {
-        renameAtom(choice.atom, r);
-        renameLiterals(choice.condition, r);
-      }
-      for (auto& element : rule.head.head_aggregate_elements) {
-        renameLiteral(element.literal, r);
-        renameLiterals(element.condition, r);
-      }
-      renameLiterals(rule.body, r);
-      break;
-    }
-    case ir::StatementKind::WeakConstraint: renameLiterals(statement.as<ir::WeakConstraint>().body, r); break;
-    case ir::StatementKind::Optimize:
-      for (auto& element : statement.as<ir::Optimize>().elements) renameLiterals(element.condition, r);
-      break;
-    default: break;
-  }
-}
-
-// A statement up to variable names and body order: the dump with variables numbered by first
-// occurrence over the body literals sorted by their variable-free dump.
-std::string canonicalKey(const ir::Statement& statement) {
-  if (statement.kind != ir::StatementKind::Rule) return "";
-  ir::Statement copy = statement;
-  auto& rule = copy.as<ir::Rule>();
-  auto erased = [](const ir::Literal& l) {
-    std::string d = ir::dumpLiteral(l);
-    return d;
-  };
-  std::sort(rule.body.begin(), rule.body.end(), [&](const ir::Literal& a, const ir::Literal& b) { return erased(a) < erased(b); });
-  std::string key = ir::dumpStatement(copy);
-  return key;
 }
 
 struct Options {
@@ -247,8 +180,10 @@ int runFix(const std::vector<std::string>& argv, CommandContext& context) {
   const std::string path = args.positional().front();
   if (args.has("-o") && args.has("--in-place")) return args.usageError(context.err, "-o and --in-place exclude each other");
   if (args.has("--in-place") && path == "-") return args.usageError(context.err, "--in-place needs a file, not standard input");
-  if (args.has("--horizon") && !parseCount(args.value("--horizon")))
-    return args.usageError(context.err, "--horizon needs a number of junctions, got '" + args.value("--horizon") + "'");
+  auto given_horizon = kbHorizonFlag(args);
+  if (!given_horizon)
+    return args.usageError(context.err, "--horizon needs a number of junctions from 1 to 10000, got '" +
+                                            args.value("--horizon") + "'");
   auto input = readInputFlags(args, context.err);
   if (!input) return kExitUsage;
   Options options;
@@ -295,14 +230,27 @@ int runFix(const std::vector<std::string>& argv, CommandContext& context) {
     changes.push_back(Change{buffer.name, 0, 0, "", "cut the ASP code out of the LLM reply (prose and fences removed)"});
   }
 
+  // The knowledge the static checks use for names and sorts (--kb).
+  std::optional<passes::Knowledge> knowledge;
+  if (options.with_kb) {
+    if (args.value("--kb") == "builtin") {
+      knowledge = passes::Knowledge::builtin();
+    } else {
+      auto kb_program = kb::loadHandbook(sources, session.diagnostics(), args.value("--kb"), Dialect::Auto);
+      if (!kb_program) return finish(kExitUsage);
+      knowledge = passes::Knowledge::fromProgram(*kb_program, args.value("--kb"));
+    }
+  }
+  const passes::Knowledge* known = knowledge ? &*knowledge : nullptr;
+
   // 1. Text repairs until stable.
   frontend::ParseOptions parse_options = input->parse;
-  Round round = parseRound(code, sources, parse_options);
+  Round round = parseRound(code, sources, parse_options, known, options.target);
   for (int i = 0; i < kMaxRounds; ++i) {
-    auto repaired = applyTextFixes(round, code, sources, changes);
+    auto repaired = applyTextFixes(round, code, sources, options.with_kb, changes);
     if (!repaired) break;
     code = sources.addBuffer(std::string(buffer.name) + " (after fixes)", std::move(*repaired), Origin::Synthesised);
-    round = parseRound(code, sources, parse_options);
+    round = parseRound(code, sources, parse_options, known, options.target);
   }
 
   std::string output;
@@ -313,41 +261,18 @@ int runFix(const std::vector<std::string>& argv, CommandContext& context) {
   if (!round.parse_ok) {
     output = std::string(sources.text(code));  // what could not be repaired stays as written
   } else {
-    // 2. IR repairs.
-    if (options.with_kb) {
-      auto defined = definedPredicates(program);
-      std::map<std::pair<std::string, std::size_t>, Symbol> renames;
-      std::map<std::pair<std::string, std::size_t>, SourceRange> first_use;
-      const kb::Schema& schema = kb::Schema::builtin();
-      for (const auto& statement : program.statements)
-        ir::forEachAtom(statement, [&](const ir::Atom& atom, bool in_head, bool) {
-          std::pair<std::string, std::size_t> key{std::string(atom.predicate.str()), atom.arity()};
-          if (in_head || defined.count(key) || schema.lookup(key.first, key.second) || renames.count(key)) return;
-          if (const auto* target_signature = renameTarget(key.first, key.second)) {
-            renames.emplace(key, target_signature->name);
-            first_use.emplace(key, atom.range.valid() ? atom.range : statement.range);
-          }
-        });
-      for (auto& statement : program.statements) renameAtoms(statement, renames);
-      for (const auto& [key, symbol] : renames)
-        changes.push_back(changeAt(sources, first_use[key], "undefined-predicate",
-                                   "renamed '" + key.first + "/" + std::to_string(key.second) + "' to '" +
-                                       std::string(symbol.str()) + "/" + std::to_string(key.second) +
-                                       "', the one knowledge-base predicate that fits (this changes the answer sets: "
-                                       "an undefined predicate is never true)"));
-    }
+    // 2. IR repairs. Duplicates (duplicate-rule: equal up to variable names and literal order) go
+    // with their comments; that never changes the answer sets.
     std::set<std::size_t> removed;
-    std::map<std::string, std::size_t> seen;
-    for (std::size_t i = 0; i < program.statements.size(); ++i) {
-      std::string key = canonicalKey(program.statements[i]);
-      if (key.empty()) continue;
-      auto [it, fresh] = seen.emplace(key, i);
-      if (fresh) continue;
-      removed.insert(i);
-      PresumedLocation first = sources.presumedBegin(program.statements[it->second].range);
-      changes.push_back(changeAt(sources, program.statements[i].range, "duplicate-rule",
-                                 "removed '" + std::string(sources.text(program.statements[i].range)) +
-                                     "', a duplicate of line " + std::to_string(first.line)));
+    for (const Diagnostic& d : round.diagnostics) {
+      if (d.diag != DiagId::DuplicateRule) continue;
+      for (std::size_t i = 0; i < program.statements.size(); ++i) {
+        const SourceRange& r = program.statements[i].range;
+        if (r.file != d.range.file || r.begin != d.range.begin || r.end != d.range.end || removed.count(i)) continue;
+        removed.insert(i);
+        changes.push_back(changeAt(sources, r, "duplicate-rule",
+                                   "removed '" + std::string(sources.text(r)) + "', a duplicate of an earlier statement"));
+      }
     }
     ir::Program kept;
     kept.dialect = program.dialect;
@@ -357,10 +282,10 @@ int runFix(const std::vector<std::string>& argv, CommandContext& context) {
 
     if (options.with_kb) {
       // Removals the solver must prove harmless: subsumed constraints and rules nothing uses.
-      int status = kExitOk;
-      auto horizon = horizonOf(args, kept, 1);
-      std::optional<KbSetup> setup = loadKbSetup(args, session, kept, horizon.value_or(1), status);
-      if (!setup && status == kExitUsage) return finish(kExitUsage);
+      auto request = kbRequestFromFlags(args, session, horizonOf(*given_horizon, kept));
+      if (!request) return finish(kExitUsage);
+      std::optional<KbSetup> setup;
+      if (!session.diagnostics().hasErrors()) setup = loadKbSetup(session, kept, *request);
       if (setup) {
         auto& solver = setup->solverContext();
         DiagnosticEngine probe_engine(sources);
@@ -383,7 +308,6 @@ int runFix(const std::vector<std::string>& argv, CommandContext& context) {
             if (!in_head) used.emplace(std::string(atom.predicate.str()), atom.arity());
           });
         }
-        const kb::Schema& schema = kb::Schema::builtin();
         for (std::size_t i = 0; i < constraints.size(); ++i) {
           const auto& statement = constraints[i].statement;
           if (statement.kind != ir::StatementKind::Rule || statement.as<ir::Rule>().head.kind == ir::HeadKind::None) continue;
@@ -391,7 +315,7 @@ int runFix(const std::vector<std::string>& argv, CommandContext& context) {
           ir::forEachAtom(statement, [&](const ir::Atom& atom, bool in_head, bool) {
             if (!in_head) return;
             std::string name(atom.predicate.str());
-            if (used.count({name, atom.arity()}) || schema.lookup(name, atom.arity())) unused = false;
+            if (used.count({name, atom.arity()}) || (known && known->knows(atom.predicate, atom.arity()))) unused = false;
           });
           if (unused && !why.count(i)) {
             candidates.push_back(i);
@@ -466,11 +390,11 @@ int runFix(const std::vector<std::string>& argv, CommandContext& context) {
   if (summary.ok) {
     std::optional<KbSetup> setup;
     if (options.with_kb) {
-      int status = kExitOk;
-      auto horizon = horizonOf(args, final_program, 1);
-      setup = loadKbSetup(args, session, final_program, horizon.value_or(1), status);
+      auto request = kbRequestFromFlags(args, session, horizonOf(*given_horizon, final_program));
+      if (request && !session.diagnostics().hasErrors()) setup = loadKbSetup(session, final_program, *request);
     }
-    runAllChecks(final_program, session, setup ? &setup->solverContext() : nullptr);
+    runAllChecks(final_program, session, known, setup ? &setup->solverContext() : nullptr, options.target,
+                 *given_horizon);
   }
   bool errors_left = session.diagnostics().errorCount() > errors_before;
   return finish(errors_left ? kExitErrors : kExitOk);

@@ -189,8 +189,10 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
     expected = ir::parseManeuverList(args.value("--expect"), &error);
     if (!expected) return args.usageError(context.err, "--expect: " + error);
   }
-  if (args.has("--horizon") && !parseCount(args.value("--horizon")))
-    return args.usageError(context.err, "--horizon needs a number of junctions, got '" + args.value("--horizon") + "'");
+  auto given_horizon = kbHorizonFlag(args);
+  if (!given_horizon)
+    return args.usageError(context.err, "--horizon needs a number of junctions from 1 to 10000, got '" +
+                                            args.value("--horizon") + "'");
   auto input = readInputFlags(args, context.err);
   if (!input) return kExitUsage;
   std::optional<Dialect> target;
@@ -228,25 +230,30 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
                                : std::to_string(session.diagnostics().errorCount() - before) + " errors reading them as " + dialect;
   stages.push_back(parse);
 
-  int status = kExitOk;
   int at_least = expected ? static_cast<int>(expected->steps.size()) : 1;
   std::optional<KbSetup> setup;
+  std::optional<passes::Knowledge> knowledge;
   if (parse.passed) {
-    auto horizon = horizonOf(args, program, at_least);
-    if (horizon && expected && *horizon < at_least)
-      return args.usageError(context.err, "--horizon " + std::to_string(*horizon) + " is shorter than the " +
+    if (*given_horizon > 0 && *given_horizon < at_least)
+      return args.usageError(context.err, "--horizon " + std::to_string(*given_horizon) + " is shorter than the " +
                                               std::to_string(at_least) + " expected steps");
-    setup = loadKbSetup(args, session, program, horizon.value_or(at_least), status);
-    if (!setup && status == kExitUsage) {
+    int horizon = horizonOf(*given_horizon, program, at_least);
+    auto request = kbRequestFromFlags(args, session, horizon);
+    if (!request) {
       session.finish();
       context.err << diagnostics_text.str();
       return kExitUsage;
     }
+    if (!session.diagnostics().hasErrors()) setup = loadKbSetup(session, program, *request);
+    if (setup)
+      knowledge = args.value("--kb") == "builtin"
+                      ? passes::Knowledge::builtin()
+                      : passes::Knowledge::fromProgram(setup->problems.front().kbProgram(), args.value("--kb"));
   }
   if (setup) {
     std::size_t errors_before = session.diagnostics().errorCount();
     std::size_t warnings_before = session.diagnostics().warningCount();
-    runAllChecks(program, session, &setup->solverContext());
+    runAllChecks(program, session, &*knowledge, &setup->solverContext(), target, setup->horizon);
     std::size_t errors = session.diagnostics().errorCount() - errors_before;
     std::size_t warnings = session.diagnostics().warningCount() - warnings_before;
     Stage lint{"lint", errors == 0, false, "", {}, Json{{"errors", errors}, {"warnings", warnings}}};

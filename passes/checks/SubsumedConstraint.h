@@ -1,13 +1,19 @@
-// [subsumed-constraint]: a constraint implied by another one or by the knowledge base (removing it changes nothing); solver-backed, with --kb.
-// The findings come from the shared solver analysis (passes/SolverAnalysis.h).
+// [subsumed-constraint]: a constraint implied by another one or by the knowledge base (removing it changes nothing);
+// solver-backed, with --kb. The findings come from the shared solver analysis (passes/SolverAnalysis.h).
 #pragma once
-
-#include <memory>
 
 #include "passes/Pass.h"
 
 namespace humanav::passes {
 
-std::unique_ptr<Pass> createSubsumedConstraintCheck();
+class SubsumedConstraintCheck : public Pass {
+ public:
+  void initialize(PassContext& context) override;
+  bool needsProgram() const override { return with_kb_; }
+  void runOnProgram(ir::Program& program, PassContext& context) override;
+
+ private:
+  bool with_kb_ = false;  // only with --kb is the program kept for it
+};
 
 }  // namespace humanav::passes
