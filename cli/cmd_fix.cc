@@ -14,6 +14,7 @@
 #ifdef HUMANAV_HAVE_PLANNER
 #include <map>
 #include <nlohmann/json.hpp>
+#include <filesystem>
 #include <ostream>
 #include <set>
 #include <sstream>
@@ -214,6 +215,11 @@ int runFix(const std::vector<std::string>& argv, CommandContext& context) {
     return code;
   };
 
+  std::error_code ec;
+  if (path != "-" && std::filesystem::is_directory(path, ec)) {
+    session.diagnostics().report(DiagId::IoError, {}, "cannot read '" + path + "': it is a directory");
+    return finish(kExitUsage);
+  }
   auto file = session.read(path);
   if (!file) return finish(kExitUsage);
   SourceManager& sources = session.sources();

@@ -3,6 +3,7 @@
 // consistent (a plan exists with the KB in every scenario), meaning (with --expect: the verdict of
 // `verify` is "correct" in every scenario). Exit 0 when every stage passed, 1 when one failed, 2 usage.
 #ifdef HUMANAV_HAVE_PLANNER
+#include <filesystem>
 #include <ostream>
 #include <sstream>
 
@@ -210,6 +211,12 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
   bool io_failed = false;
   std::size_t before = session.diagnostics().errorCount();
   for (const auto& path : args.values("--constraints")) {
+    std::error_code ec;
+    if (path != "-" && std::filesystem::is_directory(path, ec)) {
+      session.diagnostics().report(DiagId::IoError, {}, "cannot read '" + path + "': it is a directory");
+      io_failed = true;
+      continue;
+    }
     auto file = session.read(path);
     if (!file) {
       io_failed = true;

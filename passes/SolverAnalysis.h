@@ -57,7 +57,7 @@ struct SolverFindings {
 };
 
 struct SolverAnalysisOptions {
-  double time_limit_seconds = 10;   // per solve
+  double time_limit_seconds = 60;   // per solve (generous: a loaded machine must not turn a proof into a timeout)
   std::size_t max_statements = 200; // beyond this, only the contradiction is computed
   std::size_t max_models = 2000;    // no-effect compares at most this many answer sets
 };

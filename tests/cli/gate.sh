@@ -46,7 +46,7 @@ expect_exit 0 "$HUMANAV" gate --format json --constraints "$PAPER/ID1.dl" --expe
 expect_contains "$WORK/out" '"passed": true'
 
 # Without --expect there is no meaning stage.
-expect_exit 0 "$HUMANAV" gate --constraints "$PAPER/ID2.dl"
+expect_exit 0 "$HUMANAV" gate --horizon 2 --constraints "$PAPER/ID2.dl"
 if grep -q "meaning" "$WORK/out"; then fail "a meaning stage without --expect"; fi
 
 # The target dialect: ID1 is DLV; read as clingo its #count{...} spacing is fine but DLV-only
@@ -56,8 +56,8 @@ expect_exit 1 "$HUMANAV" gate --to clingo --constraints "$WORK/disj.dl"
 expect_contains "$WORK/out" "parse      FAILED"
 expect_contains "$WORK/out" "lint       skipped"
 
-# -Werror: a warning fails the lint stage. A constraint that can never fire (junction 7 of 3).
-printf ':- not cross_left(1).\n:- cross_right(7), step(3).\n' > "$WORK/vacuous.lp"
+# -Werror: a warning fails the lint stage. A constraint that can never fire (no landmark is reported).
+printf ':- not cross_left(1).\n:- cross_right(T), landmark(T, gas_station).\n' > "$WORK/vacuous.lp"
 expect_exit 0 "$HUMANAV" gate --horizon 3 --constraints "$WORK/vacuous.lp"
 expect_contains "$WORK/out" "[vacuous-constraint]"
 expect_exit 1 "$HUMANAV" gate -Werror --horizon 3 --constraints "$WORK/vacuous.lp"
