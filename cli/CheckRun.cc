@@ -6,6 +6,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "cli/KbFlags.h"
 #include "kb/KnowledgeBase.h"
 #include "passes/Registry.h"
 
@@ -116,7 +117,7 @@ CheckRun runChecks(Session& session, const CheckFlags& flags, const std::vector<
   }
 
   passes::AnalysisManager analyses;
-  passes::PassContext context{session.sources(), session.diagnostics(), analyses, Dialect::Auto, Dialect::Auto, std::nullopt, nullptr, 0, false};
+  passes::PassContext context{session.sources(), session.diagnostics(), analyses, Dialect::Auto, Dialect::Auto, std::nullopt, nullptr, 0, false, nullptr};
   context.requested = session.options().parse.dialect;
   context.dialect = context.requested;
   context.target = flags.target;
@@ -144,7 +145,20 @@ CheckRun runChecks(Session& session, const CheckFlags& flags, const std::vector<
     if (parsed && context.dialect == Dialect::Auto) context.dialect = parsed->summary.dialect;
   }
   manager->finish(context);
+  // The solver-backed checks: with --kb and a program without errors, the KB problems (one per
+  // scenario) holding the whole program (cli/KbFlags.h).
+  std::optional<KbSetup> setup;
+  if (keep && run.knowledge && !session.diagnostics().hasErrors() && !run.io_failed) {
+    KbRequest request;
+    request.kb = flags.kb;
+    request.horizon = horizonOf(flags.horizon, run.program);
+    for (std::size_t i = 0; i < run.scenarios.size() && i < flags.scenarios.size(); ++i)
+      request.scenarios.emplace_back(flags.scenarios[i], sensorFacts(run.scenarios[i]));
+    setup = loadKbSetup(session, run.program, request);
+    if (setup) context.solver = &setup->solverContext();
+  }
   if (keep) manager->runOnProgram(run.program, context);
+  context.solver = nullptr;
   if (flags.passes.time_passes) run.timings = manager->timings();
   return run;
 }

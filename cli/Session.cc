@@ -1,10 +1,15 @@
 #include "cli/Session.h"
 
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <istream>
 #include <ostream>
 
 #include "frontend/Reply.h"
 #include "ir/InputFile.h"
+#include "ir/Sarif.h"
 
 namespace humanav::cli {
 
@@ -18,7 +23,7 @@ void addInputFlags(ArgParser& args) {
   args.repeated("--no-warn", "ID", "silence the warning or note ID");
   args.optionalValue("-Werror", "ID", "turn every warning (or only ID) into an error");
   args.option("--diagnostics-format", "FORMAT", "how diagnostics are written to standard error", "text")
-      .choices({"text", "json"});
+      .choices({"text", "json", "sarif"});
   args.option("--max-input-size", "BYTES", "refuse an input file larger than BYTES (suffixes K, M, G)", "64M");
 }
 
@@ -51,8 +56,10 @@ std::optional<InputOptions> readInputFlags(const ArgParser& args, std::ostream& 
   options.reply = args.has("--reply")      ? ReplyMode::Always
                   : args.has("--no-reply") ? ReplyMode::Never
                                            : ReplyMode::Detect;
-  options.diagnostics_format =
-      args.value("--diagnostics-format") == "json" ? DiagnosticFormat::Json : DiagnosticFormat::Text;
+  std::string format = args.value("--diagnostics-format");
+  options.diagnostics_format = format == "json"    ? DiagnosticFormat::Json
+                               : format == "sarif" ? DiagnosticFormat::Sarif
+                                                   : DiagnosticFormat::Text;
   if (!parseByteSize(args.value("--max-input-size"), options.max_input_bytes)) {
     args.usageError(err, "--max-input-size needs a size in bytes such as 64M or 1G, got '" +
                              args.value("--max-input-size") + "'");
@@ -88,6 +95,8 @@ Session::Session(CommandContext& context, InputOptions options)
       diagnostics_(std::make_unique<DiagnosticEngine>(*sources_, options_.diagnostics)) {
   if (options_.diagnostics_format == DiagnosticFormat::Json)
     useJsonOutput(context_.err);
+  else if (options_.diagnostics_format == DiagnosticFormat::Sarif)
+    useSarifOutput(context_.err);
   else
     useTextOutput(context_.err);
 }
@@ -104,6 +113,17 @@ void Session::useTextOutput(std::ostream& out) {
 void Session::useJsonOutput(std::ostream& out) {
   diagnostics_ = std::make_unique<DiagnosticEngine>(*sources_, options_.diagnostics);
   consumer_ = std::make_unique<JsonDiagnosticConsumer>(out);
+  diagnostics_->addConsumer(consumer_.get());
+}
+
+void Session::useSarifOutput(std::ostream& out) {
+  diagnostics_ = std::make_unique<DiagnosticEngine>(*sources_, options_.diagnostics);
+  SarifToolInfo tool;
+  tool.version = HUMANAV_VERSION;
+  std::error_code error;
+  std::filesystem::path cwd = std::filesystem::current_path(error);
+  if (!error) tool.working_directory = cwd.string();
+  consumer_ = std::make_unique<SarifDiagnosticConsumer>(out, std::move(tool));
   diagnostics_->addConsumer(consumer_.get());
 }
 

@@ -14,7 +14,7 @@ int runCheck(const std::vector<std::string>& argv, CommandContext& context) {
                  "to standard output. Without --kb it is a general ASP linter; with --kb it also checks\n"
                  "predicate names, arities and sorts against the knowledge base.\n"
                  "Exit status: 0 no errors, 1 errors, 2 usage or I/O error.");
-  args.option("--format", "FORMAT", "diagnostic format", "text").choices({"text", "json"});
+  args.option("--format", "FORMAT", "diagnostic format", "text").choices({"text", "json", "sarif"});
   addCheckFlags(args);
   addInputFlags(args);
   args.positionals("FILE", "input files; '-' reads standard input", 0);
@@ -33,6 +33,8 @@ int runCheck(const std::vector<std::string>& argv, CommandContext& context) {
   Session session(context, *input);
   if (args.value("--format") == "json")
     session.useJsonOutput(context.out);
+  else if (args.value("--format") == "sarif")
+    session.useSarifOutput(context.out);
   else
     session.useTextOutput(context.out);
 

@@ -15,6 +15,8 @@
 
 namespace humanav::passes {
 
+struct SolverContext;  // passes/SolverAnalysis.h
+
 // What every check may read. Filled by the caller (cmd_check.cc, fix, gate) once per run.
 struct PassContext {
   const SourceManager& sources;
@@ -26,6 +28,7 @@ struct PassContext {
   const Knowledge* knowledge = nullptr;      // --kb: the knowledge base's predicates and sorts; null without --kb
   int horizon = 0;                           // --horizon (0: not given)
   bool allow_scripts = false;                // --allow-scripts: #script and @f(...) are trusted
+  SolverContext* solver = nullptr;           // --kb with a whole program: the KB problems of the solver-backed checks
 };
 
 class Pass {

@@ -3,6 +3,10 @@
 #include "passes/Registry.h"
 
 #include "passes/checks/ArityMismatch.h"
+#include "passes/checks/Contradiction.h"
+#include "passes/checks/NoEffect.h"
+#include "passes/checks/SubsumedConstraint.h"
+#include "passes/checks/VacuousConstraint.h"
 #include "passes/checks/DialectMixing.h"
 #include "passes/checks/DuplicateRule.h"
 #include "passes/checks/PrologOr.h"
@@ -29,7 +33,11 @@ void registerAll(CheckRegistry& r) {
   r.registerCheck<ArityMismatchCheck>(DiagId::ArityMismatch);
   r.registerCheck<UnusedRuleCheck>(DiagId::UnusedRule);
   r.registerCheck<DuplicateRuleCheck>(DiagId::DuplicateRule);
-  // --- solver-backed checks
+  // --- the whole program; solver-backed with --kb (passes/SolverAnalysis.h)
+  r.registerCheck<ContradictionCheck>(DiagId::Contradiction);
+  r.registerCheck<SubsumedConstraintCheck>(DiagId::SubsumedConstraint);
+  r.registerCheck<VacuousConstraintCheck>(DiagId::VacuousConstraint);
+  r.registerCheck<NoEffectCheck>(DiagId::NoEffect);
 }
 }  // namespace
 
