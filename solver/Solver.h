@@ -48,8 +48,8 @@ struct Model {
   std::vector<std::string> atoms;   // the shown atoms, clingo's text, sorted (when text_atoms)
   std::vector<std::int64_t> costs;  // optimisation costs, highest priority first
   bool optimal = false;
-  std::vector<ModelAtom> symbols;   // the shown atoms in clingo's order (when symbol_atoms); last, so
-                                    // that {atoms, costs, optimal} still initialises a Model
+  std::vector<ModelAtom> symbols{};  // the shown atoms in clingo's order (when symbol_atoms); last, so
+                                    // that {atoms, costs, optimal} still initialises a Model (no -Wmissing-field-initializers)
 };
 
 enum class SolveStatus : std::uint8_t { Satisfiable, Unsatisfiable, Unknown, Error };
