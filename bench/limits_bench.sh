@@ -25,10 +25,13 @@ drive41="drive --constraints $paper/ID1.dl --events $work/events41.jsonl"
 # The three variants of one command line: before the change, isolated (the default), in-process.
 variants() { printf '%s\n' "base|$base $1" "isolated|$humanav $1" "in-process|$humanav $1 --no-isolation"; }
 
-# measure NAME CMDLINE: ROUNDS rounds of hyperfine, rotated; appends "variant seconds" per run.
+# measure NAME CMDLINE: ROUNDS rounds of hyperfine, rotated; appends "variant seconds" per run to
+# NAME.samples (wall time) and "variant seconds" per round to NAME.cpu (mean user+system CPU of the
+# round, children included: less sensitive than wall time to a loaded machine).
 measure() {
   local name=$1 line=$2 round
   : >"$work/$name.samples"
+  : >"$work/$name.cpu"
   for round in $(seq "$rounds"); do
     mapfile -t all < <(variants "$line")
     local shift=$((round % 3)) args=()
@@ -42,6 +45,10 @@ import json, sys
 for r in json.load(open(sys.argv[1]))["results"]:
     for t in r["times"]:
         print(r["command"], t)' "$work/$name.$round.json" >>"$work/$name.samples"
+    python3 -c '
+import json, sys
+for r in json.load(open(sys.argv[1]))["results"]:
+    print(r["command"], r["user"] + r["system"])' "$work/$name.$round.json" >>"$work/$name.cpu"
   done
 }
 
@@ -55,13 +62,17 @@ measure drive1 "$drive1"
 measure drive41 "$drive41"
 
 echo "Machine: $(machine_line); load average $(cut -d' ' -f1-3 /proc/loadavg)"
-echo "$rounds rounds x $runs runs per variant, interleaved; median wall time"
+echo "$rounds rounds x $runs runs per variant, interleaved; wall: median of all runs; CPU (user+system,"
+echo "children included): median over the rounds of each round's mean"
 echo
-echo "| | base (368ea1d) | isolated (default) | --no-isolation |"
+echo "| | base (368ea1d) wall / CPU | isolated (default) wall / CPU | --no-isolation wall / CPU |"
 echo "|---|---|---|---|"
-row() { # LABEL FILE [scale]
+row() { # LABEL NAME
   printf '| %s |' "$1"
-  for v in base isolated in-process; do printf ' %.2f ms |' "$(echo "$(median "$work/$2.samples" "$v") * 1000" | bc -l)"; done
+  for v in base isolated in-process; do
+    printf ' %.2f / %.2f ms |' "$(echo "$(median "$work/$2.samples" "$v") * 1000" | bc -l)" \
+      "$(echo "$(median "$work/$2.cpu" "$v") * 1000" | bc -l)"
+  done
   echo
 }
 row "verify ID1 (whole process)" verify
@@ -70,6 +81,7 @@ row "drive, 41 events (whole process)" drive41
 printf '| one drive event ((41 - 1 events) / 40) |'
 for v in base isolated in-process; do
   a=$(median "$work/drive1.samples" "$v"); b=$(median "$work/drive41.samples" "$v")
-  printf ' %.3f ms |' "$(echo "($b - $a) * 1000 / 40" | bc -l)"
+  c=$(median "$work/drive1.cpu" "$v"); d=$(median "$work/drive41.cpu" "$v")
+  printf ' %.3f / %.3f ms |' "$(echo "($b - $a) * 1000 / 40" | bc -l)" "$(echo "($d - $c) * 1000 / 40" | bc -l)"
 done
 echo

@@ -23,7 +23,21 @@
 #include "ir/Diagnostic.h"
 #include "solver/Solver.h"
 
+// AddressSanitizer reserves terabytes of address space at start-up: RLIMIT_AS cannot be applied.
+#if defined(__SANITIZE_ADDRESS__)
+#define HUMANAV_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define HUMANAV_ASAN 1
+#endif
+#endif
+#ifndef HUMANAV_ASAN
+#define HUMANAV_ASAN 0
+#endif
+
 namespace humanav::cli {
+
+bool memoryLimitAvailable() { return !HUMANAV_ASAN; }
 
 namespace {
 
@@ -81,6 +95,11 @@ void childInterruptHandler(int signal) {
   if (g_output_depth.load() > 0) return;  // the OutputSection exits when it closes
   ::_exit(kExitInterrupted);
 }
+
+// SIGFPE in libclingo must end the child by that signal, so that the parent names it; a sanitizer
+// runtime would otherwise catch it, print its own report and exit 1. Returning re-executes the
+// faulting instruction with the default action.
+void childFatalSignal(int signal) { ::signal(signal, SIG_DFL); }
 
 void childOutOfMemory() {
   sendRaw("M\n", 2);
@@ -355,7 +374,10 @@ std::string describeSignal(int signal) {
 
 void addLimitFlags(ArgParser& args, const std::string& time_help) {
   args.option("--time-limit", "SECONDS", time_help + "; 0 = none", fmt::format("{:g}", kDefaultTimeLimitSeconds));
-  args.option("--memory-limit", "MiB", "stop when the solver needs more memory than MiB (address space); 0 = none",
+  args.option("--memory-limit", "MiB",
+              memoryLimitAvailable()
+                  ? "stop when the solver needs more memory than MiB (address space); 0 = none"
+                  : "not applied in this build (AddressSanitizer reserves the address space); accepted for scripts",
               std::to_string(kDefaultMemoryLimitMiB));
   args.flag("--no-isolation",
             "run in this process, without the supervising parent (for debuggers; no memory limit, and grounding is "
@@ -384,7 +406,7 @@ void startSupervisedWork(const ResourceLimits& limits, bool json_diagnostics) {
   g_work.time_limit = limits.time_seconds;
   g_work.unit_start = Clock::now();
   if (g_work.progress_fd < 0) return;
-  if (limits.memory_mib > 0) {
+  if (limits.memory_mib > 0 && memoryLimitAvailable()) {
     rlimit limit{};
     limit.rlim_cur = limit.rlim_max = static_cast<rlim_t>(limits.memory_mib) << 20;
     ::setrlimit(RLIMIT_AS, &limit);
@@ -459,6 +481,7 @@ int runCommand(const Command& command, const std::vector<std::string>& args, Com
     if (::getppid() != parent) ::_exit(kExitErrors);
     installHandler(SIGINT, childInterruptHandler);
     installHandler(SIGTERM, childInterruptHandler);
+    installHandler(SIGFPE, childFatalSignal);
     ::sigprocmask(SIG_SETMASK, &previous, nullptr);
     return command.run(args, context);
   }

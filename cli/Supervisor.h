@@ -45,6 +45,10 @@ struct ResourceLimits {
   std::uint64_t memory_mib = kDefaultMemoryLimitMiB;  // 0 = none
 };
 
+// False in an AddressSanitizer build, where RLIMIT_AS cannot be applied (--memory-limit is then
+// accepted and ignored; its --help says so).
+bool memoryLimitAvailable();
+
 // --time-limit SECONDS, --memory-limit MiB and --no-isolation, for every command that solves.
 // `time_help` says what the time limit covers for the command.
 void addLimitFlags(ArgParser& args, const std::string& time_help);

@@ -11,9 +11,13 @@ run_case "ground blow-up as JSON diagnostics" 1 '"id":"solver-timeout"' \
 if command -v python3 >/dev/null; then
   python3 -m json.tool "$WORK/err" >/dev/null || fail "the JSON diagnostics of a stopped child are not one document"
 fi
-run_case "memory blow-up, --memory-limit 300" 1 "needed more memory than --memory-limit 300 MiB" \
-  "$HUMANAV" solve --time-limit 0 --memory-limit 300 "$WORK/join.lp"
-grep -qF "[limit-exceeded]" "$WORK/err" || fail "the memory blow-up is not [limit-exceeded]"
+if "$HUMANAV" solve --help | grep -qF "AddressSanitizer"; then
+  echo "skip: memory blow-up (this is an AddressSanitizer build: --memory-limit is not applied)"
+else
+  run_case "memory blow-up, --memory-limit 300" 1 "needed more memory than --memory-limit 300 MiB" \
+    "$HUMANAV" solve --time-limit 0 --memory-limit 300 "$WORK/join.lp"
+  grep -qF "[limit-exceeded]" "$WORK/err" || fail "the memory blow-up is not [limit-exceeded]"
+fi
 
 printf 'p(1..2000000000).\n' >"$WORK/range.lp"
 never_a_signal "two billion facts" "$HUMANAV" solve --time-limit 2 "$WORK/range.lp"
