@@ -9,7 +9,10 @@ foreach(required humanav_frontend humanav_kb humanav_backend humanav_solver huma
 endforeach()
 
 file(GLOB humanav_cli_commands CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cc")
-add_library(humanav_cli_lib OBJECT Args.cc CheckRun.cc Command.cc Session.cc SolveOutput.cc Supervisor.cc ${humanav_cli_commands})
+# Every .cc here but main.cc is the CLI library (cmd_*.cc are globbed above only to name them).
+file(GLOB humanav_cli_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cc")
+list(REMOVE_ITEM humanav_cli_sources "${CMAKE_CURRENT_SOURCE_DIR}/main.cc")
+add_library(humanav_cli_lib OBJECT ${humanav_cli_sources})
 target_include_directories(humanav_cli_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(humanav_cli_lib PRIVATE ${HUMANAV_WARNINGS})
 target_compile_definitions(humanav_cli_lib PRIVATE HUMANAV_VERSION="${PROJECT_VERSION}")

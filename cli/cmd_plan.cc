@@ -5,8 +5,11 @@
 #include <cstdio>
 #include <ostream>
 
+#include "backend/ManeuverLowering.h"
+#include "cli/InstructionInput.h"
 #include "cli/PlannerFlags.h"
 #include "cli/Supervisor.h"
+#include "frontend/Instruction.h"
 #include "kb/Scenario.h"
 #include "planner/Explain.h"
 #include "planner/Planner.h"
@@ -90,13 +93,21 @@ std::optional<int> horizonFlag(const ArgParser& args) {
 
 std::optional<planner::Problem> loadPlannerProblem(const ArgParser& args, Session& session, int& status,
                                                    std::optional<int> horizon_override, solver::Stats* stats,
-                                                   bool kb_ir) {
+                                                   bool kb_ir, const ir::Program* extra) {
   planner::ProblemOptions options;
   options.stats = stats;
   options.compiled_kb = !kb_ir;
   options.horizon = horizon_override ? *horizon_override : horizonFlag(args).value_or(3);
   options.traffic = args.value("--traffic") == "left" ? planner::Traffic::Left : planner::Traffic::Right;
-  options.kb_file = args.value("--kb") == "builtin" ? std::string() : args.value("--kb");
+  if (args.has("--kb") && args.value("--kb") != "builtin") {
+    // Read like every other input (size limit, '-', not a directory): an unreadable --kb is exit 2.
+    auto kb_file = session.read(args.value("--kb"), Origin::KnowledgeBase);
+    if (!kb_file) {
+      status = kExitUsage;
+      return std::nullopt;
+    }
+    options.kb_buffer = *kb_file;
+  }
   options.constraints_dialect = session.options().parse.dialect;
   for (const auto& path : args.values("--constraints")) {
     auto file = session.read(path);
@@ -113,16 +124,19 @@ std::optional<planner::Problem> loadPlannerProblem(const ArgParser& args, Sessio
     }
     options.constraint_programs.push_back(std::move(program));
   }
+  if (extra) options.constraint_programs.push_back(*extra);
   kb::ScenarioOptions scenario_options;
   scenario_options.horizon = options.horizon;
   scenario_options.dialect = session.options().parse.dialect;
   for (const auto& path : args.values("--scenario")) {
-    auto scenario = kb::loadScenarioFile(path, session.sources(), session.diagnostics(), scenario_options);
-    if (!scenario) {
+    // Every input may be '-' (standard input, read once).
+    auto file = session.read(path, Origin::Scenario);
+    if (!file) {
       status = kExitUsage;
       return std::nullopt;
     }
-    for (const auto& fact : scenario->facts) options.scenario.push_back({fact.text(), fact.statement.range});
+    kb::Scenario scenario = kb::loadScenario(*file, session.sources(), session.diagnostics(), scenario_options);
+    for (const auto& fact : scenario.facts) options.scenario.push_back({fact.text(), fact.statement.range});
   }
   if (session.diagnostics().hasErrors()) {
     status = kExitErrors;
@@ -136,7 +150,7 @@ std::optional<planner::Problem> loadPlannerProblem(const ArgParser& args, Sessio
 namespace {
 
 int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
-  ArgParser args("plan", "humanav plan --constraints FILE [--scenario FILE] [--horizon N] [options]",
+  ArgParser args("plan", "humanav plan (--constraints FILE | --instruction TEXT) [--scenario FILE] [--horizon N] [options]",
                  "Plans maneuvers: the answer sets of the driving knowledge base, the scenario's sensor facts\n"
                  "and the constraints, one plan per answer set (junction kind, maneuver, exit, detour per step),\n"
                  "sorted. --explain says for each maneuver which KB rules and sensor facts support it and which\n"
@@ -146,6 +160,7 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
   addPlannerFlags(args, "3");
   // A cap, not "all": a long horizon with unknown junctions has 2^H plans, and plan must not hang.
   args.option("-n", "N", "compute at most N answer sets (0 = all)", "1000").alias("--models");
+  args.option("--instruction", "TEXT", "plan from this driving instruction (the built-in compiler; '-' reads standard input)");
   args.flag("--explain", "explain every maneuver of every plan");
   args.flag("--emit-program", "print the clingo program (KB + horizon + scenario + constraints) instead of solving");
   if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok) return args.exitCode(status, context.out);
@@ -160,7 +175,20 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
   int status = kExitOk;
   solver::Stats stats;
   solver::Stats* timing = args.has("--stats") ? &stats : nullptr;
-  auto problem = loadPlannerProblem(args, session, status, std::nullopt, timing, args.has("--explain"));
+  std::optional<ir::Program> instruction;
+  std::optional<int> horizon;
+  if (args.has("--instruction")) {
+    auto sequence = compileInstructionArgument(session, args.value("--instruction"));
+    if (!sequence) {
+      session.finish();
+      return kExitErrors;
+    }
+    instruction = backend::lowerManeuvers(*sequence);
+    if (!args.has("--horizon"))
+      horizon = frontend::sequenceJunctions(*sequence).value_or(std::max<int>(3, static_cast<int>(sequence->steps.size()) + 1));
+  }
+  auto problem = loadPlannerProblem(args, session, status, horizon, timing, args.has("--explain"),
+                                    instruction ? &*instruction : nullptr);
   if (!problem) {
     session.finish();
     return status;

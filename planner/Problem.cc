@@ -72,7 +72,7 @@ std::optional<Problem> Problem::load(const ProblemOptions& options, SourceManage
   problem.traffic_ = options.traffic;
   problem.stats_ = options.stats;
   std::size_t errors_before = diagnostics.errorCount();
-  const bool compiled = options.compiled_kb && options.kb_file.empty();
+  const bool compiled = options.compiled_kb && options.kb_file.empty() && options.kb_buffer == kInvalidFile;
 
   // The intrinsic knowledge base (unless it was compiled at build time: then only its buffer, for
   // the file:line of notes and explanations).
@@ -80,8 +80,13 @@ std::optional<Problem> Problem::load(const ProblemOptions& options, SourceManage
   if (compiled) {
     handbook_file = *kb::addHandbookBuffer(sources, diagnostics);
   } else {
-    solver::ScopedStat stat(options.stats, "parse", options.kb_file.empty() ? std::string(kb::kHandbookName) : options.kb_file);
-    auto handbook = kb::loadHandbook(sources, diagnostics, options.kb_file);
+    const bool from_buffer = options.kb_buffer != kInvalidFile;
+    solver::ScopedStat stat(options.stats, "parse",
+                            from_buffer              ? std::string(sources.buffer(options.kb_buffer).name)
+                            : options.kb_file.empty() ? std::string(kb::kHandbookName)
+                                                      : options.kb_file);
+    auto handbook = from_buffer ? kb::loadHandbookBuffer(options.kb_buffer, sources, diagnostics)
+                                : kb::loadHandbook(sources, diagnostics, options.kb_file);
     if (!handbook) return std::nullopt;
     problem.kb_program_ = std::move(*handbook);
   }
