@@ -22,11 +22,21 @@ std::string versionLine() { return "humanav version " HUMANAV_VERSION " (clingo 
 
 }  // namespace
 
+// Whether the optimum is known: the search space was exhausted, or (optN, as with -n 1) a model was
+// reported whose optimality clasp proved. clingo --opt-mode=optN 1 says OPTIMUM FOUND then, too.
+bool optimumProven(const SolveReport& report) {
+  const solver::SolveResult& result = report.result;
+  if (!report.optimising || consequences(report.reasoning) || result.status != solver::SolveStatus::Satisfiable)
+    return false;
+  if (result.exhausted) return true;
+  return report.reasoning == solver::Reasoning::Optimal && !result.models.empty() && result.models.front().optimal &&
+         !result.models.front().costs.empty();
+}
+
 std::string resultName(const SolveReport& report) {
   switch (report.result.status) {
     case solver::SolveStatus::Satisfiable:
-      return report.optimising && report.result.exhausted && !consequences(report.reasoning) ? "OPTIMUM FOUND"
-                                                                                             : "SATISFIABLE";
+      return optimumProven(report) ? "OPTIMUM FOUND" : "SATISFIABLE";
     case solver::SolveStatus::Unsatisfiable: return "UNSATISFIABLE";
     case solver::SolveStatus::Unknown:
     case solver::SolveStatus::Error: return "UNKNOWN";
@@ -54,7 +64,7 @@ void writeClingoText(const SolveReport& report, std::ostream& out) {
   if (consequences(report.reasoning) && !result.models.empty())
     out << "Consequences : " << result.models.back().atoms.size() << "\n";
   if (report.optimising && !consequences(report.reasoning)) {
-    bool proven = result.exhausted && result.status == solver::SolveStatus::Satisfiable;
+    bool proven = optimumProven(report);
     out << "  Optimum    : " << (proven ? "yes" : "unknown") << "\n";
     if (result.optimum) out << "Optimization : " << joinCosts(*result.optimum) << "\n";
   }
@@ -87,7 +97,7 @@ void writeClingoJson(const SolveReport& report, std::ostream& out) {
   if (report.reasoning == solver::Reasoning::Brave) models["Brave"] = "yes";
   if (report.reasoning == solver::Reasoning::Cautious) models["Cautious"] = "yes";
   if (report.optimising && !consequences(report.reasoning)) {
-    bool proven = result.exhausted && result.status == solver::SolveStatus::Satisfiable;
+    bool proven = optimumProven(report);
     models["Optimum"] = proven ? "yes" : "unknown";
     if (proven) models["Optimal"] = result.models.size();
     if (result.optimum) models["Costs"] = *result.optimum;

@@ -3,6 +3,7 @@
 set(HUMANAV_FRONTEND_SOURCES
   Scanner.cc
   FastPath.cc
+  Arithmetic.cc
   StatementParser.cc
   DialectAdvice.cc
   Parser.cc)

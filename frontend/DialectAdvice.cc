@@ -77,6 +77,10 @@ std::string specific(Feature feature, Dialect dialect) {
                                         : readWith(feature);
     case Feature::Const: return "substitute the constant's value where it is used";
     case Feature::BlockComment: return "start every comment line with '%'";
+    case Feature::NegativeInteger:
+      return dlv ? "DLV's integers are 0..#maxint: shift the values so that they are non-negative, or pass "
+                   "--from dlv2 or --from clingo if the program is written in one of them"
+                 : readWith(feature);
     case Feature::Interval:
     case Feature::IntervalSymbolic:
       return dlv ? "DLV only has intervals of literal numbers in facts; use '#int(X)' with '#maxint'"

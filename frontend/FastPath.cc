@@ -81,7 +81,7 @@ class FactScanner {
       if (pos_ < text_.size() && (isWordChar(text_[pos_]) || text_[pos_] == '.')) return false;  // 0x1F, 1..3
       std::int64_t value = 0;
       auto [end, error] = std::from_chars(text_.data() + begin, text_.data() + pos_, value);
-      if (error != std::errc()) return false;
+      if (error != std::errc() || value > 2147483647) return false;  // the grammar reports it, located
       args.push_back(ir::Term::integer(value, range(begin, pos_)));
       return true;
     }

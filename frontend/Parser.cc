@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
+#include "frontend/Arithmetic.h"
 #include "frontend/DialectAdvice.h"
 #include "frontend/FastPath.h"
 #include "frontend/Scanner.h"
@@ -40,7 +42,7 @@ bool endsLikeStatement(std::string_view s) {
 class FileParseRun {
  public:
   FileParseRun(SourceManager& sources, DiagnosticEngine& diagnostics, const ParseOptions& options, const StatementSink& sink)
-      : sources_(sources), diagnostics_(diagnostics), options_(options), sink_(sink) {
+      : sources_(sources), diagnostics_(diagnostics), options_(options), sink_(sink), arithmetic_(diagnostics) {
     parser_.setStringEscapes(options.dialect != Dialect::Dlv2);
   }
 
@@ -304,8 +306,33 @@ class FileParseRun {
       handleInclude(std::move(statement));
       return;
     }
+    if (!options_.allow_scripts && refuseExternalCalls(statement)) return;
+    // Ground arithmetic that would wrap, crash or hang clingo never reaches the sink.
+    if (!arithmetic_.check(statement)) return;
     ++statements_;
     sink_(std::move(statement));
+  }
+
+  // `@f(...)` calls a function of a #script. Without scripts clingo evaluates it as undefined, so the
+  // literal holding it is false: `:- p, @check(1) = 1.` would vanish silently. Refused, located,
+  // like #script itself. Returns whether the statement holds one.
+  bool refuseExternalCalls(const ir::Statement& statement) {
+    bool found = false;
+    std::function<void(const ir::Term&)> visit = [&](const ir::Term& t) {
+      if (t.kind == ir::TermKind::External) {
+        found = true;
+        diagnostics_
+            .report(DiagId::ScriptRefused, t.range,
+                    fmt::format("the external function call '@{}(...)' is refused: it runs script code", t.name.str()))
+            .note("without a #script, clingo makes '@f(...)' undefined and the literal holding it false, so the "
+                  "statement would silently never apply; compute the value with rules, or pass --allow-scripts "
+                  "with the #script that defines it");
+        return;  // its arguments are not looked at: the statement is refused already
+      }
+      for (const ir::Term& a : t.args) visit(a);
+    };
+    ir::forEachTerm(statement, visit);
+    return found;
   }
 
   void checkDialect(const std::vector<FeatureUse>& uses) {
@@ -405,6 +432,7 @@ class FileParseRun {
   const ParseOptions& options_;
   const StatementSink& sink_;
   StatementParser parser_;
+  ArithmeticChecker arithmetic_;
   FeatureSet features_;
   std::vector<FeatureUse> first_uses_;
   std::vector<std::string> include_stack_;

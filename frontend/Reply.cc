@@ -1,7 +1,10 @@
 // LLM reply extraction. Markdown is read line by line: fenced blocks (``` or ~~~, three or more,
-// optionally with a language tag) are code; everything else is prose. A reply without fences is
-// either all code or prose with some statement lines in it, which are kept one by one.
+// optionally with a language tag) are code; everything else is prose. A text is a reply when it has
+// a fence (or its name says markdown); a reply without fences is its lines minus the prose lines,
+// and the skipped lines are reported ([reply-unfenced]). See docs/cli.md, "LLM replies".
 #include "frontend/Reply.h"
+
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <array>
@@ -154,24 +157,6 @@ bool isProseLine(std::string_view raw) {
   return false;
 }
 
-// A line that reads like an ASP statement or a piece of one (used for replies without fences).
-bool isStatementLine(std::string_view raw) {
-  std::string_view line = trim(raw);
-  if (line.empty() || isProseLine(line)) return false;
-  if (line[0] == '%' || line[0] == '#') return true;
-  std::string code = std::string(trim(codePart(line)));
-  if (code.empty()) return false;
-  if (code.find(":-") != std::string::npos || code.find(":~") != std::string::npos) return true;
-  char last = code.back();
-  bool ends_like_code = last == '.' || last == ',' || last == '?' || last == ';' || last == ']' || last == '|';
-  bool has_code_chars = code.find_first_of("():{}=<>") != std::string::npos;
-  // A single word with a period ("Done.") is prose; "p." or "p(a)." is a fact.
-  bool lowercase_start = std::islower(static_cast<unsigned char>(code[0])) || code[0] == '-' ||
-                         std::isdigit(static_cast<unsigned char>(code[0])) ||
-                         std::string_view("{:&@|(\"_").find(code[0]) != std::string_view::npos;
-  return ends_like_code && lowercase_start && (has_code_chars || code.find(' ') == std::string::npos);
-}
-
 // Whether an untagged (or unknown-tagged) block holds code: not a shell session or solver output,
 // and not prose only.
 bool looksLikeCodeBlock(std::string_view text, const std::vector<Line>& lines, std::size_t first, std::size_t last) {
@@ -229,9 +214,11 @@ Scan scanFences(std::string_view text) {
 }  // namespace
 
 bool looksLikeReply(std::string_view text) {
+  // A reply is marked by its fences. Prose alone does not make one: a program file with a line like
+  // `fox jumps over.` is a program with a syntax error there, as clingo reports it, never a reply
+  // whose "prose" is dropped. (Files named *.md, *.markdown or *.txt are replies by their name.)
   std::vector<Line> lines = splitLines(text);
-  // Script bodies (#script ... #end.) and block comments (%* ... *%) are code, whatever words
-  // they hold.
+  // Script bodies (#script ... #end.) and block comments (%* ... *%) are code, whatever they hold.
   bool in_script = false;
   bool in_block_comment = false;
   for (const Line& line : lines) {
@@ -253,7 +240,7 @@ bool looksLikeReply(std::string_view text) {
       in_block_comment = trimmed.find("*%", open + 2) == std::string_view::npos;
       if (open == 0) continue;
     }
-    if (fenceOf(content) || isProseLine(content)) return true;
+    if (fenceOf(content)) return true;
   }
   return false;
 }
@@ -262,34 +249,68 @@ std::optional<FileId> extractReplyCode(FileId reply, SourceManager& sources, Dia
   std::string_view text = sources.text(reply);
   Scan scan = scanFences(text);
   std::vector<Block> blocks = scan.blocks;
-  if (scan.fences == 0 && !looksLikeReply(text)) {
-    // Only code, no fences and no prose: all of it is the program.
-    if (!trim(text).empty()) blocks.push_back({0, static_cast<std::uint32_t>(text.size())});
-  } else if (scan.fences == 0) {
-    // Prose without fences: keep the runs of statement lines, with the blank lines inside a run and
-    // the continuation lines of a statement that has not reached its '.' yet.
+  if (scan.fences == 0) {
+    // A reply without fences (named *.md or read with --reply): every line is code except the
+    // lines of prose (three words in a row). Those are skipped, and said so: nothing is dropped
+    // silently, and a statement that reads like a sentence is one of the lines the warning names.
     std::vector<Line> lines = splitLines(text);
     std::optional<Block> current;
-    bool statement_open = false;
+    std::vector<Line> skipped;
+    // Script bodies (#script ... #end.) and block comments (%* ... *%) are code, whatever they hold.
+    bool in_script = false;
+    bool in_block_comment = false;
     for (const Line& line : lines) {
       std::string_view content = text.substr(line.begin, line.end - line.begin);
       std::string_view trimmed = trim(content);
-      bool prose = isProseLine(content);
-      bool code = isStatementLine(content) || (statement_open && !prose && !trimmed.empty());
-      if (code) {
+      bool opaque = in_script || in_block_comment;
+      if (in_script && trimmed.find("#end") != std::string_view::npos) in_script = false;
+      if (in_block_comment && trimmed.find("*%") != std::string_view::npos) in_block_comment = false;
+      if (!opaque && trimmed.starts_with("#script")) {
+        in_script = trimmed.find("#end") == std::string_view::npos;
+        opaque = true;
+      }
+      if (std::size_t open = trimmed.find("%*"); !opaque && open != std::string_view::npos) {
+        in_block_comment = trimmed.find("*%", open + 2) == std::string_view::npos;
+        opaque = open == 0;
+      }
+      if (opaque) {
         if (!current) current = Block{line.begin, line.next};
         current->end = line.next;
-        std::string code_text(trim(codePart(trimmed)));
-        if (!code_text.empty()) statement_open = code_text.back() != '.';
-      } else if (trimmed.empty() && current) {
-        current->end = line.next;
-      } else if (current) {
-        blocks.push_back(*current);
-        current.reset();
-        statement_open = false;
+        continue;
       }
+      if (trimmed.empty()) {
+        if (current) current->end = line.next;
+        continue;
+      }
+      // An HTML comment is invisible in the rendered reply: neither code nor prose.
+      if (trimmed.starts_with("<!--") && trimmed.ends_with("-->")) {
+        if (current) blocks.push_back(*current);
+        current.reset();
+        continue;
+      }
+      // Markup (`<details>`) is never ASP: skipped like prose.
+      if (!isProseLine(content) && trimmed[0] != '<') {
+        if (!current) current = Block{line.begin, line.next};
+        current->end = line.next;
+        continue;
+      }
+      skipped.push_back(line);
+      if (current) blocks.push_back(*current);
+      current.reset();
     }
     if (current) blocks.push_back(*current);
+    if (!blocks.empty() && !skipped.empty()) {
+      const Line& first = skipped.front();
+      Diagnostic& d = diagnostics.report(
+          DiagId::ReplyUnfenced, {reply, first.begin, first.end},
+          fmt::format("the reply has no fenced code block: {} line(s) that read as prose were skipped, "
+                      "the other lines are the program",
+                      skipped.size()));
+      constexpr std::size_t kNamed = 8;
+      for (std::size_t i = 1; i < skipped.size() && i <= kNamed; ++i)
+        d.note("skipped as prose", {reply, skipped[i].begin, skipped[i].end});
+      d.note("put the program in a fenced block (```asp ... ```) so that no line is guessed");
+    }
   }
   if (blocks.empty()) {
     std::uint32_t first_line_end = static_cast<std::uint32_t>(std::min(text.size(), text.find('\n')));

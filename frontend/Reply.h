@@ -7,7 +7,9 @@
 
 namespace humanav::frontend {
 
-// True when the text looks like a chat reply (markdown fences, or prose lines) rather than code.
+// True when the text holds a markdown fence (outside #script and block comments): then it is an LLM
+// reply. Prose alone does not make one (a program file with a sentence in it is a syntax error
+// there); files named *.md, *.markdown or *.txt are replies by their name (the callers check it).
 bool looksLikeReply(std::string_view text);
 
 // Cuts the code blocks out of the reply in `reply` into a new extracted buffer whose segments map

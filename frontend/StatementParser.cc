@@ -867,6 +867,7 @@ class Builder {
     SourceRange where = range(ctx);
     if (auto* c = dynamic_cast<P::SimpleTermContext*>(ctx)) return buildPrimaryTerm(c->primaryTerm());
     if (auto* c = dynamic_cast<P::UnaryMinusTermContext*>(ctx)) {
+      use(Feature::NegativeInteger, where);
       ir::Term operand = buildTerm(c->term());
       // `-3` is the integer -3, as clingo reads it.
       if (operand.kind == ir::TermKind::Integer && operand.value != std::numeric_limits<std::int64_t>::min())

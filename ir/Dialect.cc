@@ -107,6 +107,8 @@ constexpr Support kSupport[] = {
     {Feature::BlockComment, false, false, true, true},
     {Feature::StringEscape, true, false, true, true},
     {Feature::NonDecimalNumber, false, false, true, false},
+    // DLV's integers are 0..#maxint: it has no negative numbers (DLV manual, "Arithmetic").
+    {Feature::NegativeInteger, false, true, true, true},
     {Feature::PrimedIdentifier, false, false, true, false},
     {Feature::Annotation, false, true, false, false},
     {Feature::PredicateVariableOrString, false, true, false, false},

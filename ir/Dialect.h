@@ -81,6 +81,7 @@ std::optional<Dialect> parseDialect(std::string_view name);  // "auto", "dlv", "
   X(BlockComment, "'%* ... *%' block comment")                                                     \
   X(StringEscape, "escape in a string")                                                            \
   X(NonDecimalNumber, "hexadecimal, octal or binary number")                                       \
+  X(NegativeInteger, "a negative integer or unary minus '-t'")                                     \
   X(PrimedIdentifier, "identifier with a prime or a leading '_'")                                  \
   X(Annotation, "DLV2 annotation '%@'")                                                            \
   X(PredicateVariableOrString, "variable or string as a predicate name")

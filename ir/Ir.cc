@@ -225,6 +225,123 @@ void forEachAtom(const Statement& s, const AtomVisitor& f) {
   }
 }
 
+namespace {
+
+using TermVisitor = std::function<void(const Term&)>;
+
+void termsOfAtom(const Atom& a, const TermVisitor& f) {
+  for (const Term& t : a.args) f(t);
+}
+void termsOfGuard(const std::optional<Guard>& g, const TermVisitor& f) {
+  if (g) f(g->term);
+}
+void termsOfLiterals(const std::vector<Literal>& ls, const TermVisitor& f);
+void termsOfLiteral(const Literal& l, const TermVisitor& f) {
+  switch (l.kind) {
+    case LiteralKind::Atom: termsOfAtom(l.atom, f); break;
+    case LiteralKind::Comparison:
+      f(l.comparison.lhs);
+      f(l.comparison.rhs);
+      break;
+    case LiteralKind::Builtin:
+      for (const Term& t : l.builtin.args) f(t);
+      break;
+    case LiteralKind::Aggregate:
+      termsOfGuard(l.aggregate.left, f);
+      termsOfGuard(l.aggregate.right, f);
+      for (const AggregateElement& e : l.aggregate.elements) {
+        for (const Term& t : e.tuple) f(t);
+        termsOfLiterals(e.condition, f);
+      }
+      break;
+    case LiteralKind::Boolean: break;
+  }
+  termsOfLiterals(l.condition, f);
+}
+void termsOfLiterals(const std::vector<Literal>& ls, const TermVisitor& f) {
+  for (const Literal& l : ls) termsOfLiteral(l, f);
+}
+
+}  // namespace
+
+void forEachTerm(const Statement& s, const std::function<void(const Term&)>& f) {
+  switch (s.kind) {
+    case StatementKind::Rule: {
+      const Rule& r = s.as<Rule>();
+      termsOfGuard(r.head.left, f);
+      termsOfGuard(r.head.right, f);
+      termsOfLiterals(r.head.disjuncts, f);
+      for (const ChoiceElement& c : r.head.choices) {
+        termsOfAtom(c.atom, f);
+        termsOfLiterals(c.condition, f);
+      }
+      for (const HeadAggregateElement& e : r.head.head_aggregate_elements) {
+        for (const Term& t : e.tuple) f(t);
+        termsOfLiteral(e.literal, f);
+        termsOfLiterals(e.condition, f);
+      }
+      termsOfLiterals(r.body, f);
+      break;
+    }
+    case StatementKind::WeakConstraint: {
+      const WeakConstraint& w = s.as<WeakConstraint>();
+      termsOfLiterals(w.body, f);
+      f(w.weight);
+      if (w.level) f(*w.level);
+      for (const Term& t : w.terms) f(t);
+      break;
+    }
+    case StatementKind::Optimize:
+      for (const auto& e : s.as<Optimize>().elements) {
+        f(e.weight);
+        if (e.level) f(*e.level);
+        for (const Term& t : e.terms) f(t);
+        termsOfLiterals(e.condition, f);
+      }
+      break;
+    case StatementKind::Query: termsOfAtom(s.as<Query>().atom, f); break;
+    case StatementKind::Show: {
+      const Show& sh = s.as<Show>();
+      if (sh.kind == ShowKind::Term) f(sh.term);
+      termsOfLiterals(sh.body, f);
+      break;
+    }
+    case StatementKind::Const: f(s.as<Const>().value); break;
+    case StatementKind::External: {
+      const ExternalDecl& e = s.as<ExternalDecl>();
+      termsOfAtom(e.atom, f);
+      termsOfLiterals(e.body, f);
+      if (e.value) f(*e.value);
+      break;
+    }
+    case StatementKind::Heuristic: {
+      const HeuristicDecl& h = s.as<HeuristicDecl>();
+      termsOfAtom(h.atom, f);
+      termsOfLiterals(h.body, f);
+      f(h.weight);
+      if (h.priority) f(*h.priority);
+      f(h.modifier);
+      break;
+    }
+    case StatementKind::ProjectAtom: {
+      const ProjectAtom& p = s.as<ProjectAtom>();
+      termsOfAtom(p.atom, f);
+      termsOfLiterals(p.body, f);
+      break;
+    }
+    case StatementKind::Edge: {
+      const EdgeDecl& e = s.as<EdgeDecl>();
+      for (const auto& [u, v] : e.edges) {
+        f(u);
+        f(v);
+      }
+      termsOfLiterals(e.body, f);
+      break;
+    }
+    default: break;
+  }
+}
+
 void forEachVariable(const Term& term, const std::function<void(const Term&)>& f) {
   if (term.kind == TermKind::Variable || term.kind == TermKind::Anonymous) f(term);
   for (const Term& a : term.args) forEachVariable(a, f);

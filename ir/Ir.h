@@ -312,6 +312,11 @@ struct Program {
 // Calls f(const Atom&, bool positive) for every atom occurrence in a statement (heads, bodies,
 // aggregate and choice elements, conditions).
 void forEachAtom(const Statement& statement, const std::function<void(const Atom&, bool in_head, bool positive)>& f);
+// Calls f(const Term&) for every outermost term of a statement: atom and builtin arguments,
+// comparison sides, aggregate tuples and guards, choice bounds, weights, levels and tuples of weak
+// constraints and #minimize, #show terms, #const values, and the terms of the other directives.
+// Subterms are not visited separately: walk `args` for them.
+void forEachTerm(const Statement& statement, const std::function<void(const Term&)>& f);
 // Calls f(const Term&) for every variable occurrence below `term`.
 void forEachVariable(const Term& term, const std::function<void(const Term&)>& f);
 

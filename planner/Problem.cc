@@ -1,5 +1,7 @@
 #include "planner/Problem.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 #include "frontend/Parser.h"
@@ -13,7 +15,9 @@ std::string guardAtom(std::size_t index) { return "hv_on(" + std::to_string(inde
 std::optional<ir::Program> parseConstraintFile(FileId file, Dialect dialect, SourceManager& sources,
                                                DiagnosticEngine& diagnostics) {
   FileId code = file;
-  if (frontend::looksLikeReply(sources.text(file))) {
+  std::string_view name = sources.buffer(file).name;
+  bool markdown_name = name.ends_with(".md") || name.ends_with(".markdown") || name.ends_with(".txt");
+  if (markdown_name || frontend::looksLikeReply(sources.text(file))) {
     auto extracted = frontend::extractReplyCode(file, sources, diagnostics);
     if (!extracted) return std::nullopt;
     code = *extracted;
@@ -44,6 +48,26 @@ ir::Statement withGuard(const ir::Statement& statement, const std::string& guard
 }
 
 namespace {
+
+// The planner's own atoms (guards hv_on, expectation hv_expect, sensor bridges hv_in, explanation
+// twins hv_support) share one prefix that user constraints may not use: a user atom `hv_on(1)` would
+// switch a guard. Returns false (reported, located) when a statement uses it.
+bool refuseReservedNames(const ir::Statement& statement, DiagnosticEngine& diagnostics) {
+  bool ok = true;
+  ir::forEachAtom(statement, [&](const ir::Atom& atom, bool, bool) {
+    std::string_view name = atom.predicate.str();
+    if (!name.starts_with(kReservedPrefix)) return;
+    ok = false;
+    diagnostics
+        .report(DiagId::ReservedName, atom.range,
+                fmt::format("the predicate '{}/{}' starts with '{}', which the planner reserves for its own atoms",
+                            name, atom.arity(), kReservedPrefix))
+        .note(fmt::format("the planner's guards, expectations and sensor bridges are named '{}...'; rename the "
+                          "predicate, e.g. 'my_{}'",
+                          kReservedPrefix, name.substr(kReservedPrefix.size())));
+  });
+  return ok;
+}
 
 // Emits one program for clingo; false when something could not be expressed (already diagnosed).
 bool emitClingo(const ir::Program& program, DiagnosticEngine& diagnostics, backend::EmitResult& out) {
@@ -89,6 +113,10 @@ std::optional<Problem> Problem::load(const ProblemOptions& options, SourceManage
     ir::Program* program = &parsed;
     guarded_program.dialect = program->dialect;
     constraint_maxint = std::max(constraint_maxint, maxIntOf(*program));
+    bool reserved_ok = true;
+    for (const auto& statement : program->statements)
+      reserved_ok = refuseReservedNames(statement, diagnostics) && reserved_ok;
+    if (!reserved_ok) return std::nullopt;
     for (auto& statement : program->statements) {
       if (statement.kind == ir::StatementKind::MaxInt) continue;
       ConstraintStatement constraint;

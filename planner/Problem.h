@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "backend/Emitter.h"
@@ -15,6 +16,10 @@
 namespace humanav::planner {
 
 using Traffic = kb::TrafficSide;
+
+// Every atom the planner adds to the program starts with this prefix (hv_on, hv_expect, hv_in,
+// hv_support); constraint files that name a predicate with it are refused ([reserved-name]).
+inline constexpr std::string_view kReservedPrefix = "hv_";
 
 // One extrinsic fact (a scenario line or a sensor event), as clingo text, with where it came from.
 struct SensorFact {

@@ -60,3 +60,30 @@ if(TARGET humanav_backend AND TARGET humanav_frontend)
   set_tests_properties(conformance.roundtrip_dlv2 PROPERTIES LABELS "conformance" SKIP_RETURN_CODE 77 TIMEOUT 3000)
 endif()
 # ------------------------------------------------------------------------- end of block (be)
+
+# ---------------------------------------------------------------------------------------------
+# conformance: round-trip fuzzing of the emitters, clingo binary as oracle (owner: harden-semantics)
+# 300 generated programs with fixed seeds, each emitted for clingo and through DLV and back, solved
+# by clingo before and after; skipped (77) without the clingo binary. The long run is
+# scripts/fuzz-roundtrip.sh.
+if(TARGET humanav)
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  find_program(HUMANAV_FUZZ_CLINGO clingo)
+  if(NOT HUMANAV_FUZZ_CLINGO)
+    set(HUMANAV_FUZZ_CLINGO /usr/bin/clingo)
+  endif()
+  add_test(NAME conformance.roundtrip_fuzz
+    COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/conformance/roundtrip_fuzz.py"
+            --humanav $<TARGET_FILE:humanav> --clingo "${HUMANAV_FUZZ_CLINGO}" --seeds 0:300 --jobs 2
+            --work "${CMAKE_CURRENT_BINARY_DIR}/roundtrip_fuzz")
+  set_tests_properties(conformance.roundtrip_fuzz PROPERTIES LABELS "conformance" SKIP_RETURN_CODE 77
+    TIMEOUT 900 PROCESSORS 2)
+  # Safety like clingo: 300 generated rules binding X only through arithmetic, humanav check against
+  # clingo's own "'X' is unsafe".
+  add_test(NAME conformance.safety_fuzz
+    COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/conformance/safety_fuzz.py"
+            --humanav $<TARGET_FILE:humanav> --clingo "${HUMANAV_FUZZ_CLINGO}" --seeds 0:300 --jobs 2)
+  set_tests_properties(conformance.safety_fuzz PROPERTIES LABELS "conformance" SKIP_RETURN_CODE 77
+    TIMEOUT 900 PROCESSORS 2)
+endif()
+# ------------------------------------------------------------------- end of block (harden-semantics)

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <cstdint>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace humanav::passes {
@@ -17,8 +19,35 @@ using ir::TermKind;
 
 using VarSet = std::set<std::string_view>;
 
-// Variables a positive atom argument binds. Like gringo, only terms it can match: variables,
-// function/tuple structure and +/- with one unknown side; not *, /, intervals' insides, etc.
+// The integer a ground term evaluates to, when the statement alone says so (nullopt for a symbolic
+// constant, which may be a #const, and for anything else).
+std::optional<std::int64_t> groundInteger(const Term& t) {
+  switch (t.kind) {
+    case TermKind::Integer: return t.value;
+    case TermKind::Unary:
+      if (t.unary_op != ir::UnaryOp::Minus) return std::nullopt;
+      if (auto v = groundInteger(t.args[0])) return -*v;
+      return std::nullopt;
+    case TermKind::Binary: {
+      auto l = groundInteger(t.args[0]);
+      auto r = groundInteger(t.args[1]);
+      if (!l || !r) return std::nullopt;
+      switch (t.binary_op) {
+        case ir::BinaryOp::Add: return *l + *r;
+        case ir::BinaryOp::Sub: return *l - *r;
+        case ir::BinaryOp::Mul: return *l * *r;
+        default: return std::nullopt;
+      }
+    }
+    default: return std::nullopt;
+  }
+}
+
+// Variables a positive atom argument (or the unknown side of an assignment) binds. Like gringo
+// 5.4.1, which solves linear terms `m*X + n` for their one variable (libgringo's BinOpTerm::simplify):
+// variables, function/tuple structure, unary minus, `+`/`-` with one ground side, and `*` by a
+// ground factor that is not 0 (`Y = X*2`, `Y = 3 - 2*X`, `(X+1)*2`). Not `/`, `\`, `**`, `|X|`, `~`,
+// intervals, and not a variable that occurs twice (`X+X`, `X*2+X`).
 void bindingVariables(const Term& t, VarSet& out) {
   switch (t.kind) {
     case TermKind::Variable: out.insert(t.name.str()); break;
@@ -31,9 +60,16 @@ void bindingVariables(const Term& t, VarSet& out) {
       if (t.unary_op == ir::UnaryOp::Minus) bindingVariables(t.args[0], out);
       break;
     case TermKind::Binary:
-      if (t.binary_op == ir::BinaryOp::Add || t.binary_op == ir::BinaryOp::Sub) {
+      if (t.binary_op == ir::BinaryOp::Add || t.binary_op == ir::BinaryOp::Sub || t.binary_op == ir::BinaryOp::Mul) {
         bool left_ground = t.args[0].isGround();
         bool right_ground = t.args[1].isGround();
+        // gringo keeps `X*0` as it is (not linear): nothing is bound.
+        auto zero = [](const Term& factor) {
+          auto v = groundInteger(factor);
+          return v && *v == 0;
+        };
+        if (t.binary_op == ir::BinaryOp::Mul && ((right_ground && zero(t.args[1])) || (left_ground && zero(t.args[0]))))
+          break;
         if (right_ground) bindingVariables(t.args[0], out);
         if (left_ground) bindingVariables(t.args[1], out);
       }

@@ -138,6 +138,22 @@ TEST(Reply, ProseWithoutFencesKeepsTheStatementLines) {
   EXPECT_EQ(e.whereIs("T < 2").column, 4u);
 }
 
+TEST(Reply, UnfencedReplyKeepsEveryLineThatIsNotProseAndSaysWhatItSkipped) {
+  Extracted e(
+      "Here is the program for the instruction.\n"
+      "a | b.\n"
+      "c v d.\n"
+      "The disjunctions above say which choices are open.\n"
+      "%* a block comment holds many words in a row *%\n"
+      "e.\n");
+  EXPECT_EQ(e.text(), "a | b.\nc v d.\n%* a block comment holds many words in a row *%\ne.\n");
+  ASSERT_EQ(e.collected.diagnostics.size(), 1u);
+  EXPECT_EQ(e.collected.diagnostics[0].diag, DiagId::ReplyUnfenced);
+  EXPECT_EQ(e.sources.presumedBegin(e.collected.diagnostics[0].range).line, 1u);
+  ASSERT_EQ(e.collected.diagnostics[0].notes.size(), 2u);
+  EXPECT_EQ(e.sources.presumedBegin(e.collected.diagnostics[0].notes[0].range).line, 4u);
+}
+
 TEST(Reply, NoCodeAtAllIsDiagnosed) {
   Extracted e("I am sorry, but I cannot write that program for you.\nPlease ask again later.\n");
   EXPECT_FALSE(e.code.has_value());
@@ -161,7 +177,9 @@ TEST(Reply, EmptyFencedBlockIsNoCode) {
 
 TEST(Reply, LooksLikeReplyDistinguishesProseFromCode) {
   EXPECT_TRUE(looksLikeReply("```asp\na.\n```\n"));
-  EXPECT_TRUE(looksLikeReply("Here is the answer you wanted.\na.\n"));
+  // Prose alone does not make a reply: a program file with a sentence in it is a syntax error there.
+  EXPECT_FALSE(looksLikeReply("Here is the answer you wanted.\na.\n"));
+  EXPECT_FALSE(looksLikeReply("fox jumps over.\n"));
   EXPECT_FALSE(looksLikeReply("a v b.\nc :- a, not b.\n#show c/0.\n#const n = 3.\n"));
   EXPECT_FALSE(looksLikeReply("% This comment has many words in it\np(\"a string with words\").\n"));
   EXPECT_FALSE(looksLikeReply("1 { take_exit(T, N) : exit(N) } 1 :- junction(T, roundabout).\n"));
@@ -170,7 +188,8 @@ TEST(Reply, LooksLikeReplyDistinguishesProseFromCode) {
   EXPECT_FALSE(looksLikeReply("far(X, Y) :- pos(X), pos(Y), X - Y > 2.\nnear(a, b, c).\n"));
   EXPECT_FALSE(looksLikeReply("#script (lua)\nfunction main(prg)\n  print(\"it is done now\")\nend\n#end.\na.\n"));
   EXPECT_FALSE(looksLikeReply("%* This block comment holds\nmany words in a row\n*%\na.\n"));
-  EXPECT_TRUE(looksLikeReply("%* a comment *%\nAnd then some prose follows here.\n"));
+  EXPECT_FALSE(looksLikeReply("%* a comment *%\nAnd then some prose follows here.\n"));
+  EXPECT_TRUE(looksLikeReply("%* a comment *%\n~~~\na.\n~~~\n"));
   EXPECT_FALSE(looksLikeReply(""));
 }
 
