@@ -4,6 +4,7 @@
 
 #include "ir/ProgramText.h"
 #include "planner/Planner.h"
+#include "solver/MinimalConflict.h"
 #include "solver/Solver.h"
 
 namespace humanav::planner {

@@ -6,5 +6,5 @@ else()
   set(HUMANAV_SOLVER_BELOW humanav_ir)
 endif()
 humanav_library(humanav_solver
-  SOURCES Solver.cc ClingoMessage.cc InputGuard.cc
+  SOURCES Solver.cc ClingoMessage.cc InputGuard.cc GuardRewrite.cc MinimalConflict.cc
   DEPS ${HUMANAV_SOLVER_BELOW} clingo_lib fmt::fmt Threads::Threads)

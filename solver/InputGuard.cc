@@ -1,5 +1,7 @@
 #include "solver/InputGuard.h"
 
+#include <fmt/format.h>
+
 namespace humanav::solver {
 namespace {
 
@@ -169,5 +171,32 @@ class DirectiveScanner {
 }  // namespace
 
 std::vector<DirectiveHit> findDirectives(std::string_view text) { return DirectiveScanner(text).run(); }
+
+bool refuseUnsafeDirectives(const std::string& text, const backend::SourceMap* map, bool allow_scripts,
+                          DiagnosticEngine& diagnostics) {
+  if (text.find('\0') != std::string::npos) {
+    diagnostics.report(DiagId::SolverError, {},
+                       "the text handed to the solver contains a NUL byte; clingo would ignore everything after it");
+    return false;
+  }
+  bool refused = false;
+  for (const DirectiveHit& hit : findDirectives(text)) {
+    SourceRange range = map ? map->lookup(hit.line) : SourceRange{};
+    std::string where = range.valid()
+                            ? std::string{}
+                            : fmt::format(" (line {}, column {} of the solver's input)", hit.line, hit.column);
+    if (hit.kind == DirectiveKind::Include) {
+      diagnostics.report(DiagId::IncludeRefused, range,
+                         "#include is refused in text handed to the solver" + where +
+                             "; the frontend resolves the includes that --include-path allows");
+      refused = true;
+    } else if (!allow_scripts) {
+      diagnostics.report(DiagId::ScriptRefused, range,
+                         "#script is refused" + where + "; scripts run only with --allow-scripts");
+      refused = true;
+    }
+  }
+  return !refused;
+}
 
 }  // namespace humanav::solver

@@ -4,8 +4,12 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <string_view>
 #include <vector>
+
+#include "backend/Emitter.h"
+#include "ir/Diagnostic.h"
 
 namespace humanav::solver {
 
@@ -25,5 +29,11 @@ struct DirectiveHit {
 // script bodies up to `#end` (whose content is not clingo code). Where the two could disagree the
 // scan errs towards reporting a directive, never towards missing one.
 std::vector<DirectiveHit> findDirectives(std::string_view text);
+
+// Refuses `#include` always and `#script` unless `allow_scripts`, and a NUL byte (clingo would stop
+// reading there), before clingo sees `text`; each refusal is reported at its place through `map`.
+// Returns true when the text may go to clingo.
+bool refuseUnsafeDirectives(const std::string& text, const backend::SourceMap* map, bool allow_scripts,
+                            DiagnosticEngine& diagnostics);
 
 }  // namespace humanav::solver

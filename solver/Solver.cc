@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "solver/ClingoMessage.h"
+#include "solver/GuardRewrite.h"
 #include "solver/InputGuard.h"
 
 namespace humanav::solver {
@@ -164,31 +165,8 @@ struct Solver::Impl {
     return false;
   }
 
-  // Refuses `#include` always and `#script` unless allowed, before clingo sees the text.
   bool refuseUnsafeDirectives(const std::string& text, const backend::SourceMap* map) {
-    if (text.find('\0') != std::string::npos) {
-      diagnostics.report(DiagId::SolverError, {},
-                         "the text handed to the solver contains a NUL byte; clingo would ignore everything after it");
-      return false;
-    }
-    bool refused = false;
-    for (const DirectiveHit& hit : findDirectives(text)) {
-      SourceRange range = map ? map->lookup(hit.line) : SourceRange{};
-      std::string where = range.valid()
-                              ? std::string{}
-                              : fmt::format(" (line {}, column {} of the solver's input)", hit.line, hit.column);
-      if (hit.kind == DirectiveKind::Include) {
-        diagnostics.report(DiagId::IncludeRefused, range,
-                           "#include is refused in text handed to the solver" + where +
-                               "; the frontend resolves the includes that --include-path allows");
-        refused = true;
-      } else if (!defaults.allow_scripts) {
-        diagnostics.report(DiagId::ScriptRefused, range,
-                           "#script is refused" + where + "; scripts run only with --allow-scripts");
-        refused = true;
-      }
-    }
-    return !refused;
+    return solver::refuseUnsafeDirectives(text, map, defaults.allow_scripts, diagnostics);
   }
 
   // Registers the next block and returns its text, preceded by the newlines that place it there.
@@ -515,31 +493,7 @@ bool Solver::addGuarded(const std::string& text, const std::string& guard) {
     return false;
   }
 
-  auto guardLiteral = [&](const Clingo::Location& location) {
-    std::vector<AST::Term> arguments;
-    for (const Clingo::Symbol& argument : guard_symbol->arguments()) arguments.push_back(AST::Term{location, argument});
-    AST::Term atom{location, AST::Function{Clingo::add_string(guard_symbol->name()), std::move(arguments), false}};
-    return AST::BodyLiteral{location, AST::Sign::None, AST::Literal{location, AST::Sign::None, std::move(atom)}};
-  };
-  for (AST::Statement& statement : statements) {
-    auto& data = statement.data;
-    std::vector<AST::BodyLiteral>* body = nullptr;
-    if (data.is<AST::Rule>())
-      body = &data.get<AST::Rule>().body;
-    else if (data.is<AST::Minimize>())
-      body = &data.get<AST::Minimize>().body;
-    else if (data.is<AST::External>())
-      body = &data.get<AST::External>().body;
-    else if (data.is<AST::ShowTerm>())
-      body = &data.get<AST::ShowTerm>().body;
-    else if (data.is<AST::Heuristic>())
-      body = &data.get<AST::Heuristic>().body;
-    else if (data.is<AST::Edge>())
-      body = &data.get<AST::Edge>().body;
-    else if (data.is<AST::ProjectAtom>())
-      body = &data.get<AST::ProjectAtom>().body;
-    if (body) body->push_back(guardLiteral(statement.location));
-  }
+  addGuardLiteral(statements, *guard_symbol);
   try {
     impl.control.with_builder([&](Clingo::ProgramBuilder& builder) {
       for (const AST::Statement& statement : statements) builder.add(statement);
@@ -643,67 +597,6 @@ SolveResult solveText(const std::string& text, const backend::SourceMap* map, Di
   if (!solver.add(text, map)) return failed;
   if (!solver.ground()) return failed;
   return solver.solve(options);
-}
-
-std::optional<std::vector<std::size_t>> minimalConflict(const std::string& base, const std::vector<std::string>& groups,
-                                                        DiagnosticEngine& diagnostics, double time_limit_seconds) {
-  // A guard predicate that none of the texts mentions.
-  std::string guard = "_humanav_guard";
-  auto mentioned = [&](const std::string& name) {
-    if (base.find(name) != std::string::npos) return true;
-    return std::any_of(groups.begin(), groups.end(),
-                       [&](const std::string& g) { return g.find(name) != std::string::npos; });
-  };
-  while (mentioned(guard)) guard += '_';
-  auto guardAtom = [&](std::size_t index) { return fmt::format("{}({})", guard, index); };
-
-  Solver solver(diagnostics);
-  if (!solver.add(base)) return std::nullopt;
-  if (!groups.empty() && !solver.add(fmt::format("{{ {}(0..{}) }}.", guard, groups.size() - 1))) return std::nullopt;
-  for (std::size_t index = 0; index < groups.size(); ++index) {
-    if (!solver.addGuarded(groups[index], guardAtom(index))) return std::nullopt;
-  }
-  if (!solver.ground()) return std::nullopt;
-
-  const auto start = Clock::now();
-  // Whether base plus exactly the groups in `active` has an answer set; nullopt when the time ran out.
-  auto satisfiable = [&](const std::vector<bool>& active) -> std::optional<bool> {
-    SolveOptions options;
-    options.model_limit = 1;
-    if (time_limit_seconds > 0) {
-      options.time_limit_seconds = time_limit_seconds - secondsSince(start);
-      if (options.time_limit_seconds <= 0) return std::nullopt;
-    }
-    std::vector<std::string> assumptions;
-    for (std::size_t index = 0; index < groups.size(); ++index) {
-      assumptions.push_back(active[index] ? guardAtom(index) : "not " + guardAtom(index));
-    }
-    SolveResult result = solver.solve(options, assumptions);
-    if (result.status == SolveStatus::Satisfiable) return true;
-    if (result.status == SolveStatus::Unsatisfiable) return false;
-    return std::nullopt;
-  };
-
-  std::vector<bool> active(groups.size(), true);
-  auto all = satisfiable(active);
-  if (!all || *all) return std::nullopt;
-  // Deletion-based: drop each group in turn and keep it out when the rest still conflicts.
-  for (std::size_t index = 0; index < groups.size(); ++index) {
-    active[index] = false;
-    auto without = satisfiable(active);
-    if (!without) {
-      active[index] = true;
-      diagnostics.report(DiagId::SolverTimeout, {},
-                         "the conflict search stopped at its time limit; the conflicting set may not be minimal");
-      break;
-    }
-    if (*without) active[index] = true;
-  }
-  std::vector<std::size_t> conflict;
-  for (std::size_t index = 0; index < groups.size(); ++index) {
-    if (active[index]) conflict.push_back(index);
-  }
-  return conflict;
 }
 
 }  // namespace humanav::solver

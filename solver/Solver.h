@@ -105,13 +105,4 @@ class Solver {
 SolveResult solveText(const std::string& text, const backend::SourceMap* map, DiagnosticEngine& diagnostics,
                       const SolveOptions& options = {});
 
-// Minimal conflicting subset: given a program and named groups of rules (each added behind a guard
-// atom), returns the indices of a subset-minimal set of groups whose union with `base` is UNSAT
-// (deletion-based, repeated solving under assumptions; clingo 5.4.1 has no core call), or nullopt
-// when base + all groups is satisfiable (also when it could not be decided: an error or the time
-// limit, both diagnosed). When time runs out during minimisation, the conflicting set found so far
-// is returned with [solver-timeout].
-std::optional<std::vector<std::size_t>> minimalConflict(const std::string& base, const std::vector<std::string>& groups,
-                                                        DiagnosticEngine& diagnostics, double time_limit_seconds = 10);
-
 }  // namespace humanav::solver

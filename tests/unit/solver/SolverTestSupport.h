@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "ir/Diagnostic.h"
+#include "solver/MinimalConflict.h"
 #include "solver/Solver.h"
 
 namespace humanav::solver::testing {
