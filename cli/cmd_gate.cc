@@ -10,6 +10,7 @@
 #include "cli/KbFlags.h"
 #include "planner/Planner.h"
 #include "planner/Verify.h"
+#include "solver/MinimalConflict.h"
 #include "solver/Solver.h"
 
 namespace humanav::cli {
