@@ -1,4 +1,5 @@
 # The emitters read only the IR: they need nothing from the frontend or the knowledge base.
 humanav_library(humanav_backend
   SOURCES Emitter.cc EmitContext.cc Lowering.cc TextPrinter.cc
+          ComparisonHeads.cc ChoiceDisjunction.cc TimesProduct.cc MaxintBounds.cc
   DEPS humanav_ir fmt::fmt)

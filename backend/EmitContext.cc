@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <functional>
 #include <limits>
 
@@ -69,7 +70,12 @@ struct Walker {
             const Head& h = d.head;
             literals(h.disjuncts);
             for (const ChoiceElement& c : h.choices) {
-              atom(c.atom);
+              if (c.comparison) {
+                term(c.comparison->lhs);
+                term(c.comparison->rhs);
+              } else {
+                atom(c.atom);
+              }
               literals(c.condition);
             }
             for (const HeadAggregateElement& e : h.head_aggregate_elements) {
@@ -186,8 +192,26 @@ EmitContext::EmitContext(const Program& p, const EmitOptions& o, DiagnosticEngin
       if (!constants.count(name) || c.modifier == ConstModifier::Override) constants[name] = c.value;
     }
   }
+  if (!maxint && o.maxint) maxint = *o.maxint;
   // `maxint` is reserved in the name table, so a program constant of that name forces a fresh one.
   maxint_constant = constants.count("maxint") ? names.freshPredicate("maxint") : "maxint";
+}
+
+std::string EmitContext::predicateSpelling(std::string_view original) {
+  std::string key(original);
+  auto it = renamed_predicates.find(key);
+  if (it != renamed_predicates.end()) return it->second;
+  // `Strategic` -> `strategic`, `"kevin alone"` -> `kevin_alone`; fresh if the program uses it.
+  std::string base;
+  for (char c : original) {
+    if (c == '"') continue;
+    base += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  }
+  if (base.empty() || !std::isalpha(static_cast<unsigned char>(base[0]))) base = "p_" + base;
+  base[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(base[0])));
+  std::string name = names.freshPredicate(base);
+  renamed_predicates.emplace(key, name);
+  return name;
 }
 
 std::string EmitContext::targetName() const {

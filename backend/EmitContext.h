@@ -63,6 +63,10 @@ struct EmitContext {
   bool failed = false;
   SourceRange current;  // the statement being emitted: where a diagnostic without its own range points
 
+  // DLV/DLV2 predicate names that clingo and ASP-Core-2 cannot spell get a fresh lowercase one.
+  std::map<std::string, std::string> renamed_predicates;  // original -> emitted
+  std::string predicateSpelling(std::string_view original);
+
   // Reports [not-expressible] for `construct` at `range` and marks the emission as failed.
   void notExpressible(SourceRange range, const std::string& construct, const std::string& hint = {});
   std::string targetName() const;
@@ -101,6 +105,20 @@ struct Lowered {
 std::vector<Lowered> lowerForClingo(EmitContext& context, EmitResult& result);
 std::vector<Lowered> lowerForDlv(EmitContext& context, EmitResult& result);
 std::vector<Lowered> lowerForCore2(EmitContext& context, EmitResult& result);
+
+// One rewrite per file (backend/<Name>.cc):
+// ComparisonHeads.cc: comparison disjuncts and choice elements (clingo) as body literals and cases.
+bool hasComparisonHead(const ir::Rule& rule);
+std::vector<ir::Rule> lowerComparisonHeads(const ir::Rule& rule, EmitContext& context);
+// ChoiceDisjunction.cc: a choice rule for classic DLV, as disjunctions over fresh complement atoms
+// plus constraints for the bounds; `complements` maps "p/n" to its complement's name.
+std::vector<ir::Rule> choiceAsDisjunction(const ir::Rule& rule, EmitContext& context,
+                                          std::map<std::string, std::string>& complements);
+// TimesProduct.cc: DLV's #times for clingo, as a recursive product; the rule comes last.
+bool hasTimesAggregate(const ir::Statement& statement);
+std::vector<ir::Statement> lowerTimes(const ir::Statement& statement, EmitContext& context);
+// MaxintBounds.cc: DLV's 0..#maxint bound on every infix arithmetic result, for clingo.
+void boundDlvArithmetic(ir::Statement& statement, const ir::Term& maxint);
 
 // Prints one lowered statement (without its comments, without a final newline).
 std::string printStatement(const ir::Statement& statement, EmitContext& context);

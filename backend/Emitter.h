@@ -1,6 +1,8 @@
 // Emitters: IR -> clean clingo, DLV or ASP-Core-2 text, with a source map back to the IR's ranges.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,8 @@ class SourceMap {
 struct EmitOptions {
   Dialect target = Dialect::Clingo;  // Clingo, Dlv or Core2 (Dlv2 prints like Core2 plus DLV2 extras)
   bool keep_comments = true;         // copy `%` comments above statements
+  // DLV's `-N=N` (#maxint) when the program has no `#maxint = N.`: bounds DLV arithmetic.
+  std::optional<std::int64_t> maxint;
 };
 
 // What the target needs besides the text (e.g. DLV queries become brave/cautious reasoning).
@@ -38,6 +42,10 @@ struct EmitResult {
   bool has_query = false;                // a DLV query was translated: solve with brave/cautious
   std::vector<std::string> shown;        // predicates to show for a query, as "p/n"
   std::vector<std::string> dlv_options;  // e.g. "-filter=p" for DLV targets of #show
+  bool dlv_options_for_aux = false;      // the filter only hides auxiliary predicates (no #show)
+  // DLV predicate names that clingo and ASP-Core-2 cannot spell (`Strategic`, `"kevin alone"`), as
+  // (emitted name, original name): answer sets can be shown under the original names.
+  std::vector<std::pair<std::string, std::string>> renamed_predicates;
 };
 
 EmitResult emit(const ir::Program& program, const EmitOptions& options, DiagnosticEngine& diagnostics);

@@ -236,36 +236,80 @@ std::vector<Lowered> lowerForClingo(EmitContext& context, EmitResult& result) {
   maxint.kind = TermKind::MaxInt;
   bool several_weak = countDlvWeak(context.program) > 1;
   std::int64_t weak_tag = 0;
-  for (const Statement& s : context.program.statements) {
-    context.current = s.range;
-    Lowered lowered{s, s.range, s.comments};
+  // DLV's integers are 0..#maxint: a DLV program's arithmetic keeps that bound (MaxintBounds.cc).
+  const bool bound_arithmetic = context.program.dialect == Dialect::Dlv && context.maxint.has_value();
+  bool auxiliary = false;  // the output has predicates that the program does not
+  const bool declared = std::any_of(context.program.statements.begin(), context.program.statements.end(),
+                                    [](const Statement& s) { return s.kind == StatementKind::MaxInt; });
+  if (context.options.maxint && !declared) {  // --maxint N: DLV's -N=N, declared in the output
+    Statement decl;
+    decl.kind = StatementKind::MaxInt;
+    decl.data = MaxIntDecl{*context.options.maxint};
+    out.push_back(Lowered{decl, {}, {}});
+  }
+  for (const Statement& original : context.program.statements) {
+    context.current = original.range;
     bool failed_before = context.failed;
     context.failed = false;
-    switch (s.kind) {
-      case StatementKind::Rule: {
-        Rule& r = lowered.statement.as<Rule>();
-        r.body = lowerBuiltins(r.body, context, maxint);
-        for (Literal& d : r.head.disjuncts) d.condition = lowerBuiltins(d.condition, context, maxint);
-        for (ChoiceElement& c : r.head.choices) c.condition = lowerBuiltins(c.condition, context, maxint);
-        break;
-      }
-      case StatementKind::WeakConstraint: {
-        WeakConstraint& w = lowered.statement.as<WeakConstraint>();
-        if (w.dlv_style) {
-          ++weak_tag;
-          lowered.statement = weakFromDlv(s, context, maxint, several_weak ? std::optional(weak_tag) : std::nullopt);
-        } else {
-          w.body = lowerBuiltins(w.body, context, maxint);
-        }
-        break;
-      }
-      case StatementKind::Query: lowered.statement = showForQuery(s, result); break;
-      default: break;
+    // #times has no clingo counterpart: its rule becomes a recursive product (TimesProduct.cc).
+    std::vector<Statement> pieces{original};
+    if (hasTimesAggregate(original)) {
+      pieces = lowerTimes(original, context);
+      auxiliary = true;
     }
+    std::vector<Lowered> done;
+    for (const Statement& s : pieces) {
+      Lowered lowered{s, original.range, {}};
+      // The product's own rules are not DLV arithmetic: only the program's rule is bounded.
+      if (bound_arithmetic && &s == &pieces.back()) boundDlvArithmetic(lowered.statement, maxint);
+      switch (s.kind) {
+        case StatementKind::Rule: {
+          Rule& r = lowered.statement.as<Rule>();
+          r.body = lowerBuiltins(r.body, context, maxint);
+          for (Literal& d : r.head.disjuncts) d.condition = lowerBuiltins(d.condition, context, maxint);
+          for (ChoiceElement& c : r.head.choices) c.condition = lowerBuiltins(c.condition, context, maxint);
+          break;
+        }
+        case StatementKind::WeakConstraint: {
+          WeakConstraint& w = lowered.statement.as<WeakConstraint>();
+          if (w.dlv_style) {
+            ++weak_tag;
+            lowered.statement = weakFromDlv(lowered.statement, context, maxint,
+                                            several_weak ? std::optional(weak_tag) : std::nullopt);
+          } else {
+            w.body = lowerBuiltins(w.body, context, maxint);
+          }
+          break;
+        }
+        case StatementKind::Query: lowered.statement = showForQuery(s, result); break;
+        default: break;
+      }
+      done.push_back(std::move(lowered));
+    }
+    if (!done.empty()) done.front().comments = original.comments;
     // A statement with a refused part is left out whole, never printed half-translated.
-    if (!context.failed) out.push_back(std::move(lowered));
+    if (!context.failed)
+      for (Lowered& l : done) out.push_back(std::move(l));
     context.failed = context.failed || failed_before;
   }
+  // Auxiliary predicates stay hidden: show the program's own ones (unless its #show already hides).
+  const bool hides = std::any_of(context.program.statements.begin(), context.program.statements.end(),
+                                 [](const Statement& s) {
+                                   return s.kind == StatementKind::Query ||
+                                          (s.kind == StatementKind::Show && s.as<Show>().kind != ShowKind::Term);
+                                 });
+  if (auxiliary && !hides)
+    for (const auto& [name, arity] : context.names.signatures()) {
+      Show show;
+      show.kind = ShowKind::Signature;
+      show.classical_negation = name[0] == '-';
+      show.predicate = Symbol::intern(show.classical_negation ? name.substr(1) : name);
+      show.arity = arity;
+      Statement s;
+      s.kind = StatementKind::Show;
+      s.data = std::move(show);
+      out.push_back(Lowered{std::move(s), {}, {}});
+    }
   return out;
 }
 
@@ -311,6 +355,14 @@ class StrictLowering {
   std::vector<Lowered> run() {
     collectCosts();
     collectShows();
+    const auto& statements = context_.program.statements;
+    if (dlv_ && context_.options.maxint &&
+        std::none_of(statements.begin(), statements.end(), [](const Statement& s) { return s.kind == StatementKind::MaxInt; })) {
+      Statement decl;  // --maxint N: DLV's -N=N, declared in the output
+      decl.kind = StatementKind::MaxInt;
+      decl.data = MaxIntDecl{*context_.options.maxint};
+      push(std::move(decl), {});
+    }
     for (const Statement& s : context_.program.statements) {
       context_.current = s.range;
       comments_ = s.comments;
@@ -422,12 +474,30 @@ class StrictLowering {
   // ------------------------------------------------------------ rules
 
   void rule(const Statement& s) {
-    const Rule& r = s.as<Rule>();
-    if (dlv_ && r.head.kind == HeadKind::Choice) {
-      context_.notExpressible(r.head.range, "a choice rule '{...}'",
-                              "classic DLV has no choice rules; use disjunction 'v'");
-      return;
+    const Rule& original = s.as<Rule>();
+    // Comparison heads (ComparisonHeads.cc), then choice rules for classic DLV (ChoiceDisjunction.cc).
+    std::vector<Rule> stage{original};
+    if (hasComparisonHead(original)) stage = lowerComparisonHeads(original, context_);
+    if (context_.failed) return;
+    if (dlv_) {
+      std::vector<Rule> next;
+      for (Rule& r : stage) {
+        if (r.head.kind != HeadKind::Choice) {
+          next.push_back(std::move(r));
+          continue;
+        }
+        for (Rule& part : choiceAsDisjunction(r, context_, complements_)) next.push_back(std::move(part));
+        if (context_.failed) return;
+      }
+      stage = std::move(next);
     }
+    for (const Rule& r : stage) {
+      rulePart(r, s);
+      if (context_.failed) return;
+    }
+  }
+
+  void rulePart(const Rule& r, const Statement& s) {
     if (r.head.kind == HeadKind::Aggregate) {
       context_.notExpressible(r.head.range, "an aggregate in a rule head");
       return;
@@ -474,8 +544,12 @@ class StrictLowering {
     std::erase_if(r.head.disjuncts, [](const Literal& d) { return d.kind == LiteralKind::Boolean; });
     if (r.head.kind == HeadKind::Disjunction && r.head.disjuncts.empty()) r.head.kind = HeadKind::None;
     for (ChoiceElement& c : r.head.choices) {
-      for (Term& t : c.atom.args) t = headTerm(t, extra, vars, false);
+      // `{k(0..2)} = 1` chooses among three atoms: the interval's range atom belongs to the
+      // element's condition, not to the body (which would make three choices of one atom each).
+      std::vector<Literal> local;
+      for (Term& t : c.atom.args) t = headTerm(t, local, vars, false);
       c.condition = literals(c.condition, vars, s.range);
+      c.condition.insert(c.condition.begin(), local.begin(), local.end());
     }
     if (r.head.left) r.head.left->term = simpleOrLift(r.head.left->term, extra, vars);
     if (r.head.right) r.head.right->term = simpleOrLift(r.head.right->term, extra, vars);
@@ -1254,6 +1328,7 @@ class StrictLowering {
       if (!context_.names.invented()) return;
       for (const auto& [name, arity] : context_.names.signatures()) shown_.insert({name, arity});
       show_filter_ = true;
+      result_.dlv_options_for_aux = true;
     }
     if (dlv_) {
       // DLV's -filter selects by name, so every arity of a shown name must be shown.
@@ -1300,6 +1375,7 @@ class StrictLowering {
   std::size_t queries_ = 0;
 
   std::map<std::pair<std::int64_t, std::int64_t>, std::string> ranges_;
+  std::map<std::string, std::string> complements_;  // choice atoms' complements for DLV
   std::vector<Statement> range_facts_;
 
   std::size_t cost_sources_ = 0;

@@ -163,10 +163,13 @@ class Printer {
   std::string atom(const Atom& a) {
     std::string out = a.classical_negation ? "-" : "";
     std::string_view n = a.predicate.str();
-    // DLV2 reads `Q.` and `"a b" :- c.` as atoms; every other dialect reads a variable or a string.
-    if (!n.empty() && (n[0] == '"' || (n[0] >= 'A' && n[0] <= 'Z')) && context_.options.target != Dialect::Dlv2)
-      refuse(a.range, fmt::format("the predicate name {} (a variable or a string)", n));
-    out += name(a.predicate, a.range);
+    // DLV and DLV2 read `Q.` and `"a b" :- c.` as atoms; clingo and ASP-Core-2 read a variable or a
+    // string there, so the predicate gets a lowercase name (EmitResult::renamed_predicates).
+    if (!n.empty() && (n[0] == '"' || (n[0] >= 'A' && n[0] <= 'Z')) && context_.options.target != Dialect::Dlv2 &&
+        family_ != Family::Dlv)
+      out += context_.predicateSpelling(n);
+    else
+      out += name(a.predicate, a.range);
     if (!a.args.empty()) out += "(" + terms(a.args) + ")";
     return out;
   }
@@ -258,14 +261,25 @@ class Printer {
         for (const Literal& l : h.disjuncts) conditional = conditional || l.conditional;
         std::string_view sep = family_ == Family::Dlv ? " v " : (conditional ? "; " : " | ");
         std::vector<std::string> parts;
-        for (const Literal& l : h.disjuncts) parts.push_back(literal(l));
+        for (const Literal& l : h.disjuncts) {
+          // Only clingo has comparison heads; the lowering turns them into body literals elsewhere.
+          if (l.kind == LiteralKind::Comparison && family_ != Family::Clingo) refuse(l.range, "a comparison in a head");
+          parts.push_back(literal(l));
+        }
         return fmt::format("{}", fmt::join(parts, sep));
       }
       case HeadKind::Choice: {
         if (family_ == Family::Dlv) refuse(h.range, "a choice rule '{...}'");
         std::vector<std::string> parts;
         for (const ChoiceElement& c : h.choices) {
-          std::string text = atom(c.atom);
+          std::string text;
+          if (c.comparison) {
+            if (family_ != Family::Clingo) refuse(c.range, "a comparison as a choice element");
+            text = fmt::format("{} {} {}", term(c.comparison->lhs), compareText(c.comparison->op, family_),
+                               term(c.comparison->rhs));
+          } else {
+            text = atom(c.atom);
+          }
           if (!c.condition.empty()) text += " : " + conjunction(c.condition);
           parts.push_back(text);
         }
@@ -326,8 +340,13 @@ class Printer {
         const Show& sh = s.as<Show>();
         switch (sh.kind) {
           case ShowKind::All: return "#show.";
-          case ShowKind::Signature:
-            return fmt::format("#show {}{}/{}.", sh.classical_negation ? "-" : "", sh.predicate.str(), sh.arity);
+          case ShowKind::Signature: {
+            std::string_view n = sh.predicate.str();
+            bool respell = !n.empty() && (n[0] == '"' || (n[0] >= 'A' && n[0] <= 'Z')) &&
+                           context_.options.target != Dialect::Dlv2 && family_ != Family::Dlv;
+            return fmt::format("#show {}{}/{}.", sh.classical_negation ? "-" : "",
+                               respell ? context_.predicateSpelling(n) : std::string(n), sh.arity);
+          }
           case ShowKind::Term:
             return sh.body.empty() ? fmt::format("#show {}.", term(sh.term))
                                    : fmt::format("#show {} : {}.", term(sh.term), conjunction(sh.body));

@@ -23,6 +23,7 @@ void addInputFlags(ArgParser& args) {
   args.optionalValue("-Werror", "ID", "turn every warning (or only ID) into an error");
   args.option("--diagnostics-format", "FORMAT", "how diagnostics are written to standard error", "text")
       .choices({"text", "json"});
+  args.option("--maxint", "N", "DLV's integer bound when the program has no '#maxint = N.' (DLV's -N=N)").alias("-N");
 }
 
 static bool checkIds(const std::vector<std::string>& ids, const ArgParser& args, std::ostream& err,
@@ -63,6 +64,14 @@ std::optional<InputOptions> readInputFlags(const ArgParser& args, std::ostream& 
       options.diagnostics.all_warnings_as_errors = true;
     else
       options.diagnostics.as_error.push_back(id);
+  }
+  if (args.has("--maxint")) {
+    std::optional<std::uint64_t> n = parseCount(args.value("--maxint"));
+    if (!n || *n > 2147483647u) {
+      args.usageError(err, "--maxint takes a number between 0 and 2147483647, not '" + args.value("--maxint") + "'");
+      return std::nullopt;
+    }
+    options.maxint = static_cast<std::int64_t>(*n);
   }
   if (!checkIds(options.diagnostics.enable, args, err, "--warn") ||
       !checkIds(options.diagnostics.disable, args, err, "--no-warn") ||
@@ -207,6 +216,7 @@ backend::EmitResult Session::emitForClingo(const ir::Program& program) {
   backend::EmitOptions options;
   options.target = Dialect::Clingo;
   options.keep_comments = false;  // the solver does not need them
+  options.maxint = options_.maxint;
   return backend::emit(program, options, *diagnostics_);
 }
 

@@ -36,6 +36,7 @@ struct InputOptions {
   DiagnosticOptions diagnostics;                                 // --warn, --no-warn, -Werror[=ID]
   ReplyMode reply = ReplyMode::Detect;                           // --reply / --no-reply
   DiagnosticFormat diagnostics_format = DiagnosticFormat::Text;  // --diagnostics-format (emit, solve, ...)
+  std::optional<std::int64_t> maxint;                            // --maxint N (DLV's -N=N)
 };
 
 // Declares --from, --reply, --no-reply, --allow-scripts, --include-path, --warn, --no-warn, -Werror

@@ -29,6 +29,7 @@ int runEmit(const std::vector<std::string>& argv, CommandContext& context) {
   backend::EmitOptions options;
   options.target = *parseDialect(args.value("--to"));
   options.keep_comments = !args.has("--no-comments");
+  options.maxint = input->maxint;
   backend::EmitResult result = backend::emit(loaded.program, options, session.diagnostics());
   if (!result.ok || session.diagnostics().hasErrors()) {
     session.finish();
@@ -49,10 +50,12 @@ int runEmit(const std::vector<std::string>& argv, CommandContext& context) {
   }
   session.finish();
   // DLV has no #show directive: what the program showed needs DLV's own options, so say which.
-  if (!result.dlv_options.empty()) {
+  // (Only with text diagnostics: standard error stays one JSON document with --diagnostics-format json.)
+  if (!result.dlv_options.empty() && input->diagnostics_format == DiagnosticFormat::Text) {
     context.err << "humanav emit: run DLV with";
     for (const auto& option : result.dlv_options) context.err << " " << option;
-    context.err << " to show what the program's #show directives show\n";
+    context.err << (result.dlv_options_for_aux ? " to hide the auxiliary predicates that the translation added\n"
+                                               : " to show what the program's #show directives show\n");
   }
   return kExitOk;
 }

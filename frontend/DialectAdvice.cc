@@ -22,8 +22,6 @@ std::string_view dialectDisplayName(Dialect dialect) {
 }
 
 bool frontendSupports(Dialect dialect, Feature feature) {
-  // Not (yet) in ir/Dialect.cc's table: only DLV2 names predicates with variables or strings.
-  if (feature == Feature::PredicateVariableOrString) return dialect == Dialect::Dlv2 || dialect == Dialect::Auto;
   return dialectSupports(dialect, feature);
 }
 
@@ -50,6 +48,10 @@ std::string specific(Feature feature, Dialect dialect) {
     case Feature::BodySemicolon: return "write ',' between the body literals";
     case Feature::DoubleNegation: return "introduce an auxiliary atom: write 'not aux' with 'aux :- not p.'";
     case Feature::EqualsDouble: return "write '=' instead of '=='";
+    case Feature::ComparisonHead:
+      return "a comparison in a head is the constraint with the negated comparison: write ':- body, not (X < 3).' as "
+             "':- body, X >= 3.'";
+    case Feature::PrefixComparison: return "write the comparison infix: 'X < Y' for '<(X,Y)'";
     case Feature::NotEqualsDiamond: return "write '!=' instead of '<>'";
     case Feature::NotEqualsBang: return "write '<>' instead of '!='";
     case Feature::ChoiceRule:
@@ -89,10 +91,21 @@ std::string specific(Feature feature, Dialect dialect) {
 
 std::string dialectAdvice(Feature feature, Dialect dialect) { return specific(feature, dialect); }
 
-DialectGuess inferDialect(const FeatureSet& features) {
+std::optional<Dialect> dialectOfFileName(std::string_view name) {
+  auto ends = [&](std::string_view suffix) {
+    return name.size() > suffix.size() && name.substr(name.size() - suffix.size()) == suffix;
+  };
+  if (ends(".lp")) return Dialect::Clingo;
+  if (ends(".dl") || ends(".dlv")) return Dialect::Dlv;
+  if (ends(".asp")) return Dialect::Dlv2;
+  return std::nullopt;
+}
+
+DialectGuess inferDialect(const FeatureSet& features, std::string_view file_name) {
   DialectGuess best;
   std::size_t best_missing = static_cast<std::size_t>(-1);
   std::vector<Feature> best_lacking;
+  std::vector<Dialect> tied;  // the dialects that fit as well as the best one
   for (Dialect d : kPreference) {
     std::vector<Feature> lacking;
     features.forEach([&](Feature f) {
@@ -102,7 +115,28 @@ DialectGuess inferDialect(const FeatureSet& features) {
       best_missing = lacking.size();
       best.dialect = d;
       best_lacking = std::move(lacking);
+      tied = {d};
+    } else if (lacking.size() == best_missing) {
+      tied.push_back(d);
     }
+  }
+  // The file name decides between dialects that read the text equally well.
+  std::optional<Dialect> named = dialectOfFileName(file_name);
+  if (named && *named != best.dialect && std::find(tied.begin(), tied.end(), *named) != tied.end()) {
+    std::vector<std::string> others;
+    for (Dialect d : tied)
+      if (d != *named) others.emplace_back(dialectDisplayName(d));
+    std::string_view base = file_name.substr(file_name.find_last_of('/') == std::string_view::npos
+                                                 ? 0
+                                                 : file_name.find_last_of('/') + 1);
+    best.dialect = *named;
+    std::string listed;
+    for (std::size_t i = 0; i < others.size(); ++i)
+      listed += (i == 0 ? "" : i + 1 == others.size() ? " and " : ", ") + others[i];
+    best.reason = fmt::format("the program fits {} as well as {}; the file name '{}' decides", listed,
+                              dialectDisplayName(*named), base);
+    best.by_file_name = true;
+    return best;
   }
   // Nothing to say when clingo reads everything: that is the default.
   if (best.dialect == Dialect::Clingo && best_missing == 0) return best;

@@ -423,7 +423,7 @@ ParseSummary parseBuffer(FileId file, SourceManager& sources, DiagnosticEngine& 
   summary.statements = run.statements();
   summary.dialect = options.dialect;
   if (options.dialect == Dialect::Auto) {
-    DialectGuess guess = inferDialect(run.features());
+    DialectGuess guess = inferDialect(run.features(), sources.buffer(file).name);
     summary.dialect = guess.dialect;
     if (!guess.reason.empty()) {
       // Point at the first construct that decided it.

@@ -44,7 +44,12 @@ ir::Program parseProgram(FileId file, SourceManager& sources, DiagnosticEngine& 
 struct DialectGuess {
   Dialect dialect = Dialect::Clingo;
   std::string reason;  // e.g. "uses disjunction 'v' and #maxint (DLV)"
+  bool by_file_name = false;  // the file name broke a tie
 };
-DialectGuess inferDialect(const FeatureSet& features);
+// `file_name` breaks a tie between dialects that fit equally well: `.lp` clingo, `.dl`/`.dlv` DLV,
+// `.asp` DLV2 (the note then says so).
+DialectGuess inferDialect(const FeatureSet& features, std::string_view file_name = {});
+// The dialect a file name suggests, if any.
+std::optional<Dialect> dialectOfFileName(std::string_view file_name);
 
 }  // namespace humanav::frontend

@@ -411,10 +411,13 @@ class Builder {
       literal.sign = buildNaf(ctx->naf());  // clingo: `not a :- b.` and `not not a :- b.`
       literal.range = SourceRange::join(range(ctx->naf()), literal.range);
     }
-    if (literal.kind == ir::LiteralKind::Comparison || literal.kind == ir::LiteralKind::Builtin)
+    // clingo reads a comparison head `X < 3 :- p(X).` as the constraint `:- p(X), not X < 3.`;
+    // the dialect check refuses it for the dialects without it. A DLV built-in is never a head.
+    if (literal.kind == ir::LiteralKind::Comparison) use(Feature::ComparisonHead, range(ctx->literal()));
+    if (literal.kind == ir::LiteralKind::Builtin)
       drop(DiagId::SyntaxError, range(ctx->literal()),
-           "a comparison or built-in cannot be the head of a rule; expected an atom",
-           "move the comparison into the body, after ':-'");
+           "a DLV built-in like '#succ(X,Y)' or '+(X,Y,Z)' cannot be the head of a rule; expected an atom",
+           "move the built-in into the body, after ':-'");
     if (ctx->COLON()) {
       literal.conditional = true;
       use(Feature::ConditionalHead, range(ctx));
@@ -464,7 +467,13 @@ class Builder {
   ir::ChoiceElement buildChoiceElement(P::ChoiceElementContext* ctx) {
     ir::ChoiceElement element;
     element.range = range(ctx);
-    element.atom = buildClassicalAtom(ctx->classicalAtom());
+    if (auto* comparison = ctx->choiceComparison()) {
+      use(Feature::ComparisonHead, range(comparison));
+      element.comparison = ir::Comparison{buildComparisonOperator(comparison->comparisonOperator()),
+                                          buildTerm(comparison->term(0)), buildTerm(comparison->term(1))};
+    } else {
+      element.atom = buildClassicalAtom(ctx->classicalAtom());
+    }
     if (ctx->COLON()) {
       use(Feature::ChoiceCondition, range(ctx));
       if (ctx->conditionList()) element.condition = buildConditionList(ctx->conditionList());
@@ -581,6 +590,12 @@ class Builder {
       literal.kind = ir::LiteralKind::Comparison;
       literal.comparison.lhs = buildTerm(c->term(0));
       literal.comparison.op = ir::CompareOp::Eq;
+      literal.comparison.rhs = buildTerm(c->term(1));
+    } else if (auto* c = dynamic_cast<P::PrefixComparisonLiteralContext*>(ctx)) {
+      use(Feature::PrefixComparison, literal.range);  // DLV: `<(X,Y)` is `X < Y`
+      literal.kind = ir::LiteralKind::Comparison;
+      literal.comparison.op = buildComparisonOperator(c->comparisonOperator());
+      literal.comparison.lhs = buildTerm(c->term(0));
       literal.comparison.rhs = buildTerm(c->term(1));
     } else if (auto* c = dynamic_cast<P::BuiltinLiteralContext*>(ctx)) {
       literal.kind = ir::LiteralKind::Builtin;

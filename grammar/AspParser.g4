@@ -36,7 +36,8 @@ choiceElements
   : choiceElement (SEMICOLON choiceElement)*                    # choiceElementsSemicolon
   | choiceElement (COMMA choiceElement)+                        # choiceElementsComma  // error: gringo 3
   ;
-choiceElement : classicalAtom (COLON conditionList?)? ;
+choiceElement : (classicalAtom | choiceComparison) (COLON conditionList?)? ;
+choiceComparison : term comparisonOperator term ;   // clingo: `{X=1; Y<2} = 1`
 
 headAggregate : leftGuard? aggregateFunction LBRACE headAggregateElements? RBRACE rightGuard? ;
 headAggregateElements : headAggregateElement (SEMICOLON headAggregateElement)* ;
@@ -71,6 +72,7 @@ literal
   | term comparisonOperator term                                # comparisonLiteral
   | term IS term                                                # prologIsLiteral   // error: Prolog is
   | builtinAtom                                                 # builtinLiteral
+  | comparisonOperator LPAREN term COMMA term RPAREN            # prefixComparisonLiteral  // DLV `<(X,Y)`
   | TRUE                                                        # trueLiteral
   | FALSE                                                       # falseLiteral
   ;

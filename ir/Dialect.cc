@@ -43,13 +43,13 @@ struct Support {
 constexpr Support kSupport[] = {
     {Feature::DisjunctionV, true, false, false, false},
     {Feature::DisjunctionBar, true, true, true, true},
-    {Feature::DisjunctionSemicolon, false, false, true, false},
+    {Feature::DisjunctionSemicolon, true, false, true, false},
     {Feature::ConditionalHead, false, false, true, false},
     {Feature::ConditionalBody, false, false, true, false},
     {Feature::BodySemicolon, false, false, true, false},
     {Feature::DoubleNegation, false, false, true, false},
     {Feature::ClassicalNegation, true, true, true, true},
-    {Feature::EqualsDouble, false, true, true, false},
+    {Feature::EqualsDouble, true, true, true, false},
     {Feature::NotEqualsBang, true, true, true, true},
     {Feature::NotEqualsDiamond, true, true, true, true},
     {Feature::ChoiceRule, false, true, true, true},
@@ -109,7 +109,9 @@ constexpr Support kSupport[] = {
     {Feature::NonDecimalNumber, false, false, true, false},
     {Feature::PrimedIdentifier, false, false, true, false},
     {Feature::Annotation, false, true, false, false},
-    {Feature::PredicateVariableOrString, false, true, false, false},
+    {Feature::PredicateVariableOrString, true, true, false, false},
+    {Feature::ComparisonHead, false, false, true, false},
+    {Feature::PrefixComparison, true, false, false, false},
 };
 }  // namespace
 

@@ -83,7 +83,9 @@ std::optional<Dialect> parseDialect(std::string_view name);  // "auto", "dlv", "
   X(NonDecimalNumber, "hexadecimal, octal or binary number")                                       \
   X(PrimedIdentifier, "identifier with a prime or a leading '_'")                                  \
   X(Annotation, "DLV2 annotation '%@'")                                                            \
-  X(PredicateVariableOrString, "variable or string as a predicate name")
+  X(PredicateVariableOrString, "variable or string as a predicate name")                           \
+  X(ComparisonHead, "comparison in a rule head")                                                   \
+  X(PrefixComparison, "prefix comparison '<(X,Y)'")
 
 enum class Feature : std::uint8_t {
 #define HUMANAV_FEATURE_ENUM(Name, Text) Name,

@@ -186,7 +186,7 @@ void forEachAtom(const Statement& s, const AtomVisitor& f) {
       const Rule& r = s.as<Rule>();
       visitLiterals(r.head.disjuncts, true, f);
       for (const ChoiceElement& c : r.head.choices) {
-        f(c.atom, true, true);
+        if (!c.comparison) f(c.atom, true, true);
         visitLiterals(c.condition, false, f);
       }
       for (const HeadAggregateElement& e : r.head.head_aggregate_elements) {

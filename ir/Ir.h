@@ -155,9 +155,12 @@ enum class HeadKind : std::uint8_t {
 };
 
 struct ChoiceElement {
-  Atom atom;
+  Atom atom;                              // unused when `comparison` is set
   std::vector<Literal> condition;
   SourceRange range;
+  // clingo: an element that is a comparison (`{X=1; Y<2} = 1`). It counts as one true element
+  // when it holds (and its condition does); it derives nothing.
+  std::optional<Comparison> comparison;
 };
 
 struct HeadAggregateElement {

@@ -129,7 +129,9 @@ std::string dumpHead(const Head& h) {
       std::string inner = "{";
       for (std::size_t i = 0; i < h.choices.size(); ++i) {
         if (i) inner += "; ";
-        inner += dumpAtom(h.choices[i].atom);
+        const auto& cmp = h.choices[i].comparison;
+        inner += cmp ? dumpTerm(cmp->lhs) + std::string(spelling(cmp->op)) + dumpTerm(cmp->rhs)
+                     : dumpAtom(h.choices[i].atom);
         if (!h.choices[i].condition.empty()) inner += ":" + joinLiterals(h.choices[i].condition);
       }
       inner += "}";

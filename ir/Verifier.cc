@@ -80,13 +80,19 @@ class Verifier {
       case HeadKind::Disjunction:
         if (r.head.disjuncts.empty()) fail("a disjunctive head is empty");
         for (const Literal& l : r.head.disjuncts) {
-          if (l.kind != LiteralKind::Atom && l.kind != LiteralKind::Boolean) fail("a head disjunct is not an atom");
+          if (l.kind != LiteralKind::Atom && l.kind != LiteralKind::Boolean && l.kind != LiteralKind::Comparison)
+            fail("a head disjunct is not an atom or a comparison");
           literal(l);
         }
         break;
       case HeadKind::Choice:
         for (const ChoiceElement& c : r.head.choices) {
-          atom(c.atom);
+          if (c.comparison) {
+            term(c.comparison->lhs);
+            term(c.comparison->rhs);
+          } else {
+            atom(c.atom);
+          }
           literals(c.condition);
         }
         break;

@@ -99,7 +99,7 @@ ir::Program supportRules(const ir::Program& kb) {
           out.statements.push_back(supportTwin(statement, index, disjunct.atom, rule.body, {}));
     } else if (rule.head.kind == ir::HeadKind::Choice) {
       for (const auto& choice : rule.head.choices)
-        if (!choice.atom.classical_negation)
+        if (!choice.comparison && !choice.atom.classical_negation)
           out.statements.push_back(supportTwin(statement, index, choice.atom, rule.body, choice.condition));
     }
   }

@@ -299,12 +299,23 @@ class UnsafeVariableCheck : public Pass {
     for (const ir::ChoiceElement& c : h.choices) {
       VarSet inner = bound;
       bind(c.condition, inner);
+      // clingo: a comparison element binds like a body literal of its own (`{Y = 1; a}` is safe,
+      // `{Y < 1; a}` is not).
+      if (c.comparison) {
+        const std::vector<Literal> own{Literal::ofComparison(*c.comparison)};  // an lvalue: not std::bind
+        bind(own, inner);
+      }
       std::map<std::string_view, SourceRange> local_where;
       VarSet vars;
       for (const Term& t : c.atom.args) {
         allVariables(t, vars);
         firstOccurrences(t, local_where);
       }
+      if (c.comparison)
+        for (const Term* t : {&c.comparison->lhs, &c.comparison->rhs}) {
+          allVariables(*t, vars);
+          firstOccurrences(*t, local_where);
+        }
       for (const Literal& l : c.condition) globalVariables(l, vars);
       noteLocations(c.condition, local_where);
       for (std::string_view v : vars)

@@ -159,14 +159,13 @@ TEST_F(EmitterIr, DlvQueryBecomesShowAndAsksForBraveOrCautiousReasoning) {
   EXPECT_EQ(text(partial, Dialect::Dlv), "q(a,X)?\n");
 }
 
-TEST_F(EmitterIr, ChoiceRuleIsRefusedForDlvWithItsLine) {
+TEST_F(EmitterIr, ChoiceRuleBecomesADisjunctionWithAFreshComplementForDlv) {
   FileId file = sources_.addBuffer("choice.lp", "a.\n{ b }.\n");
   Program p = Prog({Fact(A("a"), SourceRange{file, 0, 2}), Choice({A("b")}, {}, SourceRange{file, 3, 9})});
   Emitted e = run(p, Dialect::Dlv);
-  EXPECT_FALSE(e.result.ok);
-  EXPECT_TRUE(hasNotExpressible(e, "choice rule")) << e.result.text;
-  EXPECT_TRUE(hasNotExpressible(e, "(line 2)"));
-  EXPECT_EQ(e.result.text, "a.\n");  // nothing that means something else is printed
+  EXPECT_TRUE(e.result.ok);
+  EXPECT_EQ(e.result.text, "a.\nb v hv_not_b.\n");
+  EXPECT_EQ(e.result.dlv_options, std::vector<std::string>{"-filter=a,b"});  // hides hv_not_b
   EXPECT_EQ(text(p, Dialect::Clingo), "a.\n{b}.\n");
 }
 
@@ -233,13 +232,21 @@ TEST_F(EmitterIr, ShowBecomesADlvFilterOption) {
   EXPECT_EQ(text(p, Dialect::Dlv2), "p(1).\nq.\n#show p/1.\n");
 }
 
-TEST_F(EmitterIr, TimesAggregateIsRefusedForClingo) {
+TEST_F(EmitterIr, TimesAggregateBecomesARecursiveProductForClingo) {
   Literal times = Agg(AggregateFunction::Times, {Elem({V("X")}, {Pos(A("p", {V("X")}))})}, std::nullopt,
                       Guard{CompareOp::Gt, I(6)});
   Program p = Prog({Rl({Pos(A("big"))}, {times})});
   Emitted e = run(p, Dialect::Clingo);
-  EXPECT_FALSE(e.result.ok);
-  EXPECT_TRUE(hasNotExpressible(e, "#times"));
+  EXPECT_TRUE(e.result.ok);
+  EXPECT_NE(e.result.text.find("hv_times_acc(U1,P1*W1) :- hv_times_acc(T1,P1), hv_times_next(T1,U1)"), std::string::npos)
+      << e.result.text;
+  EXPECT_NE(e.result.text.find("big :- hv_times(Prod1), Prod1 > 6."), std::string::npos) << e.result.text;
+  EXPECT_NE(e.result.text.find("#show big/0."), std::string::npos) << e.result.text;  // the product stays hidden
+  Literal negated = times;
+  negated.sign = NafSign::Not;
+  Emitted refused = run(Prog({Rl({Pos(A("big"))}, {negated})}), Dialect::Clingo);
+  EXPECT_FALSE(refused.result.ok);
+  EXPECT_TRUE(hasNotExpressible(refused, "#times"));
   EXPECT_EQ(text(p, Dialect::Dlv), "big :- #times{X : p(X)} > 6.\n");
 }
 

@@ -143,14 +143,14 @@ TEST_F(Emitters, MaxintGoesBackToDlv) {
 }
 
 TEST_F(Emitters, RefusalsNameTheConstructAndTheLine) {
-  Result r = convert("a.\n{ b ; c }.\n", Dialect::Clingo, Dialect::Dlv);
+  Result r = convert("a.\n#external b.\n", Dialect::Clingo, Dialect::Dlv);
   EXPECT_FALSE(r.emitted.ok);
-  EXPECT_TRUE(r.refused("choice rule")) << r.errors();
+  EXPECT_TRUE(r.refused("#external")) << r.errors();
   EXPECT_TRUE(r.refused("(line 2)")) << r.errors();
   Result sum_plus = convert("p(1). s(S) :- S = #sum+{X : p(X)}.", Dialect::Clingo, Dialect::Dlv);
   EXPECT_TRUE(sum_plus.refused("#sum+")) << sum_plus.errors();
-  Result times = convert("p(2). big :- #times{X : p(X)} > 1.", Dialect::Dlv, Dialect::Clingo);
-  EXPECT_TRUE(times.refused("#times")) << times.errors();
+  Result times = convert("p(2). big :- not #times{X : p(X)} > 1.", Dialect::Dlv, Dialect::Clingo);
+  EXPECT_TRUE(times.refused("negated #times")) << times.errors();
   for (const char* clingo_only : {"#program step(t).", "#external e.", "#heuristic a. [1,sign]", "a :- @f(1) = 2.",
                                   "a :- b : c.", "#project a/0."}) {
     Result c = convert(clingo_only, Dialect::Clingo, Dialect::Dlv);
@@ -186,10 +186,28 @@ TEST_F(Emitters, DlvFilterCannotShowOnlySomeArities) {
   EXPECT_TRUE(r.emitted.dlv_options.empty());
 }
 
-TEST_F(Emitters, VariablesAsPredicateNamesAreDlv2Only) {
-  Result r = convert("Q :- a. a.", Dialect::Dlv2, Dialect::Clingo);
-  EXPECT_TRUE(r.refused("predicate name Q")) << r.errors() << r.emitted.text;
+TEST_F(Emitters, ChoiceRulesBecomeDisjunctionsForDlvExceptThroughNonMonotoneAggregates) {
+  Result plain = convert("p(1..2). 1 {q(X) : p(X)} 1.", Dialect::Clingo, Dialect::Dlv);
+  ASSERT_TRUE(plain.emitted.ok) << plain.errors();
+  EXPECT_NE(plain.emitted.text.find("q(X) v hv_not_q(X) :- p(X)."), std::string::npos) << plain.emitted.text;
+  EXPECT_EQ(plain.emitted.dlv_options, std::vector<std::string>{"-filter=p,q"});
+  EXPECT_TRUE(plain.emitted.dlv_options_for_aux);
+  // gringo's reify/example1.lp: through `1 {r; s; not t} 2` a disjunction has one more answer set.
+  Result reify = convert("1 { p; t } :- 1 { r; s; not t } 2.", Dialect::Clingo, Dialect::Dlv);
+  EXPECT_FALSE(reify.emitted.ok);
+  EXPECT_TRUE(reify.refused("aggregate other than")) << reify.errors();
+}
+
+TEST_F(Emitters, VariablesAsPredicateNamesAreRenamedForClingo) {
+  // DLV and DLV2 name predicates with variables and strings; clingo and ASP-Core-2 get a fresh
+  // lowercase spelling, and the result says which, so that answer sets can be shown as written.
+  Result r = convert("Q :- a. a. \"kevin alone\" :- Q. q.", Dialect::Dlv2, Dialect::Clingo);
+  ASSERT_TRUE(r.emitted.ok) << r.errors();
+  EXPECT_EQ(r.emitted.text, "q_2 :- a.\na.\nkevin_alone :- q_2.\nq.\n");
+  EXPECT_EQ(r.emitted.renamed_predicates,
+            (std::vector<std::pair<std::string, std::string>>{{"kevin_alone", "\"kevin alone\""}, {"q_2", "Q"}}));
   EXPECT_EQ(text("Q :- a. a.", Dialect::Dlv2, Dialect::Dlv2), "Q :- a.\na.\n");
+  EXPECT_EQ(text("Q :- a. a.", Dialect::Dlv, Dialect::Dlv), "Q :- a.\na.\n");
 }
 
 // ---------------------------------------------------------------- DLV meaning, solved by clingo

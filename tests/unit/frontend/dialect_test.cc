@@ -36,7 +36,7 @@ const FeatureErrorCase kFeatureCases[] = {
     {"p(X)?", Dialect::Clingo, "1:5", "#show"},
     {"#minimize{1 : p}.", Dialect::Dlv, "1:1", "weak constraint"},
     {"a :- b ; c.", Dialect::Dlv, "1:8", "','"},
-    {"Q :- p.", Dialect::Clingo, "1:1", "--from dlv2"},
+    {"Q :- p.", Dialect::Clingo, "1:1", "--from dlv"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Dialects, DialectFeatures, ::testing::ValuesIn(kFeatureCases));
@@ -99,7 +99,7 @@ const InferenceCase kInferenceCases[] = {
     {"#maxint = 3. n(X) :- #int(X).", Dialect::Dlv, true, "#maxint"},
     {":~ p(X). [1:2]", Dialect::Dlv, true, "[W:L]"},
     {"{a; b}. a?", Dialect::Dlv2, true, "query"},
-    {"Q :- P.", Dialect::Dlv2, true, "predicate name"},
+    {"Q :- P.", Dialect::Dlv, true, "predicate name"},  // classic DLV reads it too, and comes first
 };
 
 INSTANTIATE_TEST_SUITE_P(Dialects, Inference, ::testing::ValuesIn(kInferenceCases));
@@ -120,6 +120,73 @@ TEST(Dialects, InferDialectFromFeaturesDirectly) {
   mixed.add(Feature::Script);
   DialectGuess guess = inferDialect(mixed);
   EXPECT_NE(guess.reason.find("mixes"), std::string::npos) << guess.reason;
+}
+
+TEST(Dialects, FileNameBreaksATie) {
+  FeatureSet none;  // plain rules: every dialect reads them
+  DialectGuess dl = inferDialect(none, "dir/rules.dl");
+  EXPECT_EQ(dl.dialect, Dialect::Dlv);
+  EXPECT_TRUE(dl.by_file_name);
+  EXPECT_NE(dl.reason.find("the file name 'rules.dl' decides"), std::string::npos) << dl.reason;
+  EXPECT_EQ(inferDialect(none, "rules.dlv").dialect, Dialect::Dlv);
+  EXPECT_EQ(inferDialect(none, "rules.asp").dialect, Dialect::Dlv2);
+  EXPECT_EQ(inferDialect(none, "rules.lp").dialect, Dialect::Clingo);
+  EXPECT_TRUE(inferDialect(none, "rules.lp").reason.empty());  // clingo is the default anyway
+  EXPECT_EQ(inferDialect(none, "reply.md").dialect, Dialect::Clingo);
+  // The name never overrides the text: `v` is DLV whatever the file is called.
+  FeatureSet v;
+  v.add(Feature::DisjunctionV);
+  EXPECT_EQ(inferDialect(v, "rules.lp").dialect, Dialect::Dlv);
+  // A choice rule fits clingo, DLV2 and ASP-Core-2 but not DLV: `.dl` cannot decide, `.asp` can.
+  FeatureSet choice;
+  choice.add(Feature::ChoiceRule);
+  EXPECT_EQ(inferDialect(choice, "rules.dl").dialect, Dialect::Clingo);
+  EXPECT_EQ(inferDialect(choice, "rules.asp").dialect, Dialect::Dlv2);
+}
+
+TEST(Dialects, FileNameTieIsSaidInTheNote) {
+  SourceManager sources;
+  DiagnosticEngine engine(sources);
+  FileId file = sources.addBuffer("rules.dl", "p(1).\nq(X) :- p(X).\n");
+  ParseSummary summary;
+  parseProgram(file, sources, engine, ParseOptions{}, &summary);
+  EXPECT_EQ(summary.dialect, Dialect::Dlv);
+  const Diagnostic* note = nullptr;
+  for (const Diagnostic& d : engine.pending())
+    if (d.diag == DiagId::DialectInferred) note = &d;
+  ASSERT_NE(note, nullptr);
+  EXPECT_NE(note->message.find("reading the input as DLV"), std::string::npos) << note->message;
+  EXPECT_NE(note->message.find("'rules.dl'"), std::string::npos) << note->message;
+}
+
+TEST(Dialects, DlvReadsItsOwnSpellings) {
+  // `==`, prefix comparisons, upper-case and quoted predicate names and a `v ;` mix are DLV.
+  for (const char* text : {"q(X) :- s(X), X == 5.", "q(X) :- s(X), <=(X,5).", "q(X) :- s(X), !=(X,5).",
+                           "Strategic(X) :- c(X).", "\"kevin alone\".", "a v b ; c."}) {
+    Parsed p = parse(text, Dialect::Dlv);
+    EXPECT_EQ(p.first(DiagId::DialectFeature), nullptr) << text << "\n" << p.describe();
+    EXPECT_EQ(p.errors(), 0u) << text << "\n" << p.describe();
+  }
+  // A prefix comparison is DLV only.
+  Parsed clingo = parse("q(X) :- s(X), <(X,5).", Dialect::Clingo);
+  EXPECT_NE(clingo.first(DiagId::DialectFeature), nullptr) << clingo.describe();
+}
+
+TEST(Dialects, ComparisonHeadsAreClingoOnly) {
+  for (const char* text : {"X < 3 :- p(X).", "q(X) ; X = 1 :- p(X).", "{X = 1; Y = 2} = 1 :- p(X), p(Y)."}) {
+    Parsed ok = parse(text, Dialect::Clingo);
+    EXPECT_EQ(ok.errors(), 0u) << text << "\n" << ok.describe();
+    for (Dialect d : {Dialect::Dlv, Dialect::Dlv2, Dialect::Core2}) {
+      Parsed refused = parse(text, d);
+      bool named = false;  // the first [dialect-feature] may be another construct (`;`, `{...}`)
+      for (const Diagnostic& diagnostic : refused.diagnostics)
+        named |= diagnostic.diag == DiagId::DialectFeature &&
+                 diagnostic.message.find("comparison in a rule head") != std::string::npos;
+      EXPECT_TRUE(named) << text << "\n" << refused.describe();
+    }
+  }
+  Parsed builtin = parse("#succ(X,Y) :- p(X).", Dialect::Dlv);
+  EXPECT_GT(builtin.errors(), 0u);
 }
 
 }  // namespace

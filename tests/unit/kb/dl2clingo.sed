@@ -3,3 +3,5 @@
 s/ v / | /g
 s/#maxint *= *\([0-9][0-9]*\) *\./#const maxint=\1./
 s/#int(\([A-Z][A-Za-z0-9_]*\))/\1=0..maxint/g
+# DLV's integers are 0..#maxint: `V = A + B` is false above #maxint (issue 7).
+s/\([A-Z][A-Za-z0-9_]*\) = \([A-Z0-9][A-Za-z0-9_]*\) + \([A-Z0-9][A-Za-z0-9_]*\)\./\1 = \2 + \3, \1 <= maxint./

@@ -168,7 +168,8 @@ TEST(ScenarioJson, ContradictoryReportsAboutOneJunction) {
 
 TEST(ScenarioAsp, FactsInDlvOrClingoSyntax) {
   auto s = load("scene.dl", "% what the camera saw\nsensed(2,roundabout).\nblocked(1, straight).\nlandmark(3,\"gas station\").\n");
-  EXPECT_TRUE(s->diagnostics->pending().empty());
+  // Only the note that the file name chose DLV for text that every dialect reads (issue 7).
+  for (const Diagnostic& d : s->diagnostics->pending()) EXPECT_EQ(d.diag, DiagId::DialectInferred) << d.message;
   EXPECT_EQ(s->facts(), (Facts{"sensed(2,roundabout)", "blocked(1,straight)", "landmark(3,\"gas station\")"}));
   EXPECT_EQ(s->where(s->scenario.facts[1].statement.range), "scene.dl:3:1");
   auto c = load("scene.lp", "sensed(1,intersection). closed_exit(2,4).\n");

@@ -89,6 +89,34 @@ std::optional<std::pair<std::string, std::string>> expectedRefusal(const std::st
   return std::pair{rest.substr(0, space), space == std::string::npos ? std::string{} : rest.substr(space + 1)};
 }
 
+// Answer sets under the program's own predicate names: clingo cannot spell `Strategic` or
+// `"kevin alone"`, so the emitter renamed them (EmitResult::renamed_predicates).
+std::multiset<std::string> originalNames(const std::multiset<std::string>& lines,
+                                         const std::vector<std::pair<std::string, std::string>>& renamed) {
+  if (renamed.empty()) return lines;
+  std::multiset<std::string> out;
+  for (const std::string& line : lines) {
+    std::istringstream in(line);
+    std::vector<std::string> atoms;
+    for (std::string atom; in >> atom;) {
+      for (const auto& [emitted, original] : renamed) {
+        bool negated = atom.starts_with("-");
+        std::string_view name = std::string_view(atom).substr(negated ? 1 : 0);
+        if (name.starts_with(emitted) && (name.size() == emitted.size() || name[emitted.size()] == '(')) {
+          atom = (negated ? "-" : "") + original + std::string(name.substr(emitted.size()));
+          break;
+        }
+      }
+      atoms.push_back(atom);
+    }
+    std::sort(atoms.begin(), atoms.end());
+    std::string joined;
+    for (const std::string& atom : atoms) joined += (joined.empty() ? "" : " ") + atom;
+    out.insert(joined);
+  }
+  return out;
+}
+
 class DlvSemanticsTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(DlvSemanticsTest, ParsedEmittedAndSolvedAsExpected) {
@@ -132,7 +160,7 @@ TEST_P(DlvSemanticsTest, ParsedEmittedAndSolvedAsExpected) {
     SolveResult result = solveText(emitted.text, &emitted.map, diagnostics, options);
     EXPECT_FALSE(diagnostics.hasErrors()) << messages();
     ASSERT_NE(result.status, SolveStatus::Unknown);
-    EXPECT_EQ(testing::modelLines(result), expected) << "emitted for clingo:\n"
+    EXPECT_EQ(originalNames(testing::modelLines(result), emitted.renamed_predicates), expected) << "emitted for clingo:\n"
                                                      << emitted.text << "\nsolved:\n"
                                                      << show(testing::modelLines(result)) << "expected:\n"
                                                      << show(expected) << messages();
@@ -143,7 +171,9 @@ TEST_P(DlvSemanticsTest, ParsedEmittedAndSolvedAsExpected) {
   ASSERT_TRUE(fs::exists(hand)) << "missing " << hand;
   auto oracle = testing::clingoOracle(readFile(hand), oracleArguments(reasoning));
   if (!oracle.available) GTEST_SKIP() << "/usr/bin/clingo is not installed; the hand translation was not checked";
-  EXPECT_EQ(oracle.lines, expected) << "clingo on " << hand << ":\n" << show(oracle.lines);
+  // The hand translation spells renamed predicates as the emitter does (upper_predicates.hand.lp).
+  EXPECT_EQ(originalNames(oracle.lines, emitted.renamed_predicates), expected) << "clingo on " << hand << ":\n"
+                                                                                << show(oracle.lines);
 }
 
 INSTANTIATE_TEST_SUITE_P(Dlv, DlvSemanticsTest, ::testing::ValuesIn(caseNames()),
@@ -187,6 +217,12 @@ TEST(DlvSemanticsCoverage, EveryDlvConstructHasACase) {
       "#min{",
       "#max{",
       "#times{",
+      "==",
+      "<=(",
+      "!=(",
+      " ; ",
+      "Strategic(",
+      "\"kevin alone\"",
       "#maxint",
       "#int(",
       "#succ(",

@@ -1,0 +1,2 @@
+% Exactly two of three.
+{x; y; z} = 2.

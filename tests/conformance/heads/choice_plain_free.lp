@@ -1,0 +1,3 @@
+% An unbounded choice over several predicates.
+{a; b(1); -c}.
+:- a, b(1).

@@ -1,0 +1,4 @@
+% The same atom chosen in two rules.
+{a} :- b.
+{a}.
+{b}.

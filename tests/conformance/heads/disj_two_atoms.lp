@@ -1,0 +1,3 @@
+% A comparison disjunct next to two atoms.
+p(1..2).
+a(X) | b(X) | X=2 :- p(X).

@@ -1,0 +1,5 @@
+a d
+a e
+a f
+b
+c
