@@ -42,6 +42,7 @@ struct InputOptions {
   ReplyMode reply = ReplyMode::Detect;                           // --reply / --no-reply
   DiagnosticFormat diagnostics_format = DiagnosticFormat::Text;  // --diagnostics-format (emit, solve, ...)
   std::size_t max_input_bytes = std::size_t{64} << 20;           // --max-input-size, per input file
+  std::optional<std::int64_t> maxint;                            // --maxint N (DLV's -N=N)
 };
 
 // Declares --from, --reply, --no-reply, --allow-scripts, --include-path, --warn, --no-warn, -Werror

@@ -211,7 +211,12 @@ void forEachTerm(const Statement& s, const std::function<void(const Term&)>& f) 
       termsOfGuard(r.head.right, f);
       termsOfLiterals(r.head.disjuncts, f);
       for (const ChoiceElement& c : r.head.choices) {
-        termsOfAtom(c.atom, f);
+        if (c.comparison) {
+          f(c.comparison->lhs);
+          f(c.comparison->rhs);
+        } else {
+          termsOfAtom(c.atom, f);
+        }
         termsOfLiterals(c.condition, f);
       }
       for (const HeadAggregateElement& e : r.head.head_aggregate_elements) {

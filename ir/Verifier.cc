@@ -65,7 +65,8 @@ class Verifier {
       case HeadKind::Disjunction:
         if (h.disjuncts.empty()) fail("a disjunctive head is empty");
         for (const Literal& l : h.disjuncts)
-          if (l.kind != LiteralKind::Atom && l.kind != LiteralKind::Boolean) fail("a head disjunct is not an atom");
+          if (l.kind != LiteralKind::Atom && l.kind != LiteralKind::Boolean && l.kind != LiteralKind::Comparison)
+            fail("a head disjunct is not an atom or a comparison");
         break;
       case HeadKind::Choice:
       case HeadKind::Aggregate: break;

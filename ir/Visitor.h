@@ -106,7 +106,12 @@ class Walker {
     for (const ChoiceElement& c : h.choices) {
       Occurrence element = head;
       element.local = !c.condition.empty();
-      atom(c.atom, element);
+      if (c.comparison) {  // `{X=1; a}`: a comparison element has terms, no atom
+        term(c.comparison->lhs, element);
+        term(c.comparison->rhs, element);
+      } else {
+        atom(c.atom, element);
+      }
       element.head = false;
       element.local = true;
       literals(c.condition, element);
