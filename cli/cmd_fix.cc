@@ -19,7 +19,8 @@
 #include <set>
 #include <sstream>
 
-#include "cli/FileWrite.h"
+#include "cli/OutputFile.h"
+#include "cli/UnifiedDiff.h"
 #include "cli/KbFlags.h"
 #include "frontend/Reply.h"
 #include "ir/Printer.h"
@@ -377,10 +378,16 @@ int runFix(const std::vector<std::string>& argv, CommandContext& context) {
   std::string out_name = args.has("-o") ? args.value("-o") : args.has("--in-place") ? path : std::string("<repaired>");
   if (args.has("--dry-run")) {
     context.out << unifiedDiff(original, output, path, path + " (repaired)");
-  } else if (args.has("-o") || args.has("--in-place")) {
-    std::string error;
-    if (!writeFileAtomically(out_name, output, error)) {
-      session.diagnostics().report(DiagId::IoError, {}, "cannot write '" + out_name + "': " + error);
+  } else if ((args.has("-o") && out_name != "-") || args.has("--in-place")) {
+    if (args.has("-o")) {
+      // -o over the input (the same file, a symlink or a hard link) would lose the original.
+      if (auto same = outputIsInput(out_name, {path})) {
+        session.diagnostics().report(DiagId::IoError, {}, *same);
+        return finish(kExitUsage);
+      }
+    }
+    if (auto failed = writeFileAtomically(out_name, output)) {
+      session.diagnostics().report(DiagId::IoError, {}, *failed);
       return finish(kExitUsage);
     }
   } else {

@@ -1,65 +1,8 @@
-#include "cli/FileWrite.h"
+#include "cli/UnifiedDiff.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
 #include <vector>
 
 namespace humanav::cli {
-
-bool writeFileAtomically(const std::string& path, std::string_view text, std::string& error) {
-  std::filesystem::path target(path);
-  std::error_code ec;
-  if (std::filesystem::is_directory(target, ec)) {
-    error = "is a directory";
-    return false;
-  }
-  std::string pattern = path + ".XXXXXX";
-  std::vector<char> name(pattern.begin(), pattern.end());
-  name.push_back('\0');
-  int fd = ::mkstemp(name.data());
-  if (fd < 0) {
-    error = std::strerror(errno);
-    return false;
-  }
-  auto fail = [&](int err) {
-    error = std::strerror(err);
-    ::close(fd);
-    ::unlink(name.data());
-    return false;
-  };
-  struct stat existing {};
-  if (::stat(path.c_str(), &existing) == 0) {
-    if (::fchmod(fd, existing.st_mode & 07777) != 0) return fail(errno);
-  } else if (::fchmod(fd, 0644) != 0) {
-    return fail(errno);
-  }
-  std::size_t written = 0;
-  while (written < text.size()) {
-    ssize_t n = ::write(fd, text.data() + written, text.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return fail(errno);
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0) return fail(errno);
-  if (::close(fd) != 0) {
-    error = std::strerror(errno);
-    ::unlink(name.data());
-    return false;
-  }
-  if (::rename(name.data(), path.c_str()) != 0) {
-    error = std::strerror(errno);
-    ::unlink(name.data());
-    return false;
-  }
-  return true;
-}
 
 namespace {
 
