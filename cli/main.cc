@@ -104,8 +104,7 @@ int main(int argc, char** argv) {
   std::cout.flush();
   std::cout.rdbuf(original_stdout);
   if (int error = stdout_buffer.error(); error != 0 && error != EPIPE) {
-    std::cerr << "humanav: cannot write standard output: " << std::strerror(error) << "
-";
+    std::cerr << "humanav: cannot write standard output: " << std::strerror(error) << "\n";
     return humanav::cli::kExitUsage;
   }
   return code;
