@@ -3,10 +3,17 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 
 #include "solver/Solver.h"
 
 namespace humanav::solver {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+}  // namespace
 
 std::optional<std::vector<std::size_t>> minimalConflict(const std::string& base, const std::vector<std::string>& groups,
                                                         DiagnosticEngine& diagnostics, double time_limit_seconds) {
