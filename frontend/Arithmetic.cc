@@ -306,8 +306,9 @@ void checkSum(AggregateFunction function, const std::vector<std::pair<const std:
   std::vector<const std::vector<Term>*> seen;
   std::int64_t positive = 0;
   std::int64_t negative = 0;
-  for (const auto& [tuple, ground] : elements) {
-    if (!ground || tuple->empty()) continue;
+  for (const auto& element : elements) {
+    const std::vector<Term>* tuple = element.first;  // named: clang 14 cannot capture a structured binding
+    if (!element.second || tuple->empty()) continue;
     if (std::any_of(seen.begin(), seen.end(), [&](const std::vector<Term>* s) { return *s == *tuple; })) continue;
     seen.push_back(tuple);
     Value w = evaluator.evalQuietly((*tuple)[0]);
