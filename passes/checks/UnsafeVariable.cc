@@ -20,6 +20,7 @@ using ir::Term;
 using ir::TermKind;
 
 using VarSet = std::set<std::string_view>;
+using ConstNames = UnsafeVariableCheck::ConstNames;
 
 // The integer a ground term evaluates to, when the statement alone says so (nullopt for a symbolic
 // constant, which may be a #const, and for anything else).
@@ -43,6 +44,150 @@ std::optional<std::int64_t> groundInteger(const Term& t) {
     }
     default: return std::nullopt;
   }
+}
+
+// What gringo 5.4.1's term simplification (libgringo Term::simplify) makes of a term before it
+// checks safety: a term can be undefined there (`a*X`, `f(X)*X`, `X/0`, `|a|`, `-"s"`, `0**-1`), and
+// a literal holding one can never be true, so gringo drops it (and, for a literal of the rule
+// itself, the whole rule) without asking for safety. `numeric_consts` are the #const names seen so
+// far: such a constant may stand for a number, so it is never taken as non-numeric.
+struct Simplified {
+  enum Kind : std::uint8_t { Undefined, Number, Symbolic, Linear, Other } kind = Other;
+  std::int64_t value = 0;     // Number
+  bool not_numeric = false;   // Symbolic/Other: surely not a number
+  bool not_function = false;  // Symbolic/Other: surely not a function symbol (a string, #sup, an operation)
+  bool isZero() const { return kind == Number && value == 0; }
+  bool notNumeric() const { return kind == Undefined || ((kind == Symbolic || kind == Other) && not_numeric); }
+  bool notFunction() const { return kind == Undefined || kind == Linear || kind == Number || not_function; }
+};
+
+std::int64_t wrap32(std::int64_t v) { return static_cast<std::int32_t>(static_cast<std::uint32_t>(v)); }
+
+std::int64_t evalBinary(ir::BinaryOp op, std::int64_t l, std::int64_t r) {
+  auto u = [](std::int64_t v) { return static_cast<std::uint32_t>(v); };
+  switch (op) {
+    case ir::BinaryOp::Add: return wrap32(u(l) + u(r));
+    case ir::BinaryOp::Sub: return wrap32(u(l) - u(r));
+    case ir::BinaryOp::Mul: return wrap32(u(l) * u(r));
+    case ir::BinaryOp::Div: return wrap32(l / r);
+    case ir::BinaryOp::Mod: return wrap32(l % r);
+    case ir::BinaryOp::Pow: {
+      if (r < 0) return 0;
+      std::uint32_t a = u(l), res = 1;
+      for (std::int64_t b = r; b > 0; b >>= 1, a *= a)
+        if (b & 1) res *= a;
+      return wrap32(res);
+    }
+    case ir::BinaryOp::BitAnd: return l & r;
+    case ir::BinaryOp::BitOr: return l | r;
+    case ir::BinaryOp::BitXor: return l ^ r;
+  }
+  return 0;
+}
+
+Simplified simplify(const Term& t, bool arithmetic, const ConstNames& numeric_consts) {
+  using S = Simplified;
+  switch (t.kind) {
+    case TermKind::Integer: return {S::Number, wrap32(t.value)};
+    case TermKind::MaxInt: return {S::Number, wrap32(t.value)};
+    case TermKind::String: return {S::Symbolic, 0, true, true};
+    case TermKind::Supremum:
+    case TermKind::Infimum: return {S::Symbolic, 0, true, true};
+    case TermKind::Constant:
+      if (numeric_consts.count(t.name.str())) return {S::Other};
+      return {S::Symbolic, 0, true, false};
+    case TermKind::Variable:
+    case TermKind::Anonymous: return {arithmetic ? S::Linear : S::Other};
+    case TermKind::Function:
+    case TermKind::Tuple: {
+      bool constant = true;
+      for (const Term& a : t.args) {
+        Simplified r = simplify(a, false, numeric_consts);
+        if (r.kind == S::Undefined) return {S::Undefined};
+        if (r.kind != S::Number && r.kind != S::Symbolic) constant = false;
+      }
+      return {constant ? S::Symbolic : S::Other, 0, true, false};
+    }
+    case TermKind::Interval:
+    case TermKind::External:
+      for (const Term& a : t.args)
+        if (simplify(a, false, numeric_consts).kind == S::Undefined) return {S::Undefined};
+      return {S::Linear};
+    case TermKind::Pool: return {S::Other};  // gringo unpools first: each alternative on its own
+    case TermKind::Unary: {
+      bool multi_neg = !arithmetic && t.unary_op == ir::UnaryOp::Minus;
+      Simplified r = simplify(t.args[0], !multi_neg, numeric_consts);
+      if (r.kind == S::Undefined) return r;
+      if (multi_neg ? (r.notNumeric() && r.notFunction()) : r.notNumeric()) return {S::Undefined};
+      if (r.kind == S::Number) {
+        switch (t.unary_op) {
+          case ir::UnaryOp::Minus: return {S::Number, wrap32(-r.value)};
+          case ir::UnaryOp::Absolute: return {S::Number, wrap32(r.value < 0 ? -r.value : r.value)};
+          case ir::UnaryOp::BitNot: return {S::Number, ~r.value};
+        }
+      }
+      if (r.kind == S::Symbolic) return r;  // -a, -f(1)
+      if (r.kind == S::Linear && t.unary_op == ir::UnaryOp::Minus) return r;
+      return {S::Other, 0, false, t.unary_op != ir::UnaryOp::Minus};
+    }
+    case TermKind::Binary: {
+      Simplified l = simplify(t.args[0], true, numeric_consts);
+      Simplified r = simplify(t.args[1], true, numeric_consts);
+      if (l.kind == S::Undefined || r.kind == S::Undefined) return {S::Undefined};
+      ir::BinaryOp op = t.binary_op;
+      if (l.notNumeric() || r.notNumeric() || ((op == ir::BinaryOp::Div || op == ir::BinaryOp::Mod) && r.isZero()))
+        return {S::Undefined};
+      if (op == ir::BinaryOp::Mul && (l.isZero() || r.isZero())) return {S::Other, 0, false, true};
+      if (l.kind == S::Number && r.kind == S::Number) {
+        if (op == ir::BinaryOp::Pow && l.value == 0 && r.value < 0) return {S::Undefined};
+        return {S::Number, evalBinary(op, l.value, r.value)};
+      }
+      bool linear_op = op == ir::BinaryOp::Add || op == ir::BinaryOp::Sub || op == ir::BinaryOp::Mul;
+      if (linear_op && ((l.kind == S::Number && r.kind == S::Linear) || (l.kind == S::Linear && r.kind == S::Number)))
+        return {S::Linear};
+      return {S::Other, 0, false, true};
+    }
+  }
+  return {S::Other};
+}
+
+bool undefinedTerm(const Term& t, const ConstNames& numeric_consts) {
+  return simplify(t, false, numeric_consts).kind == Simplified::Undefined;
+}
+
+bool undefinedAtom(const ir::Atom& a, const ConstNames& numeric_consts) {
+  for (const Term& t : a.args)
+    if (undefinedTerm(t, numeric_consts)) return true;
+  return false;
+}
+
+// A literal gringo drops as never true: an atom or comparison with an undefined term, or an
+// aggregate whose guard is undefined (its elements are dropped one by one, see undefinedElement).
+bool undefinedLiteral(const Literal& l, const ConstNames& numeric_consts) {
+  switch (l.kind) {
+    case LiteralKind::Atom: return undefinedAtom(l.atom, numeric_consts);
+    case LiteralKind::Comparison:
+      return undefinedTerm(l.comparison.lhs, numeric_consts) || undefinedTerm(l.comparison.rhs, numeric_consts);
+    case LiteralKind::Aggregate:
+      for (const auto* g : {&l.aggregate.left, &l.aggregate.right})
+        if (*g && undefinedTerm((*g)->term, numeric_consts)) return true;
+      return false;
+    default: return false;
+  }
+}
+
+// A condition (of an aggregate element, a conditional literal, a choice element) that can never
+// hold: one of its plain literals is undefined.
+bool undefinedCondition(const std::vector<Literal>& condition, const ConstNames& numeric_consts) {
+  for (const Literal& l : condition)
+    if (!l.conditional && undefinedLiteral(l, numeric_consts)) return true;
+  return false;
+}
+
+bool undefinedTerms(const std::vector<Term>& terms, const ConstNames& numeric_consts) {
+  for (const Term& t : terms)
+    if (undefinedTerm(t, numeric_consts)) return true;
+  return false;
 }
 
 // Variables a positive atom argument (or the unknown side of an assignment) binds. Like gringo
@@ -183,11 +328,14 @@ void bind(const std::vector<Literal>& literals, VarSet& bound) {
 
 class Safety {
  public:
+  explicit Safety(const ConstNames& consts) : consts_(consts) {}
+
   void statement(const ir::Statement& s, PassContext& context) {
     switch (s.kind) {
       case ir::StatementKind::Rule: rule(s.as<ir::Rule>(), context); break;
       case ir::StatementKind::WeakConstraint: {
         const auto& w = s.as<ir::WeakConstraint>();
+        if (undefinedCondition(w.body, consts_)) break;  // gringo drops it
         std::vector<const Term*> extra = {&w.weight};
         if (w.level) extra.push_back(&*w.level);
         for (const Term& t : w.terms) extra.push_back(&t);
@@ -196,6 +344,7 @@ class Safety {
       }
       case ir::StatementKind::Optimize:
         for (const auto& e : s.as<ir::Optimize>().elements) {
+          if (undefinedCondition(e.condition, consts_)) continue;
           std::vector<const Term*> extra = {&e.weight};
           if (e.level) extra.push_back(&*e.level);
           for (const Term& t : e.terms) extra.push_back(&t);
@@ -204,7 +353,8 @@ class Safety {
         break;
       case ir::StatementKind::Show: {
         const auto& sh = s.as<ir::Show>();
-        if (sh.kind == ir::ShowKind::Term) conjunction(sh.body, {&sh.term}, {}, context);
+        if (sh.kind == ir::ShowKind::Term && !undefinedCondition(sh.body, consts_) && !undefinedTerm(sh.term, consts_))
+          conjunction(sh.body, {&sh.term}, {}, context);
         break;
       }
       default: break;
@@ -233,21 +383,25 @@ class Safety {
     for (const Literal& l : literals) {
       if (l.kind == LiteralKind::Aggregate)
         for (const auto& e : l.aggregate.elements) {
+          // gringo drops an element that can never hold: it asks nothing.
+          if (undefinedTerms(e.tuple, consts_) || undefinedCondition(e.condition, consts_)) continue;
           std::vector<const Term*> must;
           for (const Term& t : e.tuple) must.push_back(&t);
           conjunction(e.condition, must, bound, context);
         }
-      if (l.conditional) {
+      if (l.conditional && !undefinedCondition(l.condition, consts_)) {
         Literal own = l;
         own.conditional = false;
         own.condition.clear();
         VarSet inner = bound;
         bind(l.condition, inner);
+        // An undefined head leaves `#false : condition`: only the condition's variables count.
+        bool own_undefined = undefinedLiteral(own, consts_);
         VarSet vars;
-        literalVariables(own, vars);
+        if (!own_undefined) literalVariables(own, vars);
         for (const Literal& c : l.condition) globalVariables(c, vars);
         std::map<std::string_view, SourceRange> where;
-        noteLocations(own, where);
+        if (!own_undefined) noteLocations(own, where);
         noteLocations(l.condition, where);
         for (std::string_view v : vars)
           if (!inner.count(v)) report(v, where[v], context);
@@ -256,7 +410,19 @@ class Safety {
     }
   }
 
+  // gringo 5.4.1 drops a rule one of whose literals (head or body, not inside a condition) holds an
+  // undefined term before it checks safety: nothing is asked of it.
+  bool dropped(const ir::Rule& r) const {
+    if (undefinedCondition(r.body, consts_)) return true;
+    for (const Literal& l : r.head.disjuncts)
+      if (!l.conditional && undefinedLiteral(l, consts_)) return true;
+    for (const auto* g : {&r.head.left, &r.head.right})
+      if (*g && undefinedTerm((*g)->term, consts_)) return true;
+    return false;
+  }
+
   void rule(const ir::Rule& r, PassContext& context) {
+    if (dropped(r)) return;
     VarSet bound;
     bind(r.body, bound);
     std::map<std::string_view, SourceRange> where;
@@ -279,6 +445,7 @@ class Safety {
     nested(r.body, bound, context);
     nested(h.disjuncts, bound, context);
     for (const ir::ChoiceElement& c : h.choices) {
+      if (undefinedAtom(c.atom, consts_) || undefinedCondition(c.condition, consts_)) continue;
       VarSet inner = bound;
       bind(c.condition, inner);
       std::map<std::string_view, SourceRange> local_where;
@@ -294,6 +461,9 @@ class Safety {
       nested(c.condition, inner, context);
     }
     for (const ir::HeadAggregateElement& e : h.head_aggregate_elements) {
+      if (undefinedTerms(e.tuple, consts_) || undefinedLiteral(e.literal, consts_) ||
+          undefinedCondition(e.condition, consts_))
+        continue;
       VarSet inner = bound;
       bind(e.condition, inner);
       VarSet vars;
@@ -317,12 +487,15 @@ class Safety {
                           "is a don't-care inside a negative literal",
                           variable, variable));
   }
+
+  const ConstNames& consts_;
 };
 
 }  // namespace
 
 void UnsafeVariableCheck::runOnStatement(const ir::Statement& statement, PassContext& context) {
-  Safety().statement(statement, context);
+  if (statement.kind == ir::StatementKind::Const) consts_.emplace(statement.as<ir::Const>().name.str());
+  Safety(consts_).statement(statement, context);
 }
 
 }  // namespace humanav::passes
