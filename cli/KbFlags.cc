@@ -9,7 +9,7 @@ namespace humanav::cli {
 
 void addKbFlags(ArgParser& args, const std::string& kb_default) {
   args.option("--kb", "builtin|FILE", "the knowledge base: the built-in handbook or a file", kb_default);
-  args.option("--horizon", "N", "number of junctions ahead (default: the largest junction the program names)");
+  args.option("--horizon", "N", "number of junctions ahead (default: the largest junction the program names, 3 when it names none)");
   args.repeated("--scenario", "FILE", "sensor facts (ASP facts or JSON lines); repeatable, each one checked");
   args.option("--traffic", "SIDE", "traffic side", "right").choices({"right", "left"});
 }
@@ -25,7 +25,10 @@ std::optional<int> kbHorizonFlag(const ArgParser& args) {
 
 int horizonOf(int given, const ir::Program& program, int at_least) {
   if (given > 0) return given;
-  std::int64_t largest = std::max(1, at_least);
+  // A program that names no junction (the paper's Listing 1: only variables) gets plan's default of
+  // 3 junctions: at 1, "left, then straight, then right" would be a contradiction of our making.
+  constexpr std::int64_t kPlanDefault = 3;
+  std::int64_t largest = 0;
   const kb::Schema& schema = kb::Schema::builtin();
   for (const auto& statement : program.statements)
     ir::forEachAtom(statement, [&](const ir::Atom& atom, bool, bool) {
@@ -37,7 +40,8 @@ int horizonOf(int given, const ir::Program& program, int at_least) {
           largest = std::max(largest, atom.args[i].value);
       }
     });
-  return static_cast<int>(largest);
+  if (largest == 0) largest = at_least > 0 ? at_least : kPlanDefault;  // --expect's length, when given
+  return static_cast<int>(std::max<std::int64_t>(largest, at_least));
 }
 
 std::vector<planner::SensorFact> sensorFacts(const kb::Scenario& scenario) {

@@ -22,8 +22,9 @@ namespace humanav::cli {
 void addKbFlags(ArgParser& args, const std::string& kb_default);
 
 // The horizon: `given` when > 0, else the largest junction number in a KB step argument of the
-// program (`cross_left(3)` names junction 3), at least `at_least` and at least 1.
-int horizonOf(int given, const ir::Program& program, int at_least = 1);
+// program (`cross_left(3)` names junction 3), at least `at_least` (the length of --expect, 0 when
+// none); a program that names no junction gets `at_least`, or plan's default of 3.
+int horizonOf(int given, const ir::Program& program, int at_least = 0);
 // --horizon as a number: 0 when not given, nullopt when malformed.
 std::optional<int> kbHorizonFlag(const ArgParser& args);
 

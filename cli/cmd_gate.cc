@@ -238,7 +238,7 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
                                : std::to_string(session.diagnostics().errorCount() - before) + " errors reading them as " + dialect;
   stages.push_back(parse);
 
-  int at_least = expected ? static_cast<int>(expected->steps.size()) : 1;
+  int at_least = expected ? static_cast<int>(expected->steps.size()) : 0;
   std::optional<KbSetup> setup;
   std::optional<passes::Knowledge> knowledge;
   if (parse.passed) {

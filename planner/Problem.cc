@@ -53,19 +53,29 @@ namespace {
 // The planner's own atoms (guards hv_on, expectation hv_expect, sensor bridges hv_in, explanation
 // twins hv_support) share one prefix that user constraints may not use: a user atom `hv_on(1)` would
 // switch a guard. Returns false (reported, located) when a statement uses it.
+}  // namespace
+
+bool isReservedPredicate(std::string_view name) {
+  for (std::string_view reserved : kReservedPredicates)
+    if (name == reserved) return true;
+  return false;
+}
+
+namespace {
+
 bool refuseReservedNames(const ir::Statement& statement, DiagnosticEngine& diagnostics) {
   bool ok = true;
   ir::forEachAtom(statement, [&](const ir::Atom& atom, bool, bool) {
     std::string_view name = atom.predicate.str();
-    if (!name.starts_with(kReservedPrefix)) return;
+    if (!isReservedPredicate(name)) return;
     ok = false;
     diagnostics
         .report(DiagId::ReservedName, atom.range,
-                fmt::format("the predicate '{}/{}' starts with '{}', which the planner reserves for its own atoms",
-                            name, atom.arity(), kReservedPrefix))
-        .note(fmt::format("the planner's guards, expectations and sensor bridges are named '{}...'; rename the "
-                          "predicate, e.g. 'my_{}'",
-                          kReservedPrefix, name.substr(kReservedPrefix.size())));
+                fmt::format("the predicate '{}/{}' is one of the planner's own atoms, which it reserves", name,
+                            atom.arity()))
+        .note(fmt::format("the planner's guards, expectations and sensor bridges are hv_on, hv_expect, hv_in, "
+                          "hv_support, ...; rename the predicate, e.g. 'my_{}'",
+                          name.substr(3)));
   });
   return ok;
 }

@@ -18,9 +18,14 @@ namespace humanav::planner {
 
 using Traffic = kb::TrafficSide;
 
-// Every atom the planner adds to the program starts with this prefix (hv_on, hv_expect, hv_in,
-// hv_support); constraint files that name a predicate with it are refused ([reserved-name]).
-inline constexpr std::string_view kReservedPrefix = "hv_";
+// The predicates the planner adds to the program it grounds (guards, the expectation, sensor
+// bridges, explanation probes); constraint files that name one of them are refused
+// ([reserved-name]). Other `hv_` names (the emitters' fresh auxiliaries, e.g. `hv_agg` in the
+// output of `fix --to dlv`) are the user's to keep.
+inline constexpr std::string_view kReservedPredicates[] = {"hv_body", "hv_expect", "hv_fire", "hv_in",
+                                                           "hv_lit",  "hv_on",     "hv_support",
+                                                           "hv_unwritable_fact"};
+bool isReservedPredicate(std::string_view name);
 
 // One extrinsic fact (a scenario line or a sensor event), as clingo text, with where it came from.
 struct SensorFact {

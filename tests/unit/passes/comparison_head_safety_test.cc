@@ -20,10 +20,14 @@ std::vector<std::string> unsafeNames(const std::string& text) {
   options.dialect = Dialect::Clingo;
   ir::Program program = frontend::parseProgram(file, sources, diagnostics, options);
   EXPECT_FALSE(diagnostics.hasErrors()) << "parse failed: " << text;
-  auto manager = passes::PassManager::create({{"unsafe-variable"}, {}, true});
+  passes::PassManagerOptions pass_options;
+  pass_options.only = {"unsafe-variable"};
+  pass_options.verify_after_each = true;
+  auto manager = passes::PassManager::create(pass_options);
   EXPECT_TRUE(manager.has_value());
-  passes::PassContext context{sources, diagnostics, program.dialect};
-  EXPECT_TRUE(manager->runOnProgram(program, context).empty());
+  passes::AnalysisManager analyses;
+  passes::PassContext context{sources, diagnostics, analyses, program.dialect, program.dialect, std::nullopt, nullptr, 0, false, nullptr};
+  EXPECT_TRUE(manager->run(program, context).empty());
   diagnostics.finish();
   std::vector<std::string> out;
   for (const Diagnostic& d : collect.diagnostics) {
