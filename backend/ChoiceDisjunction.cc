@@ -134,8 +134,28 @@ std::vector<Rule> choiceAsDisjunction(const Rule& rule, EmitContext& context,
     c.body.push_back(std::move(l));
     out.push_back(std::move(c));
   };
-  if (rule.head.left) constraint(Guard{negate(rule.head.left->op), rule.head.left->term}, std::nullopt);
-  if (rule.head.right) constraint(std::nullopt, Guard{negate(rule.head.right->op), rule.head.right->term});
+  // A count is never negative, and DLV cannot write a negative bound (its integers are 0..#maxint):
+  // a lower bound below 0 (`-1 < {...}`, left after comparison heads shift the bounds) always
+  // holds and needs no constraint; an upper bound below 0 never holds, so the body alone is refused.
+  auto negativeInteger = [](const Guard& g) { return g.term.kind == TermKind::Integer && g.term.value < 0; };
+  if (rule.head.left) {
+    const Guard& g = *rule.head.left;
+    bool lower = g.op == CompareOp::Lt || g.op == CompareOp::Le;
+    if (!(negativeInteger(g) && lower)) constraint(Guard{negate(g.op), g.term}, std::nullopt);
+  }
+  if (rule.head.right) {
+    const Guard& g = *rule.head.right;
+    bool upper = g.op == CompareOp::Lt || g.op == CompareOp::Le;
+    if (negativeInteger(g) && upper) {
+      Rule c;
+      c.head.kind = HeadKind::None;
+      c.head.range = rule.head.range;
+      c.body = rule.body;
+      out.push_back(std::move(c));
+    } else {
+      constraint(std::nullopt, Guard{negate(g.op), g.term});
+    }
+  }
   return out;
 }
 

@@ -1159,6 +1159,13 @@ class StrictLowering {
         weakAsWritten(out);
         continue;
       }
+      if (c.maximize && !(c.weight.kind == TermKind::Integer && c.weight.value == 0)) {
+        // Maximising is minimising negated weights, and DLV's integers are 0..#maxint: a negative
+        // weight cannot be written (nor read back) in DLV.
+        context_.notExpressible(c.range, "#maximize for DLV",
+                                "DLV's weights are non-negative; write the cost to minimise with #minimize or :~");
+        continue;
+      }
       if (direct_cost_ && !c.maximize && dlvWeightOk(c.weight) && (!c.level || dlvWeightOk(*c.level)) &&
           tupleDeterminesInstance(c.body, c.terms) && !c.body.empty()) {
         WeakConstraint w;

@@ -151,7 +151,7 @@ TEST_F(Emitters, RefusalsNameTheConstructAndTheLine) {
   EXPECT_TRUE(sum_plus.refused("#sum+")) << sum_plus.errors();
   Result times = convert("p(2). big :- not #times{X : p(X)} > 1.", Dialect::Dlv, Dialect::Clingo);
   EXPECT_TRUE(times.refused("negated #times")) << times.errors();
-  for (const char* clingo_only : {"#program step(t).", "#external e.", "#heuristic a. [1,sign]", "a :- @f(1) = 2.",
+  for (const char* clingo_only : {"#program step(t).", "#external e.", "#heuristic a. [1,sign]",
                                   "a :- b : c.", "#project a/0."}) {
     Result c = convert(clingo_only, Dialect::Clingo, Dialect::Dlv);
     EXPECT_FALSE(c.emitted.ok) << clingo_only;
@@ -314,7 +314,12 @@ TEST_F(Emitters, RoundTripMinimizeWithSharedTuples) {
                      "{p(1) p(2) p(3) y(1) y(2) y(3)}");
 }
 
-TEST_F(Emitters, RoundTripMaximize) { expectDlvRoundTrip("a | b. #maximize{2 : a; 1 : b}.", "{a}"); }
+TEST_F(Emitters, MaximizeIsRefusedForDlv) {
+  // Maximising needs negated weights, and DLV's integers are non-negative.
+  Result r = convert("a | b. #maximize{2 : a; 1 : b}.", Dialect::Clingo, Dialect::Dlv);
+  EXPECT_FALSE(r.emitted.ok);
+  EXPECT_TRUE(r.refused("#maximize")) << r.errors();
+}
 
 TEST_F(Emitters, RoundTripShowTermsAndSignatures) {
   // A term shown alone hides nothing.

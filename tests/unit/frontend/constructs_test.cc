@@ -16,7 +16,9 @@ class Constructs : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Constructs, ParseIntoTheExpectedIr) {
   const Case& c = GetParam();
-  Parsed p = parseOk(c.text, c.dialect);
+  ParseOptions options;
+  options.allow_scripts = true;  // `@f(...)` is refused in untrusted input (errors_test); here it is read
+  Parsed p = parseOk(c.text, c.dialect, options);
   EXPECT_EQ(p.dump(), c.dump) << c.text;
   for (Feature f : c.features) {
     EXPECT_TRUE(p.program.features.has(f)) << c.text << ": missing " << featureName(f);

@@ -21,7 +21,10 @@ std::string readFile(const fs::path& path) {
 // A refusal names the construct: these ids do, a bare syntax error does not.
 bool namesTheConstruct(DiagId id) {
   return id == DiagId::DialectFeature || id == DiagId::UnsupportedConstruct || id == DiagId::TheoryUnsupported ||
-         id == DiagId::Gringo3Syntax || id == DiagId::ScriptRefused || id == DiagId::IncludeRefused;
+         id == DiagId::Gringo3Syntax || id == DiagId::ScriptRefused || id == DiagId::IncludeRefused ||
+         // DLV2's overflow tests multiply past 32 bits, which clingo (the oracle) cannot hold: refused
+         // at the arithmetic, by name.
+         id == DiagId::IntegerOverflow || id == DiagId::IntegerOutOfRange;
 }
 
 struct CorpusCounts {

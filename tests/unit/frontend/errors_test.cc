@@ -133,7 +133,9 @@ TEST(UntrustedInput, ScriptIsRefusedUnlessAllowed) {
   const Diagnostic* d = refused.first(DiagId::ScriptRefused);
   ASSERT_NE(d, nullptr) << refused.describe();
   EXPECT_EQ(refused.where(*d), "1:1");
-  EXPECT_EQ(refused.program.statements.size(), 1u);
+  // The fact calls the refused script: the call is refused too, and the statement left out.
+  EXPECT_EQ(refused.count(DiagId::ScriptRefused), 2u) << refused.describe();
+  EXPECT_EQ(refused.program.statements.size(), 0u);
 
   ParseOptions options;
   options.allow_scripts = true;
