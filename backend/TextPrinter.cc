@@ -70,7 +70,10 @@ class Printer {
 
   std::string term(const Term& t) {
     switch (t.kind) {
-      case TermKind::Integer: return std::to_string(t.value);
+      case TermKind::Integer:
+        // Classic DLV's integers are 0..#maxint (DLV2 and clingo read negative ones).
+        if (t.value < 0 && context_.options.target == Dialect::Dlv) refuse(t.range, "a negative integer");
+        return std::to_string(t.value);
       case TermKind::String: return quote(t.name.str(), family_, context_, t.range);
       case TermKind::Constant: return name(t.name, t.range);
       case TermKind::Variable: return variable(t.name);
@@ -91,6 +94,8 @@ class Printer {
           return fmt::format("|{}|", term(a));
         }
         if (t.unary_op == UnaryOp::BitNot && family_ != Family::Clingo) refuse(t.range, "bitwise '~'");
+        if (t.unary_op == UnaryOp::Minus && context_.options.target == Dialect::Dlv)
+          refuse(t.range, "a unary minus (DLV's integers are 0..#maxint)");
         std::string inner = term(a);
         if (precedence(a) < 8) inner = "(" + inner + ")";
         return std::string(t.unary_op == UnaryOp::Minus ? "-" : "~") + inner;

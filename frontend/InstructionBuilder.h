@@ -45,7 +45,9 @@ struct Phrase {
 class Builder {
  public:
   Builder(FileId file, DiagnosticEngine& diagnostics, const InstructionLimits& limits)
-      : file_(file), diagnostics_(diagnostics), limits_(limits) {}
+      : diagnostics_(diagnostics), limits_(limits) {
+    (void)file;  // ranges come with the tokens
+  }
 
   // Adds one clause; false after refusing it (reported).
   bool add(const Phrase& phrase, const std::vector<Anchor>& anchors);
@@ -61,7 +63,6 @@ class Builder {
   bool checkJunction(int n, SourceRange range);
   std::string describeLast() const;
 
-  FileId file_;
   DiagnosticEngine& diagnostics_;
   InstructionLimits limits_;
   std::vector<ir::ManeuverStep> steps_;
