@@ -15,6 +15,7 @@ error with exit status 1; a crash, a hang or different answer sets are failures.
 Exit status: 0 all agree, 1 a mismatch or crash, 77 when clingo or humanav is missing.
 """
 import argparse
+import re
 import json
 import os
 import random
@@ -255,7 +256,11 @@ def check_seed(seed, args, work):
                 result.update(status="crash", path=name, detail=f"emit exit {code} without an error: {err[-2000:]}")
                 return result
             continue  # refused with a diagnostic: fine
+        shown = None  # DLV's -filter: the predicates a DLV user would see
         if name == "dlv":
+            m = re.search(r"-filter=([A-Za-z0-9_,]+)", err)
+            if m:
+                shown = set(m.group(1).split(","))
             back = os.path.join(d, "back.lp")
             code, out, err = run([args.humanav, "emit", "--from", "dlv", "--to", "clingo", "-o", back,
                                   os.path.join(d, "out.dl")], args.timeout)
@@ -265,6 +270,9 @@ def check_seed(seed, args, work):
                 return result
             emitted = back
         got = answer_sets(args.clingo, emitted, gen.optimising, args.timeout)
+        if shown is not None and got is not None:
+            got = sorted({" ".join(sorted(a for a in model.split() if re.split(r"[(]", a)[0] in shown))
+                          for model in got})
         if got != expected:
             with open(emitted) as f:
                 result.update(status="mismatch", path=name, emitted=f.read(), expected=expected, got=got)

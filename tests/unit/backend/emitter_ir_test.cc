@@ -92,10 +92,15 @@ TEST_F(EmitterIr, MinimizeAndMaximizeBecomeWeakConstraintsForDlv) {
                 OptElem(I(2), std::nullopt, {}, {Pos(A("late"))})}),
       Minimize({OptElem(V("C"), I(1), {V("X")}, {Pos(A("gain", {V("X"), V("C")}))})}, true),
   });
-  EXPECT_EQ(text(p, Dialect::Dlv),
+  // Classic DLV: #minimize becomes a projected cost; #maximize would need negated weights, which
+  // DLV's integers (0..#maxint) cannot hold, so only the minimize part is expressible.
+  Program minimize_only = Prog({
+      Minimize({OptElem(V("C"), I(1), {V("X")}, {Pos(A("cost", {V("X"), V("C")}))}),
+                OptElem(I(2), std::nullopt, {}, {Pos(A("late"))})}),
+  });
+  EXPECT_EQ(text(minimize_only, Dialect::Dlv),
             "hv_cost(C,2,1,X) :- cost(X,C).\n"
             "hv_cost(2,1,0,0) :- late.\n"
-            "hv_cost(E1,2,1,X) :- gain(X,C), E1 = 0-C.\n"
             ":~ hv_cost(W1,L1,N1,T1). [W1:L1]\n");
   // DLV2 would silently ignore #minimize: it gets weak constraints too.
   EXPECT_EQ(text(p, Dialect::Dlv2), ":~ cost(X,C). [C@1,X]\n:~ late. [2]\n:~ gain(X,C). [-C@1,X]\n");
