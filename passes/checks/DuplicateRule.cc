@@ -174,9 +174,19 @@ void DuplicateRuleCheck::finish(PassContext& context) {
     i = j;
   }
   std::vector<Fact>().swap(facts_);
+  if (unreported_ > 0)
+    context.diagnostics.report(DiagId::DuplicateRule, last_unreported_,
+                               fmt::format("{} more statements repeat earlier ones (only the first {} are listed)",
+                                           unreported_, kMaxReports));
 }
 
 void DuplicateRuleCheck::report(SourceRange duplicate, SourceRange original, PassContext& context) {
+  if (reported_ >= kMaxReports) {
+    ++unreported_;
+    last_unreported_ = duplicate;
+    return;
+  }
+  ++reported_;
   context.diagnostics
       .report(DiagId::DuplicateRule, duplicate,
               fmt::format("this statement repeats the one at {} (equal up to variable names and literal order)",

@@ -32,6 +32,12 @@ class DuplicateRuleCheck : public Pass {
   void report(SourceRange duplicate, SourceRange original, PassContext& context);
 
   std::vector<Fact> facts_;
+  // A file of a million equal facts must not make a million diagnostics (they would not fit in
+  // memory under the bad-input tests' 2 GiB): the first kMaxReports are reported, the rest counted.
+  static constexpr std::size_t kMaxReports = 200;
+  std::size_t reported_ = 0;
+  std::size_t unreported_ = 0;
+  SourceRange last_unreported_;
   std::vector<FileRun> files_;
   std::unordered_map<std::string, SourceRange> rules_;
   std::uint64_t part_ = 0;  // a hash of the current #program part
