@@ -78,13 +78,28 @@ bool DiagnosticEngine::suppressedInline(const Diagnostic& d) const {
   if (!d.range.valid() || d.severity >= Severity::Error) return false;
   SourceRange spelled = sources_.spelling(d.range);
   std::uint32_t line = sources_.lineOf(spelled.file, spelled.begin);
+  const std::vector<std::uint32_t>& marked = markerLines(spelled.file);
+  if (marked.empty()) return false;
   std::string marker = fmt::format("humanav-ignore({})", diagInfo(d.diag).id);
   for (std::uint32_t l = line > 1 ? line - 1 : line; l <= line; ++l) {
+    if (!std::binary_search(marked.begin(), marked.end(), l)) continue;
     std::string_view text = sources_.lineText(spelled.file, l);
     std::size_t percent = text.find('%');
     if (percent != std::string_view::npos && text.find(marker, percent) != std::string_view::npos) return true;
   }
   return false;
+}
+
+const std::vector<std::uint32_t>& DiagnosticEngine::markerLines(FileId file) const {
+  auto [it, inserted] = marker_lines_.try_emplace(file);
+  if (!inserted) return it->second;
+  static constexpr std::string_view kMarker = "humanav-ignore(";
+  std::string_view all = sources_.text(file);
+  for (std::size_t at = all.find(kMarker); at != std::string_view::npos; at = all.find(kMarker, at + 1)) {
+    std::uint32_t line = sources_.lineOf(file, static_cast<std::uint32_t>(at));
+    if (it->second.empty() || it->second.back() != line) it->second.push_back(line);
+  }
+  return it->second;
 }
 
 std::size_t DiagnosticEngine::errorCount() const {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -90,6 +91,7 @@ class DiagnosticEngine {
  private:
   Severity effectiveSeverity(DiagId id, Severity reported) const;
   bool suppressedInline(const Diagnostic& diagnostic) const;
+  const std::vector<std::uint32_t>& markerLines(FileId file) const;
 
   const SourceManager& sources_;
   DiagnosticOptions options_;
@@ -97,6 +99,9 @@ class DiagnosticEngine {
   std::vector<DiagnosticConsumer*> consumers_;
   std::size_t delivered_errors_ = 0;
   std::size_t delivered_warnings_ = 0;
+  // Per file, the lines that hold a `% humanav-ignore(` comment: found once by one scan, so that
+  // a diagnostic does not rescan its (possibly 50 MB) line.
+  mutable std::map<FileId, std::vector<std::uint32_t>> marker_lines_;
 };
 
 // `text` with what a terminal would act on escaped as \xNN: C0 controls (tab kept; line feeds kept

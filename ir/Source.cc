@@ -142,8 +142,9 @@ std::string_view SourceManager::lineText(FileId file, std::uint32_t line) const 
   std::uint32_t begin = lineStart(file, line);
   if (begin >= all.size()) return {};
   if (line == 1 && all.starts_with(kByteOrderMark)) begin = 3;
-  std::size_t end = all.find_first_of("\r\n", begin);
-  if (end == std::string_view::npos) end = all.size();
+  // The next line's start bounds this one (a scan here would be quadratic on a 50 MB line).
+  std::size_t end = lineStart(file, line + 1);
+  while (end > begin && (all[end - 1] == '\n' || all[end - 1] == '\r')) --end;
   return all.substr(begin, end - begin);
 }
 

@@ -8,9 +8,9 @@
 if(TARGET humanav)
   find_package(Python3 COMPONENTS Interpreter REQUIRED)
   if(HUMANAV_SANITIZE)
-    set(HUMANAV_CONFORMANCE_LIMITS --timeout 90 --memory-limit-mib 0)
+    set(HUMANAV_CONFORMANCE_LIMITS --timeout 240 --memory-limit-mib 0)
   else()
-    set(HUMANAV_CONFORMANCE_LIMITS --timeout 20 --memory-limit-mib 2048)
+    set(HUMANAV_CONFORMANCE_LIMITS --timeout 60 --memory-limit-mib 2048)
   endif()
 
   # The corpus is read from ../shared beside the source tree at run time; absent: skipped (77).

@@ -9,7 +9,9 @@
                    (NAME.printed exists) must give no error from `humanav check --from dlv2`
                    other than one refusing a construct by name (as conformance.dlv2_corpus).
 
-Errors that refuse a construct humanav does not support (theory atoms, ...) are not false alarms.
+Errors that refuse a construct humanav does not support (theory atoms, ...) are not false alarms,
+nor is a [contradiction] on a program that the clingo binary, solving it, proves to have no answer
+set (the DLV2 corpus holds such programs on purpose: `a. :- a.`); those are counted as confirmed.
 Prints the warnings per id on each corpus (for docs/diagnostics/README.md; `--list ID` prints every
 location of one id, for review). Exits 1 on a false alarm, 77 (ctest skip) when neither corpus is
 present.
@@ -37,6 +39,17 @@ def clingo_accepts(clingo, files, extra, timeout):
     except subprocess.TimeoutExpired:
         return True  # grounding took long but did not fail: accepted
     return proc.returncode in (0, 10, 20, 30) and b"error" not in proc.stderr
+
+
+def clingo_unsatisfiable(clingo, files, extra, timeout):
+    """The oracle for [contradiction]: clingo's exit code 20 is UNSATISFIABLE, proven."""
+    try:
+        with tempfile.TemporaryDirectory() as scratch:
+            proc = subprocess.run([clingo, "1", "--quiet=2", *extra, *[str(Path(f).resolve()) for f in files]],
+                                  capture_output=True, timeout=timeout, cwd=scratch)
+    except subprocess.TimeoutExpired:
+        return False
+    return proc.returncode == 20
 
 
 def humanav_check(humanav, files, args, timeout):
@@ -104,15 +117,18 @@ def main():
     def run(job):
         name, files, hargs, extra, oracle_files = job
         if not clingo_accepts(args.clingo, oracle_files, extra, args.timeout):
-            return name, files, None, "clingo rejects it"
+            return name, files, None, "clingo rejects it", False
         diagnostics, problem = humanav_check(args.humanav, files, hargs, args.timeout)
-        return name, files, diagnostics, problem
+        unsat = bool(diagnostics) and any(d["id"] == "contradiction" and d["severity"] == "error" for d in diagnostics) \
+            and clingo_unsatisfiable(args.clingo, oracle_files, extra, args.timeout)
+        return name, files, diagnostics, problem, unsat
 
     warnings = collections.defaultdict(collections.Counter)
     checked = collections.Counter()
     false_alarms, listed = [], []
+    confirmed = collections.Counter()
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        for name, files, diagnostics, problem in pool.map(run, jobs):
+        for name, files, diagnostics, problem, unsat in pool.map(run, jobs):
             if problem == "clingo rejects it":
                 continue
             checked[name] += 1
@@ -123,13 +139,16 @@ def main():
                 where = f"{d.get('file')}:{d.get('line')}:{d.get('column')}"
                 if d["id"] in args.list:
                     listed.append(f"{d['severity']}: {where}: {d['message']} [{d['id']}]")
-                if d["severity"] == "error" and d["id"] not in REFUSALS:
+                if d["severity"] == "error" and d["id"] == "contradiction" and unsat:
+                    confirmed[name] += 1
+                elif d["severity"] == "error" and d["id"] not in REFUSALS:
                     false_alarms.append(f"{where}: {d['message']} [{d['id']}]")
                 elif d["severity"] == "warning":
                     warnings[name][d["id"]] += 1
     for name in checked:
         counts = ", ".join(f"{i}: {n}" for i, n in sorted(warnings[name].items())) or "none"
-        print(f"{name}: {checked[name]} programs checked; warnings per id: {counts}")
+        print(f"{name}: {checked[name]} programs checked; warnings per id: {counts}; "
+              f"contradictions confirmed by clingo (no answer set): {confirmed[name]}")
     for line in listed:
         print(line)
     if false_alarms:

@@ -18,6 +18,29 @@ TEST(SourceManager, LineAndColumnAreOneBased) {
   EXPECT_EQ(sm.lineText(f, 2), "q(X) :- r(X).");
 }
 
+TEST(SourceManager, LineTextEndsAtEveryKindOfLineEnd) {
+  SourceManager sm;
+  FileId f = sm.addBuffer("e.lp", "a.\r\nb.\rc.\n\nd.");
+  EXPECT_EQ(sm.lineText(f, 1), "a.");
+  EXPECT_EQ(sm.lineText(f, 2), "b.");
+  EXPECT_EQ(sm.lineText(f, 3), "c.");
+  EXPECT_EQ(sm.lineText(f, 4), "");
+  EXPECT_EQ(sm.lineText(f, 5), "d.");  // the last line has no line end
+  EXPECT_EQ(sm.lineText(f, 6), "");
+}
+
+TEST(DiagnosticEngine, SuppressionFoundBeyondALongLine) {
+  // The marker index is built once per file; a marker after a long line still applies.
+  SourceManager sm;
+  std::string text = std::string(100000, ' ') + "a.\n% humanav-ignore(singleton-variable)\np(X) :- q.\n";
+  FileId f = sm.addBuffer("long.lp", text);
+  DiagnosticEngine engine(sm);
+  std::uint32_t at = static_cast<std::uint32_t>(text.find("p(X)"));
+  engine.report(DiagId::SingletonVariable, {f, at + 2, at + 3}, "X once");
+  engine.report(DiagId::SingletonVariable, {f, 0, 1}, "not suppressed");
+  EXPECT_EQ(engine.warningCount(), 1u);
+}
+
 TEST(SourceManager, ExtractedBufferMapsToParent) {
   SourceManager sm;
   std::string reply = "Here you go:\n```asp\na :- b.\n```\nand\n```\nc.\n```\n";
