@@ -87,7 +87,8 @@ std::vector<Rule> choiceAsDisjunction(const Rule& rule, EmitContext& context,
       context.notExpressible(e.range, "a comparison as a choice element");
       return {};
     }
-    std::string key = fmt::format("{}{}/{}", e.atom.classical_negation ? "-" : "", e.atom.predicate.str(), e.atom.arity());
+    std::string key =
+        fmt::format("{}{}/{}", e.atom.classical_negation ? "-" : "", e.atom.predicate.str(), e.atom.arity());
     auto it = complements.find(key);
     if (it == complements.end()) {
       std::string base = "hv_not_";

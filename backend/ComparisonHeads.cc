@@ -31,9 +31,7 @@ Literal comparison(CompareOp op, const Term& lhs, const Term& rhs, SourceRange r
 }
 
 // The comparison a head literal states (a `not` in front negates it).
-CompareOp statedOp(const Literal& l) {
-  return l.sign == NafSign::Not ? negate(l.comparison.op) : l.comparison.op;
-}
+CompareOp statedOp(const Literal& l) { return l.sign == NafSign::Not ? negate(l.comparison.op) : l.comparison.op; }
 
 // `t - n`, evaluated when t is a number.
 Term shifted(const Term& t, std::int64_t n) {

@@ -1,12 +1,12 @@
 #include "backend/EmitContext.h"
 
-#include "ir/Visitor.h"
-
 #include <fmt/format.h>
 
 #include <cctype>
 #include <functional>
 #include <limits>
+
+#include "ir/Visitor.h"
 
 namespace humanav::backend::detail {
 
@@ -33,7 +33,8 @@ NameTable::NameTable(const Program& program) {
         },
         [&](const Atom& a) {
           used_.insert(std::string(a.predicate.str()));
-          signatures_.insert({std::string(a.classical_negation ? "-" : "") + std::string(a.predicate.str()), a.arity()});
+          signatures_.insert(
+              {std::string(a.classical_negation ? "-" : "") + std::string(a.predicate.str()), a.arity()});
         });
     if (s.kind == StatementKind::Const) used_.insert(std::string(s.as<Const>().name.str()));
     if (s.kind == StatementKind::Show && s.as<Show>().kind == ShowKind::Signature)

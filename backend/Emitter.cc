@@ -63,7 +63,8 @@ EmitResult emit(const ir::Program& program, const EmitOptions& options, Diagnost
     append(text, l.origin);
   }
   result.ok = !context.failed;
-  for (const auto& [original, emitted] : context.renamed_predicates) result.renamed_predicates.emplace_back(emitted, original);
+  for (const auto& [original, emitted] : context.renamed_predicates)
+    result.renamed_predicates.emplace_back(emitted, original);
   return result;
 }
 

@@ -274,8 +274,8 @@ std::vector<Lowered> lowerForClingo(EmitContext& context, EmitResult& result) {
           WeakConstraint& w = lowered.statement.as<WeakConstraint>();
           if (w.dlv_style) {
             ++weak_tag;
-            lowered.statement = weakFromDlv(lowered.statement, context, maxint,
-                                            several_weak ? std::optional(weak_tag) : std::nullopt);
+            lowered.statement =
+                weakFromDlv(lowered.statement, context, maxint, several_weak ? std::optional(weak_tag) : std::nullopt);
           } else {
             w.body = lowerBuiltins(w.body, context, maxint);
           }
@@ -293,11 +293,10 @@ std::vector<Lowered> lowerForClingo(EmitContext& context, EmitResult& result) {
     context.failed = context.failed || failed_before;
   }
   // Auxiliary predicates stay hidden: show the program's own ones (unless its #show already hides).
-  const bool hides = std::any_of(context.program.statements.begin(), context.program.statements.end(),
-                                 [](const Statement& s) {
-                                   return s.kind == StatementKind::Query ||
-                                          (s.kind == StatementKind::Show && s.as<Show>().kind != ShowKind::Term);
-                                 });
+  const bool hides =
+      std::any_of(context.program.statements.begin(), context.program.statements.end(), [](const Statement& s) {
+        return s.kind == StatementKind::Query || (s.kind == StatementKind::Show && s.as<Show>().kind != ShowKind::Term);
+      });
   if (auxiliary && !hides)
     for (const auto& [name, arity] : context.names.signatures()) {
       Show show;
@@ -356,8 +355,9 @@ class StrictLowering {
     collectCosts();
     collectShows();
     const auto& statements = context_.program.statements;
-    if (dlv_ && context_.options.maxint &&
-        std::none_of(statements.begin(), statements.end(), [](const Statement& s) { return s.kind == StatementKind::MaxInt; })) {
+    if (dlv_ && context_.options.maxint && std::none_of(statements.begin(), statements.end(), [](const Statement& s) {
+          return s.kind == StatementKind::MaxInt;
+        })) {
       Statement decl;  // --maxint N: DLV's -N=N, declared in the output
       decl.kind = StatementKind::MaxInt;
       decl.data = MaxIntDecl{*context_.options.maxint};
@@ -618,7 +618,8 @@ class StrictLowering {
       Comparison& c = copy.comparison;
       // `X = 0..maxint` is DLV's `#int(X)`; `X = 1..3` is membership of a range.
       if (dlv_ && c.op == CompareOp::Eq && copy.sign == NafSign::None && c.rhs.kind == TermKind::Interval &&
-          c.rhs.args[0] == Term::integer(0) && (isMaxintConstant(c.rhs.args[1]) || c.rhs.args[1].kind == TermKind::MaxInt)) {
+          c.rhs.args[0] == Term::integer(0) &&
+          (isMaxintConstant(c.rhs.args[1]) || c.rhs.args[1].kind == TermKind::MaxInt)) {
         Literal builtin;
         builtin.kind = LiteralKind::Builtin;
         builtin.builtin.kind = BuiltinKind::Int;

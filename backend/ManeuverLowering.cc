@@ -18,7 +18,9 @@ Literal atom(std::string_view predicate, std::vector<Term> args, NafSign sign = 
   return Literal::ofAtom(std::move(a), sign);
 }
 
-Literal compare(CompareOp op, Term lhs, Term rhs) { return Literal::ofComparison(Comparison{op, std::move(lhs), std::move(rhs)}); }
+Literal compare(CompareOp op, Term lhs, Term rhs) {
+  return Literal::ofComparison(Comparison{op, std::move(lhs), std::move(rhs)});
+}
 
 // #count{T0 : landmark(T0,L)[, T0 > c]} = 0
 Literal noLandmark(const std::string& landmark, int after) {
@@ -68,8 +70,9 @@ std::vector<std::pair<Literal, std::string>> requirements(const ManeuverStep& st
     out.push_back({atom("take_exit", {at, Term::integer(*step.exit)}, NafSign::Not), ""});
   bool implied = step.action == Action::Exit && step.junction == JunctionKind::Roundabout;
   if (step.junction != JunctionKind::Unknown && !implied)
-    out.push_back({atom("junction", {at, constant(junctionKindName(step.junction))}, NafSign::Not),
-                   fmt::format("is {}", step.junction == JunctionKind::Intersection ? "an intersection" : "a roundabout")});
+    out.push_back(
+        {atom("junction", {at, constant(junctionKindName(step.junction))}, NafSign::Not),
+         fmt::format("is {}", step.junction == JunctionKind::Intersection ? "an intersection" : "a roundabout")});
   return out;
 }
 
@@ -78,10 +81,10 @@ std::vector<std::pair<Literal, std::string>> requirements(const ManeuverStep& st
 Program lowerManeuvers(const ManeuverSequence& sequence) {
   Program program;
   program.dialect = Dialect::Clingo;
-  int junction = 0;         // absolute junction of the last step before any landmark
-  std::string landmark;     // the landmark anchor, once reached
-  int prefix = 0;           // junctions 1..prefix come before the landmark
-  int offset = 0;           // junctions after the landmark's
+  int junction = 0;      // absolute junction of the last step before any landmark
+  std::string landmark;  // the landmark anchor, once reached
+  int prefix = 0;        // junctions 1..prefix come before the landmark
+  int offset = 0;        // junctions after the landmark's
   for (const ManeuverStep& step : sequence.steps) {
     if (step.anchor == AnchorKind::Landmark && landmark.empty()) {
       landmark = step.landmark;
@@ -92,14 +95,16 @@ Program lowerManeuvers(const ManeuverSequence& sequence) {
         return body;
       };
       std::string after = prefix > 0 ? fmt::format(" after junction {}", prefix) : "";
-      program.statements.push_back(constraint(
-          guard({atom("before_landmark", {var("T"), constant(landmark)}), atom("cross_straight", {var("T")}, NafSign::Not)},
-                "T"),
-          step.range, fmt::format("Until the {}{}, the car goes straight.", landmark, after)));
-      program.statements.push_back(constraint(
-          guard({atom("step", {var("T")}), noLandmark(landmark, prefix), atom("cross_straight", {var("T")}, NafSign::Not)},
-                "T"),
-          step.range, fmt::format("While no {} is reported{}, the car goes straight.", landmark, after)));
+      program.statements.push_back(constraint(guard({atom("before_landmark", {var("T"), constant(landmark)}),
+                                                     atom("cross_straight", {var("T")}, NafSign::Not)},
+                                                    "T"),
+                                              step.range,
+                                              fmt::format("Until the {}{}, the car goes straight.", landmark, after)));
+      program.statements.push_back(
+          constraint(guard({atom("step", {var("T")}), noLandmark(landmark, prefix),
+                            atom("cross_straight", {var("T")}, NafSign::Not)},
+                           "T"),
+                     step.range, fmt::format("While no {} is reported{}, the car goes straight.", landmark, after)));
       for (auto& [literal, kind] : requirements(step, var("T"))) {
         std::string what = kind.empty() ? fmt::format("At the {} the car {}.", landmark, actionWords(step))
                                         : fmt::format("The junction of the {} {}.", landmark, kind);
@@ -117,7 +122,11 @@ Program lowerManeuvers(const ManeuverSequence& sequence) {
         body.push_back(compare(CompareOp::Eq, var("T1"), Term::binary(BinaryOp::Add, var("T"), Term::integer(offset))));
         body.push_back(literal);
         std::string where = offset == 1 ? fmt::format("At the junction after the {}", landmark)
-                                        : fmt::format("At the {} junction after the {}", offset == 2 ? "second" : offset == 3 ? "third" : fmt::format("{}th", offset), landmark);
+                                        : fmt::format("At the {} junction after the {}",
+                                                      offset == 2   ? "second"
+                                                      : offset == 3 ? "third"
+                                                                    : fmt::format("{}th", offset),
+                                                      landmark);
         std::string what = kind.empty() ? fmt::format("{} the car {}.", where, actionWords(step))
                                         : fmt::format("{} the junction {}.", where, kind);
         program.statements.push_back(constraint(std::move(body), step.range, what));

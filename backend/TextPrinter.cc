@@ -38,27 +38,22 @@ int precedence(const Term& t) {
   }
 }
 
-std::string_view binaryText(BinaryOp op) {
-  return ir::spelling(op);
-}
+std::string_view binaryText(BinaryOp op) { return ir::spelling(op); }
 
 std::string_view compareText(CompareOp op, Family family) {
   // ASP-Core-2 spells inequality <> (the standard's own token); the others take !=.
   return op == CompareOp::Ne && family == Family::Core2 ? "<>" : ir::spelling(op);
 }
 
-std::string_view aggregateText(AggregateFunction f) {
-  return ir::spelling(f);
-}
+std::string_view aggregateText(AggregateFunction f) { return ir::spelling(f); }
 
-std::string_view builtinText(BuiltinKind k) {
-  return ir::spelling(k);
-}
+std::string_view builtinText(BuiltinKind k) { return ir::spelling(k); }
 
 // Strings go through the one function that writes values as program text (ir/ProgramText.h).
 std::string quote(std::string_view s, Family family, EmitContext& context, SourceRange range) {
   std::string why;
-  auto style = family == Family::Clingo ? ir::programtext::StringStyle::Clingo : ir::programtext::StringStyle::NoEscapes;
+  auto style =
+      family == Family::Clingo ? ir::programtext::StringStyle::Clingo : ir::programtext::StringStyle::NoEscapes;
   if (std::optional<std::string> text = ir::programtext::quoteString(s, style, &why)) return *text;
   context.notExpressible(range, "a string with a quote, backslash, line break, control byte or NUL", why);
   return "\"\"";

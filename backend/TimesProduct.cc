@@ -155,31 +155,35 @@ std::vector<Statement> lowerTimes(const Statement& s, EmitContext& context) {
     std::vector<Literal> set_body = element.condition;
     for (const Literal& d : domain) set_body.push_back(d);
     out.push_back(ruleOf(makeRule(atomLit(e, with(globals, {element.tuple[0], tuple}), where), set_body), s));
-    out.push_back(ruleOf(makeRule(atomLit(first, with(globals, {T}), where),
-                                  {atomLit(e, with(globals, {anon, T}), where),
-                                   countIsZero(U, {atomLit(e, with(globals, {anon, U}), where), cmp(CompareOp::Lt, U, T, where)},
-                                               where)}),
-                         s));
+    out.push_back(ruleOf(
+        makeRule(
+            atomLit(first, with(globals, {T}), where),
+            {atomLit(e, with(globals, {anon, T}), where),
+             countIsZero(U, {atomLit(e, with(globals, {anon, U}), where), cmp(CompareOp::Lt, U, T, where)}, where)}),
+        s));
     out.push_back(ruleOf(makeRule(atomLit(next, with(globals, {T, U}), where),
-                                  {atomLit(e, with(globals, {anon, T}), where), atomLit(e, with(globals, {anon, U}), where),
-                                   cmp(CompareOp::Lt, T, U, where),
+                                  {atomLit(e, with(globals, {anon, T}), where),
+                                   atomLit(e, with(globals, {anon, U}), where), cmp(CompareOp::Lt, T, U, where),
                                    countIsZero(V,
-                                               {atomLit(e, with(globals, {anon, V}), where), cmp(CompareOp::Lt, T, V, where),
-                                                cmp(CompareOp::Lt, V, U, where)},
+                                               {atomLit(e, with(globals, {anon, V}), where),
+                                                cmp(CompareOp::Lt, T, V, where), cmp(CompareOp::Lt, V, U, where)},
                                                where)}),
                          s));
-    out.push_back(ruleOf(makeRule(atomLit(acc, with(globals, {T, W}), where),
-                                  {atomLit(first, with(globals, {T}), where), atomLit(e, with(globals, {W, T}), where)}),
-                         s));
-    out.push_back(ruleOf(makeRule(atomLit(acc, with(globals, {U, Term::binary(BinaryOp::Mul, P, W)}), where),
-                                  {atomLit(acc, with(globals, {T, P}), where), atomLit(next, with(globals, {T, U}), where),
-                                   atomLit(e, with(globals, {W, U}), where)}),
-                         s));
-    out.push_back(ruleOf(makeRule(atomLit(has_next, with(globals, {T}), where), {atomLit(next, with(globals, {T, anon}), where)}), s));
-    out.push_back(ruleOf(makeRule(atomLit(res, with(globals, {P}), where),
-                                  {atomLit(acc, with(globals, {T, P}), where),
-                                   atomLit(has_next, with(globals, {T}), where, NafSign::Not)}),
-                         s));
+    out.push_back(
+        ruleOf(makeRule(atomLit(acc, with(globals, {T, W}), where),
+                        {atomLit(first, with(globals, {T}), where), atomLit(e, with(globals, {W, T}), where)}),
+               s));
+    out.push_back(
+        ruleOf(makeRule(atomLit(acc, with(globals, {U, Term::binary(BinaryOp::Mul, P, W)}), where),
+                        {atomLit(acc, with(globals, {T, P}), where), atomLit(next, with(globals, {T, U}), where),
+                         atomLit(e, with(globals, {W, U}), where)}),
+               s));
+    out.push_back(ruleOf(
+        makeRule(atomLit(has_next, with(globals, {T}), where), {atomLit(next, with(globals, {T, anon}), where)}), s));
+    out.push_back(ruleOf(
+        makeRule(atomLit(res, with(globals, {P}), where), {atomLit(acc, with(globals, {T, P}), where),
+                                                           atomLit(has_next, with(globals, {T}), where, NafSign::Not)}),
+        s));
     out.push_back(ruleOf(makeRule(atomLit(any, globals, where), {atomLit(e, with(globals, {anon, anon}), where)}), s));
     std::vector<Literal> empty_body = domain;
     empty_body.push_back(atomLit(any, globals, where, NafSign::Not));

@@ -46,7 +46,10 @@ class AbslTable {
     using is_transparent = void;
     static std::string_view text(std::string_view t) { return t; }
     static std::string_view text(const char* r) { return view(r); }
-    template <class A, class B> bool operator()(const A& a, const B& b) const { return text(a) == text(b); }
+    template <class A, class B>
+    bool operator()(const A& a, const B& b) const {
+      return text(a) == text(b);
+    }
   };
   const char* store(std::string_view text) {
     std::size_t need = sizeof(std::uint32_t) + text.size();
@@ -80,7 +83,8 @@ struct Production {
 };
 
 // Fresh strings: every iteration uses a prefix of its own, so every intern() inserts.
-template <class Table> void BM_InternFresh(benchmark::State& state) {
+template <class Table>
+void BM_InternFresh(benchmark::State& state) {
   static Table table;
   static int round = 0;
   for (auto _ : state) {
@@ -92,7 +96,8 @@ template <class Table> void BM_InternFresh(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 // Strings interned already: lookups only.
-template <class Table> void BM_InternExisting(benchmark::State& state) {
+template <class Table>
+void BM_InternExisting(benchmark::State& state) {
   static Table table;
   std::vector<std::string> batch = names(state.range(0), "known_");
   for (const auto& name : batch) table.intern(name);

@@ -74,7 +74,8 @@ void listPasses(std::ostream& out) {
   }
 }
 
-CheckRun runChecks(Session& session, const CheckFlags& flags, const std::vector<std::string>& paths, bool keep_program) {
+CheckRun runChecks(Session& session, const CheckFlags& flags, const std::vector<std::string>& paths,
+                   bool keep_program) {
   CheckRun run;
   passes::PassManagerOptions options = flags.passes;
   options.diagnostics = &session.options().diagnostics;
@@ -93,7 +94,8 @@ CheckRun runChecks(Session& session, const CheckFlags& flags, const std::vector<
   } else if (!flags.kb.empty()) {
     std::error_code error;
     if (std::filesystem::is_directory(flags.kb, error)) {
-      session.diagnostics().report(DiagId::IoError, {}, "cannot read the knowledge base '" + flags.kb + "': it is a directory");
+      session.diagnostics().report(DiagId::IoError, {},
+                                   "cannot read the knowledge base '" + flags.kb + "': it is a directory");
       run.io_failed = true;
       return run;
     }
@@ -117,7 +119,16 @@ CheckRun runChecks(Session& session, const CheckFlags& flags, const std::vector<
   }
 
   passes::AnalysisManager analyses;
-  passes::PassContext context{session.sources(), session.diagnostics(), analyses, Dialect::Auto, Dialect::Auto, std::nullopt, nullptr, 0, false, nullptr};
+  passes::PassContext context{session.sources(),
+                              session.diagnostics(),
+                              analyses,
+                              Dialect::Auto,
+                              Dialect::Auto,
+                              std::nullopt,
+                              nullptr,
+                              0,
+                              false,
+                              nullptr};
   context.requested = session.options().parse.dialect;
   context.dialect = context.requested;
   context.target = flags.target;

@@ -20,12 +20,12 @@
 namespace humanav::cli {
 
 struct CheckFlags {
-  std::optional<Dialect> target;        // --to
-  std::string kb;                       // --kb: "" (none), "builtin" or a file
-  int horizon = 0;                      // --horizon (0: not given)
-  std::vector<std::string> scenarios;   // --scenario FILE...
-  passes::PassManagerOptions passes;    // --passes, --disable-pass, --time-passes
-  bool list_passes = false;             // --list-passes
+  std::optional<Dialect> target;       // --to
+  std::string kb;                      // --kb: "" (none), "builtin" or a file
+  int horizon = 0;                     // --horizon (0: not given)
+  std::vector<std::string> scenarios;  // --scenario FILE...
+  passes::PassManagerOptions passes;   // --passes, --disable-pass, --time-passes
+  bool list_passes = false;            // --list-passes
 };
 
 // Declares --to, --kb, --horizon, --scenario, --passes, --disable-pass, --time-passes, --list-passes.
@@ -36,9 +36,9 @@ std::optional<CheckFlags> readCheckFlags(const ArgParser& args, std::ostream& er
 void listPasses(std::ostream& out);
 
 struct CheckRun {
-  bool usage_failed = false;        // unknown check names (reported on `err`): exit 2
-  bool io_failed = false;           // an input or the KB could not be read: exit 2
-  ir::Program program;              // the statements, when a check needed them or `keep_program`
+  bool usage_failed = false;  // unknown check names (reported on `err`): exit 2
+  bool io_failed = false;     // an input or the KB could not be read: exit 2
+  ir::Program program;        // the statements, when a check needed them or `keep_program`
   std::optional<passes::Knowledge> knowledge;
   std::vector<kb::Scenario> scenarios;
   std::vector<passes::PassTiming> timings;  // with --time-passes

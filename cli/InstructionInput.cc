@@ -10,8 +10,10 @@ namespace humanav::cli {
 std::optional<ir::ManeuverSequence> compileInstructionArgument(Session& session, const std::string& text,
                                                                bool is_file) {
   std::optional<FileId> file;
-  if (is_file || text == "-") file = session.read(text);
-  else file = session.sources().addBuffer("<instruction>", text);
+  if (is_file || text == "-")
+    file = session.read(text);
+  else
+    file = session.sources().addBuffer("<instruction>", text);
   if (!file) return std::nullopt;
   return frontend::compileInstruction(*file, session.sources(), session.diagnostics());
 }

@@ -9,7 +9,8 @@ namespace humanav::cli {
 
 void addKbFlags(ArgParser& args, const std::string& kb_default) {
   args.option("--kb", "builtin|FILE", "the knowledge base: the built-in handbook or a file", kb_default);
-  args.option("--horizon", "N", "number of junctions ahead (default: the largest junction the program names, 3 when it names none)");
+  args.option("--horizon", "N",
+              "number of junctions ahead (default: the largest junction the program names, 3 when it names none)");
   args.repeated("--scenario", "FILE", "sensor facts (ASP facts or JSON lines); repeatable, each one checked");
   args.option("--traffic", "SIDE", "traffic side", "right").choices({"right", "left"});
 }
@@ -109,7 +110,16 @@ std::size_t runAllChecks(ir::Program& program, Session& session, const passes::K
   auto manager = passes::PassManager::create(options);
   if (!manager) return 0;
   passes::AnalysisManager analyses;
-  passes::PassContext context{session.sources(), session.diagnostics(), analyses, Dialect::Auto, Dialect::Auto, std::nullopt, nullptr, 0, false, nullptr};
+  passes::PassContext context{session.sources(),
+                              session.diagnostics(),
+                              analyses,
+                              Dialect::Auto,
+                              Dialect::Auto,
+                              std::nullopt,
+                              nullptr,
+                              0,
+                              false,
+                              nullptr};
   context.dialect = program.dialect;
   context.requested = session.options().parse.dialect;
   context.target = target;

@@ -66,8 +66,8 @@ std::optional<std::string> outputIsInput(const std::string& out, const std::vect
     struct stat in_info {};
     if (::stat(input.c_str(), &in_info) != 0) continue;
     if (in_info.st_dev == out_info.st_dev && in_info.st_ino == out_info.st_ino)
-      return "the output '" + out + "' is the input '" + input +
-             "' (the same file" + (out == input ? "" : ", through a link") + "); write to another file";
+      return "the output '" + out + "' is the input '" + input + "' (the same file" +
+             (out == input ? "" : ", through a link") + "); write to another file";
   }
   return std::nullopt;
 }

@@ -1,11 +1,10 @@
 // Flags and input loading shared by `plan`, `verify` and `drive` (defined in cmd_plan.cc).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "cli/Session.h"
 #include "planner/Problem.h"

@@ -62,8 +62,8 @@ std::optional<InputOptions> readInputFlags(const ArgParser& args, std::ostream& 
                                : format == "sarif" ? DiagnosticFormat::Sarif
                                                    : DiagnosticFormat::Text;
   if (!parseByteSize(args.value("--max-input-size"), options.max_input_bytes)) {
-    args.usageError(err, "--max-input-size needs a size in bytes such as 64M or 1G, got '" +
-                             args.value("--max-input-size") + "'");
+    args.usageError(
+        err, "--max-input-size needs a size in bytes such as 64M or 1G, got '" + args.value("--max-input-size") + "'");
     return std::nullopt;
   }
   setDefaultMaxInputBytes(options.max_input_bytes);  // also for the library's own reads (--kb, #include)

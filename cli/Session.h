@@ -25,9 +25,9 @@
 #include <vector>
 
 #include "backend/Emitter.h"
-#include "frontend/Parser.h"
 #include "cli/Args.h"
 #include "cli/Command.h"
+#include "frontend/Parser.h"
 #include "ir/Diagnostic.h"
 #include "ir/Ir.h"
 

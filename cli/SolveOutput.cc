@@ -35,8 +35,7 @@ bool optimumProven(const SolveReport& report) {
 
 std::string resultName(const SolveReport& report) {
   switch (report.result.status) {
-    case solver::SolveStatus::Satisfiable:
-      return optimumProven(report) ? "OPTIMUM FOUND" : "SATISFIABLE";
+    case solver::SolveStatus::Satisfiable: return optimumProven(report) ? "OPTIMUM FOUND" : "SATISFIABLE";
     case solver::SolveStatus::Unsatisfiable: return "UNSATISFIABLE";
     case solver::SolveStatus::Unknown:
     case solver::SolveStatus::Error: return "UNKNOWN";

@@ -245,9 +245,7 @@ void reportDiagnostic(const Watch& watch, DiagId id, const std::string& message,
   engine.finish();
 }
 
-std::string during(const Watch& watch) {
-  return watch.where.empty() ? watch.phrase : watch.phrase + " " + watch.where;
-}
+std::string during(const Watch& watch) { return watch.where.empty() ? watch.phrase : watch.phrase + " " + watch.where; }
 
 int reportOutcome(const Watch& watch, int status, CommandContext& context) {
   std::ostream& err = context.err;
@@ -274,12 +272,12 @@ int reportOutcome(const Watch& watch, int status, CommandContext& context) {
     return kExitErrors;
   }
   if (watch.out_of_memory) {
-    reportDiagnostic(watch, DiagId::LimitExceeded,
-                     fmt::format("{} needed more memory than --memory-limit {} MiB; stopped", during(watch),
-                                 watch.memory_mib),
-                     {"raise it with --memory-limit MiB, or 0 for none; grounding grows this large on ranges like 1..N "
-                      "with a huge N and on rules that join big domains (q(X,Y) :- p(X), p(Y))"},
-                     err);
+    reportDiagnostic(
+        watch, DiagId::LimitExceeded,
+        fmt::format("{} needed more memory than --memory-limit {} MiB; stopped", during(watch), watch.memory_mib),
+        {"raise it with --memory-limit MiB, or 0 for none; grounding grows this large on ranges like 1..N "
+         "with a huge N and on rules that join big domains (q(X,Y) :- p(X), p(Y))"},
+        err);
     return kExitErrors;
   }
   if (WIFSIGNALED(status)) {

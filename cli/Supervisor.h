@@ -41,7 +41,7 @@ inline constexpr std::uint64_t kMinimumMemoryLimitMiB = 256;
 inline constexpr int kExitInterrupted = 3;
 
 struct ResourceLimits {
-  double time_seconds = kDefaultTimeLimitSeconds;  // 0 = none; per event for `drive`
+  double time_seconds = kDefaultTimeLimitSeconds;     // 0 = none; per event for `drive`
   std::uint64_t memory_mib = kDefaultMemoryLimitMiB;  // 0 = none
 };
 

@@ -72,8 +72,10 @@ std::string unifiedDiff(std::string_view before, std::string_view after, const s
     std::size_t end = first;
     std::size_t last_change = first;
     while (end < edits.size()) {
-      if (edits[end].op != ' ') last_change = end;
-      else if (end - last_change > 2 * kContext) break;
+      if (edits[end].op != ' ')
+        last_change = end;
+      else if (end - last_change > 2 * kContext)
+        break;
       ++end;
     }
     end = std::min(edits.size(), last_change + kContext + 1);

@@ -22,11 +22,12 @@ int runDescribe(const std::vector<std::string>& argv, CommandContext& context) {
                  "Exit status: 0 one proven reading, 1 ambiguous, inconsistent or errors, 2 usage or I/O error.");
   addPlannerFlags(args, "3");
   args.option("-n", "N", "enumerate at most N answer sets", "20000").alias("--models");
-  if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok) return args.exitCode(status, context.out);
+  if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok)
+    return args.exitCode(status, context.out);
   if (!args.has("--constraints")) return args.usageError(context.err, "--constraints is required");
   if (!horizonFlag(args) || *horizonFlag(args) < 1 || *horizonFlag(args) > 12)
-    return args.usageError(context.err, "--horizon needs a number of junctions from 1 to 12, got '" +
-                                            args.value("--horizon") + "'");
+    return args.usageError(context.err,
+                           "--horizon needs a number of junctions from 1 to 12, got '" + args.value("--horizon") + "'");
   auto models = parseCount(args.value("-n"));
   if (!models || *models == 0)
     return args.usageError(context.err, "-n needs a positive number of answer sets, got '" + args.value("-n") + "'");
@@ -46,8 +47,10 @@ int runDescribe(const std::vector<std::string>& argv, CommandContext& context) {
   auto result = planner::describe(*problem, session.sources(), session.diagnostics(), options);
   session.finish();
   if (!result) return kExitErrors;
-  if (args.value("--format") == "json") context.out << planner::dumpJson(planner::describeResultToJson(*result)) << "\n";
-  else context.out << planner::describeResultToText(*result);
+  if (args.value("--format") == "json")
+    context.out << planner::dumpJson(planner::describeResultToJson(*result)) << "\n";
+  else
+    context.out << planner::describeResultToText(*result);
   return result->maneuvers && !result->ambiguous ? kExitOk : kExitErrors;
 }
 

@@ -1,8 +1,8 @@
 // `humanav drive`: replans after every sensor event, incrementally (one grounding, externals).
 #ifdef HUMANAV_HAVE_PLANNER
 #include <istream>
-#include <string_view>
 #include <ostream>
+#include <string_view>
 
 #include "cli/PlannerFlags.h"
 #include "cli/Supervisor.h"
@@ -31,19 +31,24 @@ std::optional<PassedEvent> readPassed(std::string_view line, SourceRange range, 
     if (text.find("\"passed\"") == std::string_view::npos) return std::nullopt;
     auto j = nlohmann::json::parse(text.begin(), text.end(), nullptr, false);
     if (j.is_discarded() || !j.is_object() || !j.contains("passed")) return std::nullopt;  // the reader says why
-    if (j.size() != 1 || !j["passed"].is_number_integer()) malformed = true;
-    else value = j["passed"].get<std::int64_t>();
+    if (j.size() != 1 || !j["passed"].is_number_integer())
+      malformed = true;
+    else
+      value = j["passed"].get<std::int64_t>();
   } else if (text.starts_with("passed(")) {
     std::string_view number = text.substr(7);
     std::size_t digits = number.find_first_not_of("0123456789");
-    if (digits == 0 || digits == std::string_view::npos || digits > 9 || number.substr(digits) != ").") malformed = true;
-    else value = std::stoll(std::string(number.substr(0, digits)));
+    if (digits == 0 || digits == std::string_view::npos || digits > 9 || number.substr(digits) != ").")
+      malformed = true;
+    else
+      value = std::stoll(std::string(number.substr(0, digits)));
   } else {
     return std::nullopt;
   }
   if (malformed) {
-    diagnostics.report(DiagId::ScenarioSyntax, range,
-                       "a passed event is {\"passed\": N} or passed(N). with N the junction the car left, and nothing else")
+    diagnostics
+        .report(DiagId::ScenarioSyntax, range,
+                "a passed event is {\"passed\": N} or passed(N). with N the junction the car left, and nothing else")
         .note("e.g. {\"passed\": 1}");
     return PassedEvent{};
   }
@@ -87,9 +92,11 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
   args.flag("--from-scratch", "ground and solve anew after every event (for comparison)");
   args.flag("--timing", "add \"ms\", the time each event took, to every line (for benchmarks)");
   // (--stats, from the planner flags: every line gets a "stats" member with the calls it made.)
-  if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok) return args.exitCode(status, context.out);
+  if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok)
+    return args.exitCode(status, context.out);
   if (!args.has("--events")) return args.usageError(context.err, "--events is required");
-  if (!horizonFlag(args)) return args.usageError(context.err, "--horizon needs a number of junctions, got '" + args.value("--horizon") + "'");
+  if (!horizonFlag(args))
+    return args.usageError(context.err, "--horizon needs a number of junctions, got '" + args.value("--horizon") + "'");
   auto models = parseCount(args.value("-n"));
   if (!models) return args.usageError(context.err, "-n needs a number of models, got '" + args.value("-n") + "'");
   auto input = readInputFlags(args, context.err);
@@ -102,8 +109,9 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
     if (args.has("--kb")) others.push_back(args.value("--kb"));
     for (const auto& path : others)
       if (path == "-")
-        return args.usageError(context.err, "standard input ('-') is the event stream of --events -; it cannot also "
-                                            "be read as --constraints, --scenario or --kb (give those as files)");
+        return args.usageError(context.err,
+                               "standard input ('-') is the event stream of --events -; it cannot also "
+                               "be read as --constraints, --scenario or --kb (give those as files)");
   }
   if (!startPlannerWork(args, *input, context.err)) return kExitUsage;
 
@@ -168,8 +176,10 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
   auto passed = [&](std::string_view line, SourceRange range) {
     auto event = readPassed(line, range, problem->horizon(), session.diagnostics());
     if (!event) return false;
-    if (event->step) print(drive.pass(*event->step));
-    else session.flush();
+    if (event->step)
+      print(drive.pass(*event->step));
+    else
+      session.flush();
     return true;
   };
   if (events_file) {
@@ -204,9 +214,11 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
       ++number;
       if (got == LineStatus::TooLong) {
         session.diagnostics().report(DiagId::LimitExceeded, {},
-                                     "event " + std::to_string(number) + " of standard input is longer than the "
-                                     "input-size limit of " + formatBytes(input->max_input_bytes) +
-                                     " (raise it with --max-input-size); the drive stops here");
+                                     "event " + std::to_string(number) +
+                                         " of standard input is longer than the "
+                                         "input-size limit of " +
+                                         formatBytes(input->max_input_bytes) +
+                                         " (raise it with --max-input-size); the drive stops here");
         session.finish();
         return kExitUsage;
       }

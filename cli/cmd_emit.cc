@@ -13,7 +13,8 @@ int runEmit(const std::vector<std::string>& argv, CommandContext& context) {
                  "meaning; a construct the target cannot express is an error that names it. Diagnostics go\n"
                  "to standard error. Exit status: 0 written, 1 errors, 2 usage or I/O error.");
   args.option("--to", "DIALECT", "target dialect (required)").choices({"clingo", "dlv", "dlv2", "core2"});
-  args.option("-o", "OUT", "write the program to OUT ('-': standard output), replacing it atomically").alias("--output");
+  args.option("-o", "OUT", "write the program to OUT ('-': standard output), replacing it atomically")
+      .alias("--output");
   args.flag("--no-comments", "do not copy '%' comments into the output");
   addInputFlags(args);
   args.positionals("FILE", "input files; '-' reads standard input", 1);

@@ -12,16 +12,16 @@
 //  4. The result is checked again; exit 0 when no error is left, 1 when some are (it is still
 //     written), 2 for usage and I/O errors.
 #ifdef HUMANAV_HAVE_PLANNER
+#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <filesystem>
 #include <ostream>
 #include <set>
 #include <sstream>
 
+#include "cli/KbFlags.h"
 #include "cli/OutputFile.h"
 #include "cli/UnifiedDiff.h"
-#include "cli/KbFlags.h"
 #include "frontend/Reply.h"
 #include "ir/Printer.h"
 #include "kb/KnowledgeBase.h"
@@ -92,7 +92,8 @@ Round parseRound(FileId code, SourceManager& sources, const frontend::ParseOptio
   if (summary.ok) {
     auto manager = passes::PassManager::create({});
     passes::AnalysisManager analyses;
-    passes::PassContext context{sources, engine, analyses, Dialect::Auto, Dialect::Auto, std::nullopt, nullptr, 0, false, nullptr};
+    passes::PassContext context{sources,      engine,  analyses, Dialect::Auto, Dialect::Auto,
+                                std::nullopt, nullptr, 0,        false,         nullptr};
     context.dialect = round.program.dialect;
     context.requested = options.dialect;
     context.target = target;
@@ -125,8 +126,9 @@ std::optional<std::string> applyTextFixes(const Round& round, FileId code, const
   std::string_view text = sources.text(code);
   for (const Diagnostic& d : round.diagnostics) {
     if (!textRepair(d.diag, with_kb) || d.fixits.empty()) continue;
-    bool usable = std::all_of(d.fixits.begin(), d.fixits.end(),
-                              [&](const FixIt& f) { return f.range.file == code && f.range.end <= text.size() && !overlaps(f); });
+    bool usable = std::all_of(d.fixits.begin(), d.fixits.end(), [&](const FixIt& f) {
+      return f.range.file == code && f.range.end <= text.size() && !overlaps(f);
+    });
     if (!usable) continue;
     const FixIt& first = d.fixits.front();
     std::string old(text.substr(first.range.begin, first.range.end - first.range.begin));
@@ -135,13 +137,15 @@ std::optional<std::string> applyTextFixes(const Round& round, FileId code, const
                                                             : "replaced '" + old + "' with '" + first.replacement + "'";
     if (d.fixits.size() > 1) what += " (and " + std::to_string(d.fixits.size() - 1) + " more of the same)";
     if (d.diag == DiagId::UndefinedPredicate)
-      what += ": the one knowledge-base predicate that fits; this changes the answer sets (an undefined predicate is "
-              "never true)";
+      what +=
+          ": the one knowledge-base predicate that fits; this changes the answer sets (an undefined predicate is "
+          "never true)";
     changes.push_back(changeAt(sources, first.range, std::string(diagInfo(d.diag).id), what));
     for (const FixIt& f : d.fixits) taken.push_back({f.range.begin, f.range.end, f.replacement});
   }
   if (taken.empty()) return std::nullopt;
-  std::sort(taken.begin(), taken.end(), [](const Edit& a, const Edit& b) { return std::tie(a.begin, a.end) < std::tie(b.begin, b.end); });
+  std::sort(taken.begin(), taken.end(),
+            [](const Edit& a, const Edit& b) { return std::tie(a.begin, a.end) < std::tie(b.begin, b.end); });
   std::string out;
   std::uint32_t at = 0;
   for (const Edit& e : taken) {
@@ -177,15 +181,18 @@ int runFix(const std::vector<std::string>& argv, CommandContext& context) {
   addKbFlags(args, "");
   addInputFlags(args);
   args.positionals("FILE", "the program or LLM reply to repair; '-' reads standard input", 1);
-  if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok) return args.exitCode(status, context.out);
+  if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok)
+    return args.exitCode(status, context.out);
   if (args.positional().size() != 1) return args.usageError(context.err, "fix takes exactly one FILE");
   const std::string path = args.positional().front();
-  if (args.has("-o") && args.has("--in-place")) return args.usageError(context.err, "-o and --in-place exclude each other");
-  if (args.has("--in-place") && path == "-") return args.usageError(context.err, "--in-place needs a file, not standard input");
+  if (args.has("-o") && args.has("--in-place"))
+    return args.usageError(context.err, "-o and --in-place exclude each other");
+  if (args.has("--in-place") && path == "-")
+    return args.usageError(context.err, "--in-place needs a file, not standard input");
   auto given_horizon = kbHorizonFlag(args);
   if (!given_horizon)
-    return args.usageError(context.err, "--horizon needs a number of junctions from 1 to 10000, got '" +
-                                            args.value("--horizon") + "'");
+    return args.usageError(
+        context.err, "--horizon needs a number of junctions from 1 to 10000, got '" + args.value("--horizon") + "'");
   auto input = readInputFlags(args, context.err);
   if (!input) return kExitUsage;
   Options options;
@@ -195,8 +202,10 @@ int runFix(const std::vector<std::string>& argv, CommandContext& context) {
   bool json = input->diagnostics_format == DiagnosticFormat::Json;
   std::ostringstream captured;
   Session session(context, *input);
-  if (json) session.useJsonOutput(captured);
-  else if (input->diagnostics_format == DiagnosticFormat::Sarif) session.useSarifOutput(context.err);
+  if (json)
+    session.useJsonOutput(captured);
+  else if (input->diagnostics_format == DiagnosticFormat::Sarif)
+    session.useSarifOutput(context.err);
   std::vector<Change> changes;
   auto finish = [&](int code) {
     if (!json) {
@@ -234,7 +243,8 @@ int runFix(const std::vector<std::string>& argv, CommandContext& context) {
     auto extracted = frontend::extractReplyCode(*file, sources, session.diagnostics());
     if (!extracted) return finish(kExitErrors);
     code = *extracted;
-    changes.push_back(Change{buffer.name, 0, 0, "", "cut the ASP code out of the LLM reply (prose and fences removed)"});
+    changes.push_back(
+        Change{buffer.name, 0, 0, "", "cut the ASP code out of the LLM reply (prose and fences removed)"});
   }
 
   // The knowledge the static checks use for names and sorts (--kb).
@@ -262,7 +272,7 @@ int runFix(const std::vector<std::string>& argv, CommandContext& context) {
 
   std::string output;
   ir::Program& program = round.program;
-  Dialect target = options.target ? *options.target
+  Dialect target = options.target                     ? *options.target
                    : program.dialect != Dialect::Auto ? program.dialect
                                                       : frontend::inferDialect(program.features).dialect;
   if (!round.parse_ok) {
@@ -277,8 +287,9 @@ int runFix(const std::vector<std::string>& argv, CommandContext& context) {
         const SourceRange& r = program.statements[i].range;
         if (r.file != d.range.file || r.begin != d.range.begin || r.end != d.range.end || removed.count(i)) continue;
         removed.insert(i);
-        changes.push_back(changeAt(sources, r, "duplicate-rule",
-                                   "removed '" + std::string(sources.text(r)) + "', a duplicate of an earlier statement"));
+        changes.push_back(
+            changeAt(sources, r, "duplicate-rule",
+                     "removed '" + std::string(sources.text(r)) + "', a duplicate of an earlier statement"));
       }
     }
     ir::Program kept;
@@ -317,12 +328,14 @@ int runFix(const std::vector<std::string>& argv, CommandContext& context) {
         }
         for (std::size_t i = 0; i < constraints.size(); ++i) {
           const auto& statement = constraints[i].statement;
-          if (statement.kind != ir::StatementKind::Rule || statement.as<ir::Rule>().head.kind == ir::HeadKind::None) continue;
+          if (statement.kind != ir::StatementKind::Rule || statement.as<ir::Rule>().head.kind == ir::HeadKind::None)
+            continue;
           bool unused = true;
           ir::forEachAtom(statement, [&](const ir::Atom& atom, bool in_head, bool) {
             if (!in_head) return;
             std::string name(atom.predicate.str());
-            if (used.count({name, atom.arity()}) || (known && known->knows(atom.predicate, atom.arity()))) unused = false;
+            if (used.count({name, atom.arity()}) || (known && known->knows(atom.predicate, atom.arity())))
+              unused = false;
           });
           if (unused && !why.count(i)) {
             candidates.push_back(i);
@@ -414,8 +427,7 @@ int runFix(const std::vector<std::string>& argv, CommandContext& context) {
 }
 
 namespace {
-const bool registered =
-    registerCommand({"fix", "repair a program or LLM reply without changing its meaning", runFix});
+const bool registered = registerCommand({"fix", "repair a program or LLM reply without changing its meaning", runFix});
 }  // namespace
 
 }  // namespace humanav::cli

@@ -22,7 +22,7 @@ struct Stage {
   std::string name;
   bool passed = false;
   bool skipped = false;
-  std::string summary;  // one line for the text report
+  std::string summary;             // one line for the text report
   std::vector<std::string> lines;  // further lines (conflicts, counterexamples)
   Json detail;
 };
@@ -99,10 +99,12 @@ Stage consistentStage(KbSetup& setup, Session& session) {
     }
     stage.detail.push_back(entry);
   }
-  stage.summary = stage.passed ? (n == 1 ? "a plan exists with the knowledge base"
-                                         : "a plan exists with the knowledge base in each of the " + std::to_string(n) + " scenarios")
-                               : (n == 1 ? "no plan exists with the knowledge base"
-                                         : "no plan in " + std::to_string(failed) + " of the " + std::to_string(n) + " scenarios");
+  stage.summary =
+      stage.passed
+          ? (n == 1 ? "a plan exists with the knowledge base"
+                    : "a plan exists with the knowledge base in each of the " + std::to_string(n) + " scenarios")
+          : (n == 1 ? "no plan exists with the knowledge base"
+                    : "no plan in " + std::to_string(failed) + " of the " + std::to_string(n) + " scenarios");
   return stage;
 }
 
@@ -137,8 +139,8 @@ Stage meaningStage(KbSetup& setup, Session& session, const ir::ManeuverSequence&
       }
     }
   }
-  stage.summary = stage.passed ? "the constraints mean " + text + " (verdict: correct)"
-                               : "the constraints do not mean " + text;
+  stage.summary =
+      stage.passed ? "the constraints mean " + text + " (verdict: correct)" : "the constraints do not mean " + text;
   return stage;
 }
 
@@ -179,11 +181,13 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
                  "constraints name. Exit status: 0 passed, 1 failed, 2 usage or I/O error.");
   args.repeated("--constraints", "FILE", "constraints (any dialect, or a raw LLM reply); '-' reads standard input");
   args.option("--expect", "STEPS", "the intended maneuvers, comma-separated (as for verify)");
-  args.option("--to", "DIALECT", "the target dialect the constraints must parse in").choices({"clingo", "dlv", "dlv2", "core2"});
+  args.option("--to", "DIALECT", "the target dialect the constraints must parse in")
+      .choices({"clingo", "dlv", "dlv2", "core2"});
   args.option("--format", "FORMAT", "report format", "text").choices({"text", "json", "sarif"});
   addKbFlags(args, "builtin");
   addInputFlags(args);
-  if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok) return args.exitCode(status, context.out);
+  if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok)
+    return args.exitCode(status, context.out);
   if (!args.has("--constraints")) return args.usageError(context.err, "--constraints is required");
   std::optional<ir::ManeuverSequence> expected;
   if (args.has("--expect")) {
@@ -193,8 +197,8 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
   }
   auto given_horizon = kbHorizonFlag(args);
   if (!given_horizon)
-    return args.usageError(context.err, "--horizon needs a number of junctions from 1 to 10000, got '" +
-                                            args.value("--horizon") + "'");
+    return args.usageError(
+        context.err, "--horizon needs a number of junctions from 1 to 10000, got '" + args.value("--horizon") + "'");
   auto input = readInputFlags(args, context.err);
   if (!input) return kExitUsage;
   std::optional<Dialect> target;
@@ -203,9 +207,12 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
   std::string format = args.value("--format");
   std::ostringstream diagnostics_text;
   Session session(context, *input);
-  if (format == "json") session.useJsonOutput(diagnostics_text);
-  else if (format == "sarif") session.useSarifOutput(diagnostics_text);
-  else session.useTextOutput(diagnostics_text);
+  if (format == "json")
+    session.useJsonOutput(diagnostics_text);
+  else if (format == "sarif")
+    session.useSarifOutput(diagnostics_text);
+  else
+    session.useTextOutput(diagnostics_text);
 
   std::vector<Stage> stages;
   ir::Program program;
@@ -232,10 +239,12 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
   }
   Stage parse{"parse", session.diagnostics().errorCount() == before, false, "", {}, Json()};
   std::string dialect(dialectName(target ? *target : program.dialect));
-  parse.detail = Json{{"statements", program.statements.size()}, {"dialect", dialect},
+  parse.detail = Json{{"statements", program.statements.size()},
+                      {"dialect", dialect},
                       {"errors", session.diagnostics().errorCount() - before}};
-  parse.summary = parse.passed ? std::to_string(program.statements.size()) + " statements read as " + dialect
-                               : std::to_string(session.diagnostics().errorCount() - before) + " errors reading them as " + dialect;
+  parse.summary =
+      parse.passed ? std::to_string(program.statements.size()) + " statements read as " + dialect
+                   : std::to_string(session.diagnostics().errorCount() - before) + " errors reading them as " + dialect;
   stages.push_back(parse);
 
   int at_least = expected ? static_cast<int>(expected->steps.size()) : 0;

@@ -56,8 +56,10 @@ nlohmann::ordered_json statsToJson(const solver::Stats& stats, std::size_t from)
     if (call.ground_rules) c["rules"] = *call.ground_rules;
     calls.push_back(c);
     auto it = std::find_if(totals.begin(), totals.end(), [&](const auto& t) { return t.first == call.phase; });
-    if (it == totals.end()) totals.emplace_back(call.phase, call.seconds);
-    else it->second += call.seconds;
+    if (it == totals.end())
+      totals.emplace_back(call.phase, call.seconds);
+    else
+      it->second += call.seconds;
   }
   nlohmann::ordered_json total = nlohmann::ordered_json::object();
   for (const auto& [phase, seconds] : totals) total[phase] = seconds * 1000.0;
@@ -76,7 +78,8 @@ void printStats(const solver::Stats& stats, std::ostream& err, std::size_t from)
     err << "stats: " << buffer << call["what"].get<std::string>();
     if (call.contains("models")) err << ", " << call["models"].get<std::size_t>() << " model(s)";
     if (call.contains("atoms"))
-      err << ", program " << call["atoms"].get<std::int64_t>() << " atoms / " << call["rules"].get<std::int64_t>() << " rules";
+      err << ", program " << call["atoms"].get<std::int64_t>() << " atoms / " << call["rules"].get<std::int64_t>()
+          << " rules";
     err << "\n";
   }
   for (const auto& [phase, ms] : j["total_ms"].items()) {
@@ -150,7 +153,8 @@ std::optional<planner::Problem> loadPlannerProblem(const ArgParser& args, Sessio
 namespace {
 
 int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
-  ArgParser args("plan", "humanav plan (--constraints FILE | --instruction TEXT) [--scenario FILE] [--horizon N] [options]",
+  ArgParser args("plan",
+                 "humanav plan (--constraints FILE | --instruction TEXT) [--scenario FILE] [--horizon N] [options]",
                  "Plans maneuvers: the answer sets of the driving knowledge base, the scenario's sensor facts\n"
                  "and the constraints, one plan per answer set (junction kind, maneuver, exit, detour per step),\n"
                  "sorted. --explain says for each maneuver which KB rules and sensor facts support it and which\n"
@@ -160,11 +164,14 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
   addPlannerFlags(args, "3");
   // A cap, not "all": a long horizon with unknown junctions has 2^H plans, and plan must not hang.
   args.option("-n", "N", "compute at most N answer sets (0 = all)", "1000").alias("--models");
-  args.option("--instruction", "TEXT", "plan from this driving instruction (the built-in compiler; '-' reads standard input)");
+  args.option("--instruction", "TEXT",
+              "plan from this driving instruction (the built-in compiler; '-' reads standard input)");
   args.flag("--explain", "explain every maneuver of every plan");
   args.flag("--emit-program", "print the clingo program (KB + horizon + scenario + constraints) instead of solving");
-  if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok) return args.exitCode(status, context.out);
-  if (!horizonFlag(args)) return args.usageError(context.err, "--horizon needs a number of junctions, got '" + args.value("--horizon") + "'");
+  if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok)
+    return args.exitCode(status, context.out);
+  if (!horizonFlag(args))
+    return args.usageError(context.err, "--horizon needs a number of junctions, got '" + args.value("--horizon") + "'");
   auto models = parseCount(args.value("-n"));
   if (!models) return args.usageError(context.err, "-n needs a number of models, got '" + args.value("-n") + "'");
   auto input = readInputFlags(args, context.err);
@@ -185,7 +192,8 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
     }
     instruction = backend::lowerManeuvers(*sequence);
     if (!args.has("--horizon"))
-      horizon = frontend::sequenceJunctions(*sequence).value_or(std::max<int>(3, static_cast<int>(sequence->steps.size()) + 1));
+      horizon = frontend::sequenceJunctions(*sequence).value_or(
+          std::max<int>(3, static_cast<int>(sequence->steps.size()) + 1));
   }
   auto problem = loadPlannerProblem(args, session, status, horizon, timing, args.has("--explain"),
                                     instruction ? &*instruction : nullptr);

@@ -54,7 +54,8 @@ int runTranslate(const std::vector<std::string>& argv, CommandContext& context) 
   addInputFlags(args);
   addLimitFlags(args, "stop the verification after SECONDS");
   args.positionals("TEXT", "the instruction ('-' reads standard input)");
-  if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok) return args.exitCode(status, context.out);
+  if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok)
+    return args.exitCode(status, context.out);
   if (args.positional().size() > 1)
     return args.usageError(context.err, "give the instruction as one argument (quote it)");
   if (args.positional().empty() == !args.has("--file"))
@@ -138,16 +139,16 @@ int runTranslate(const std::vector<std::string>& argv, CommandContext& context) 
     context.out << out;
   }
   if (verdict && verdict->verdict != planner::Verdict::Correct) {
-    context.err << "humanav translate: the constraints are " << planner::verdictName(verdict->verdict)
-                << " for " << maneuvers << " (an internal error of the built-in compiler)\n";
+    context.err << "humanav translate: the constraints are " << planner::verdictName(verdict->verdict) << " for "
+                << maneuvers << " (an internal error of the built-in compiler)\n";
     return kExitErrors;
   }
   return kExitOk;
 }
 
-const bool registered = registerCommand(
-    {"translate", "translate a driving instruction in English into verified constraints", runTranslate,
-     /*supervised=*/true});
+const bool registered =
+    registerCommand({"translate", "translate a driving instruction in English into verified constraints", runTranslate,
+                     /*supervised=*/true});
 
 }  // namespace
 }  // namespace humanav::cli

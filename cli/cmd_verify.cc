@@ -11,7 +11,8 @@ namespace humanav::cli {
 namespace {
 
 int runVerify(const std::vector<std::string>& argv, CommandContext& context) {
-  ArgParser args("verify", "humanav verify --constraints FILE (--expect left,straight,right | --instruction TEXT) [options]",
+  ArgParser args("verify",
+                 "humanav verify --constraints FILE (--expect left,straight,right | --instruction TEXT) [options]",
                  "Checks that the constraints mean the expected maneuver sequence under the knowledge base:\n"
                  "sound (every answer set follows the sequence) and complete (every realisation of the\n"
                  "sequence over the possible junction kinds and the scenario is an answer set). Verdicts:\n"
@@ -25,7 +26,8 @@ int runVerify(const std::vector<std::string>& argv, CommandContext& context) {
   addPlannerFlags(args, "");
   args.option("--expect", "STEPS", "the intended maneuvers, comma-separated");
   args.option("--instruction", "TEXT", "the intended maneuvers as a driving instruction (the built-in compiler)");
-  if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok) return args.exitCode(status, context.out);
+  if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok)
+    return args.exitCode(status, context.out);
   if (args.has("--expect") == args.has("--instruction"))
     return args.usageError(context.err, "give the intended maneuvers with --expect or --instruction (one of them)");
   if (!args.has("--constraints")) return args.usageError(context.err, "--constraints is required");
@@ -53,7 +55,9 @@ int runVerify(const std::vector<std::string>& argv, CommandContext& context) {
   int horizon = static_cast<int>(expected->steps.size());
   if (args.has("--horizon")) {
     auto given = horizonFlag(args);
-    if (!given) return args.usageError(context.err, "--horizon needs a number of junctions, got '" + args.value("--horizon") + "'");
+    if (!given)
+      return args.usageError(context.err,
+                             "--horizon needs a number of junctions, got '" + args.value("--horizon") + "'");
     if (*given < horizon)
       return args.usageError(context.err, "--horizon " + std::to_string(*given) + " is shorter than the " +
                                               std::to_string(horizon) + " expected steps");

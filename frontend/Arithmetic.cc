@@ -203,9 +203,10 @@ class Evaluator {
         switch (apply(t.binary_op, x, y, out)) {
           case Outcome::Ok: v.add(out); break;
           case Outcome::Undefined:
-            undefined(t, y == 0 && (t.binary_op == BinaryOp::Div || t.binary_op == BinaryOp::Mod)
-                             ? fmt::format("{} by zero is undefined", t.binary_op == BinaryOp::Div ? "division" : "modulo")
-                             : std::string("0 raised to a negative power is undefined"));
+            undefined(t,
+                      y == 0 && (t.binary_op == BinaryOp::Div || t.binary_op == BinaryOp::Mod)
+                          ? fmt::format("{} by zero is undefined", t.binary_op == BinaryOp::Div ? "division" : "modulo")
+                          : std::string("0 raised to a negative power is undefined"));
             break;
           case Outcome::Crash:
             overflow(t,
@@ -323,8 +324,9 @@ void checkSum(AggregateFunction function, const std::vector<std::pair<const std:
       .report(DiagId::IntegerOverflow, where,
               fmt::format("the weights of this #sum can add up to {}, outside clingo's 32-bit integers {}", beyond,
                           rangeText()))
-      .note("clingo 5.4.1 wraps the sum around before comparing it, or stops with 'Integer overflow'; use smaller "
-            "weights");
+      .note(
+          "clingo 5.4.1 wraps the sum around before comparing it, or stops with 'Integer overflow'; use smaller "
+          "weights");
 }
 
 class StatementWalker {

@@ -21,9 +21,7 @@ std::string_view dialectDisplayName(Dialect dialect) {
   return "auto";
 }
 
-bool frontendSupports(Dialect dialect, Feature feature) {
-  return dialectSupports(dialect, feature);
-}
+bool frontendSupports(Dialect dialect, Feature feature) { return dialectSupports(dialect, feature); }
 
 namespace {
 
@@ -41,7 +39,8 @@ std::string specific(Feature feature, Dialect dialect) {
   const bool dlv = dialect == Dialect::Dlv;
   switch (feature) {
     case Feature::DisjunctionV:
-      return dialect == Dialect::Clingo ? "write '|' or ';' between the head atoms" : "write '|' between the head atoms";
+      return dialect == Dialect::Clingo ? "write '|' or ';' between the head atoms"
+                                        : "write '|' between the head atoms";
     case Feature::DisjunctionSemicolon:
       return dlv ? "write 'v' or '|' between the head atoms" : "write '|' between the head atoms";
     case Feature::DisjunctionBar: return "write 'v' between the head atoms";
@@ -57,7 +56,8 @@ std::string specific(Feature feature, Dialect dialect) {
     case Feature::ChoiceRule:
     case Feature::ChoiceBounds:
     case Feature::ChoiceCondition:
-      return dlv ? "DLV has no choice rules: write a disjunction 'a v na.' with a complementary atom, or pass --from clingo"
+      return dlv ? "DLV has no choice rules: write a disjunction 'a v na.' with a complementary atom, or pass --from "
+                   "clingo"
                  : readWith(feature);
     case Feature::WeakColon:
       return "write the weight as [W@L, X1,...,Xn], listing the body's variables so that every ground instance counts";
@@ -130,9 +130,8 @@ DialectGuess inferDialect(const FeatureSet& features, std::string_view file_name
     std::vector<std::string> others;
     for (Dialect d : tied)
       if (d != *named) others.emplace_back(dialectDisplayName(d));
-    std::string_view base = file_name.substr(file_name.find_last_of('/') == std::string_view::npos
-                                                 ? 0
-                                                 : file_name.find_last_of('/') + 1);
+    std::string_view base =
+        file_name.substr(file_name.find_last_of('/') == std::string_view::npos ? 0 : file_name.find_last_of('/') + 1);
     best.dialect = *named;
     std::string listed;
     for (std::size_t i = 0; i < others.size(); ++i)

@@ -29,8 +29,14 @@ class FactScanner {
         skipSpace();
         if (!argument(atom.args)) return std::nullopt;
         skipSpace();
-        if (peek() == ',') { ++pos_; continue; }
-        if (peek() == ')') { ++pos_; break; }
+        if (peek() == ',') {
+          ++pos_;
+          continue;
+        }
+        if (peek() == ')') {
+          ++pos_;
+          break;
+        }
         return std::nullopt;
       }
       atom_end = pos_;
@@ -61,7 +67,9 @@ class FactScanner {
   void skipSpace() {
     while (pos_ < text_.size() && isSpace(text_[pos_])) ++pos_;
   }
-  SourceRange range(std::uint32_t begin, std::uint32_t end) const { return SourceRange{file_, base_ + begin, base_ + end}; }
+  SourceRange range(std::uint32_t begin, std::uint32_t end) const {
+    return SourceRange{file_, base_ + begin, base_ + end};
+  }
 
   // [a-z][A-Za-z0-9_]*, but not the keyword `not` (primes and leading '_' go to the grammar).
   bool identifier(std::string_view& out) {

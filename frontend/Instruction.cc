@@ -20,23 +20,97 @@ bool isJunctionNoun(std::string_view w, ir::JunctionKind& kind, bool& plural) {
   plural = !w.empty() && w.back() == 's' && w != "crossroads";
   std::string_view stem = plural ? w.substr(0, w.size() - 1) : w;
   if (w == "crossroads") stem = "crossroad";
-  if (stem == "junction") kind = ir::JunctionKind::Unknown;
-  else if (stem == "intersection" || stem == "crossroad") kind = ir::JunctionKind::Intersection;
-  else if (stem == "roundabout") kind = ir::JunctionKind::Roundabout;
-  else return false;
+  if (stem == "junction")
+    kind = ir::JunctionKind::Unknown;
+  else if (stem == "intersection" || stem == "crossroad")
+    kind = ir::JunctionKind::Intersection;
+  else if (stem == "roundabout")
+    kind = ir::JunctionKind::Roundabout;
+  else
+    return false;
   return true;
 }
 
 // Words that never belong to a landmark's name.
 bool isReserved(std::string_view w) {
-  static const std::vector<std::string_view> words = {
-      "a", "an", "the", "at", "after", "past", "beyond", "before", "then", "and", "finally", "turn", "go", "take",
-      "make", "hang", "left", "right", "straight", "ahead", "on", "stop", "exit", "next", "following", "same", "of",
-      "to", "for", "in", "into", "onto", "from", "by", "with", "it", "that", "this", "there", "way", "back", "around",
-      "again", "please", "until", "till", "when", "you", "road", "street", "end", "last", "u-turn", "uturn", "bear",
-      "keep", "continue", "drive", "head", "skip", "pass", "through", "or", "not", "don't", "dont", "never",
-      "junction", "junctions", "intersection", "intersections", "roundabout", "roundabouts", "crossroads",
-      "crossroad", "any", "is", "are"};
+  static const std::vector<std::string_view> words = {"a",
+                                                      "an",
+                                                      "the",
+                                                      "at",
+                                                      "after",
+                                                      "past",
+                                                      "beyond",
+                                                      "before",
+                                                      "then",
+                                                      "and",
+                                                      "finally",
+                                                      "turn",
+                                                      "go",
+                                                      "take",
+                                                      "make",
+                                                      "hang",
+                                                      "left",
+                                                      "right",
+                                                      "straight",
+                                                      "ahead",
+                                                      "on",
+                                                      "stop",
+                                                      "exit",
+                                                      "next",
+                                                      "following",
+                                                      "same",
+                                                      "of",
+                                                      "to",
+                                                      "for",
+                                                      "in",
+                                                      "into",
+                                                      "onto",
+                                                      "from",
+                                                      "by",
+                                                      "with",
+                                                      "it",
+                                                      "that",
+                                                      "this",
+                                                      "there",
+                                                      "way",
+                                                      "back",
+                                                      "around",
+                                                      "again",
+                                                      "please",
+                                                      "until",
+                                                      "till",
+                                                      "when",
+                                                      "you",
+                                                      "road",
+                                                      "street",
+                                                      "end",
+                                                      "last",
+                                                      "u-turn",
+                                                      "uturn",
+                                                      "bear",
+                                                      "keep",
+                                                      "continue",
+                                                      "drive",
+                                                      "head",
+                                                      "skip",
+                                                      "pass",
+                                                      "through",
+                                                      "or",
+                                                      "not",
+                                                      "don't",
+                                                      "dont",
+                                                      "never",
+                                                      "junction",
+                                                      "junctions",
+                                                      "intersection",
+                                                      "intersections",
+                                                      "roundabout",
+                                                      "roundabouts",
+                                                      "crossroads",
+                                                      "crossroad",
+                                                      "any",
+                                                      "is",
+                                                      "are"};
   for (auto r : words)
     if (r == w) return true;
   return cardinalWord(w).has_value() || ordinalWordValue(w).has_value();
@@ -50,7 +124,8 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
   for (std::size_t i = 1; i <= a.size(); ++i)
     for (std::size_t j = 1; j <= b.size(); ++j) {
       d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
   return d[a.size()][b.size()];
 }
@@ -58,9 +133,9 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
 // A misspelt word of the vocabulary ("nxet", "jnuction") is not taken for a landmark's name.
 std::optional<std::string_view> nearVocabulary(std::string_view w) {
   static const std::vector<std::string_view> words = {
-      "next", "first", "second", "third", "fourth", "fifth", "junction", "junctions", "intersection",
-      "intersections", "roundabout", "roundabouts", "crossroads", "following", "exit", "left", "right",
-      "straight", "same"};
+      "next",      "first",        "second",        "third",      "fourth",      "fifth",      "junction",
+      "junctions", "intersection", "intersections", "roundabout", "roundabouts", "crossroads", "following",
+      "exit",      "left",         "right",         "straight",   "same"};
   if (w.size() > 40) return std::nullopt;
   for (auto v : words) {
     std::size_t limit = v.size() <= 5 ? 1 : 2;
@@ -119,12 +194,15 @@ class Parser {
   }
   void skipSeparators() {
     for (;;) {
-      if (at(Tok::Comma) || at(Tok::Semicolon) || at(Tok::Period)) ++pos_;
+      if (at(Tok::Comma) || at(Tok::Semicolon) || at(Tok::Period))
+        ++pos_;
       else if (word("then") || word("finally") || word("afterwards") || word("afterward") || word("and") ||
                word("lastly"))
         ++pos_;
-      else if (word("after") && (word("that", 1) || word("this", 1) || word("which", 1))) pos_ += 2;
-      else return;
+      else if (word("after") && (word("that", 1) || word("this", 1) || word("which", 1)))
+        pos_ += 2;
+      else
+        return;
     }
   }
 
@@ -132,7 +210,9 @@ class Parser {
   void syntaxError(std::size_t from, const std::string& expected) {
     std::size_t to = from;
     if (t_[from].kind != Tok::End) ++to;
-    while (t_[from].kind == Tok::Word && to + 1 < t_.size() && t_[to].kind == Tok::Word && !isReserved(t_[to].text) && !separatorAt(to)) ++to;
+    while (t_[from].kind == Tok::Word && to + 1 < t_.size() && t_[to].kind == Tok::Word && !isReserved(t_[to].text) &&
+           !separatorAt(to))
+      ++to;
     std::string words;
     for (std::size_t k = from; k < to; ++k) words += (k > from ? " " : "") + t_[k].text;
     std::string message = t_[from].kind == Tok::End
@@ -332,9 +412,12 @@ class Parser {
   bool maneuver(Phrase& p) {
     std::size_t start = pos_;
     auto side = [&]() -> bool {
-      if (accept("left")) p.action = ir::Action::Left;
-      else if (accept("right")) p.action = ir::Action::Right;
-      else return false;
+      if (accept("left"))
+        p.action = ir::Action::Left;
+      else if (accept("right"))
+        p.action = ir::Action::Right;
+      else
+        return false;
       return true;
     };
     auto uturn = [&]() -> bool {
@@ -352,8 +435,10 @@ class Parser {
       p.action = ir::Action::UTurn;
     } else if (accept("turn")) {
       if (accept("to")) accept("the");
-      if (side()) accept("turn");
-      else if (accept("around") || accept("round") || accept("back")) p.action = ir::Action::UTurn;
+      if (side())
+        accept("turn");
+      else if (accept("around") || accept("round") || accept("back"))
+        p.action = ir::Action::UTurn;
       else {
         syntaxError(pos_, "expected 'left', 'right' or 'around' after 'turn'");
         return false;
@@ -378,8 +463,10 @@ class Parser {
       }
       bool article = accept("a") || accept("an") || accept("the");
       std::size_t number_at = pos_;
-      if (uturn()) p.action = ir::Action::UTurn;
-      else if (side()) accept("turn");
+      if (uturn())
+        p.action = ir::Action::UTurn;
+      else if (side())
+        accept("turn");
       else if (accept("any")) {
         if (!(accept("way") || accept("direction") || accept("road") || accept("exit"))) {
           syntaxError(pos_, "expected 'any way'");
@@ -417,7 +504,8 @@ class Parser {
     } else if (word("keep") || word("stay")) {
       ++pos_;
       if (accept("going") || accept("driving")) {
-        if (!accept("straight") && !accept("ahead") && !accept("forward") && !accept("on")) {}
+        if (!accept("straight") && !accept("ahead") && !accept("forward") && !accept("on")) {
+        }
         p.action = ir::Action::Straight;
         accept("on");
         accept("ahead");
@@ -436,8 +524,8 @@ class Parser {
         syntaxError(pos_, "expected 'keep going straight' or 'keep straight'");
         return false;
       }
-    } else if (word("go") || word("drive") || word("head") || word("continue") || word("proceed") ||
-               word("carry") || word("cross")) {
+    } else if (word("go") || word("drive") || word("head") || word("continue") || word("proceed") || word("carry") ||
+               word("cross")) {
       bool bare_ok = word("continue") || word("proceed") || word("carry") || word("cross");
       std::string verb = t_[pos_].text;
       ++pos_;
@@ -473,8 +561,9 @@ class Parser {
         p.skip = true;  // "go past the first junction": the anchor that follows passes junctions
       } else if (word("back")) {
         ++pos_;
-        builder_.refuse(range(start, pos_), "'" + verb + " back' is ambiguous (a U-turn, or back to where?); say "
-                                                         "'make a U-turn'");
+        builder_.refuse(range(start, pos_), "'" + verb +
+                                                " back' is ambiguous (a U-turn, or back to where?); say "
+                                                "'make a U-turn'");
         failed_ = true;
         return false;
       } else if (bare_ok || word("through") || word("across")) {
@@ -555,7 +644,8 @@ class Parser {
         auto n = cardinal();
         bool plural = false;
         ir::JunctionKind kind = ir::JunctionKind::Unknown;
-        if (!n || peek().kind != Tok::Word || !(isJunctionNoun(peek().text, kind, plural) || word("blocks") || word("block"))) {
+        if (!n || peek().kind != Tok::Word ||
+            !(isJunctionNoun(peek().text, kind, plural) || word("blocks") || word("block"))) {
           syntaxError(for_at, "expected 'for N junctions'");
           return false;
         }
@@ -597,8 +687,9 @@ std::optional<ir::ManeuverSequence> compileInstruction(FileId file, const Source
                                                        DiagnosticEngine& diagnostics, const InstructionLimits& limits) {
   std::string_view text = sources.text(file);
   if (text.size() > limits.max_bytes) {
-    diagnostics.report(DiagId::LimitExceeded, {file, 0, 0},
-                       fmt::format("the instruction is {} bytes long; at most {} are read", text.size(), limits.max_bytes));
+    diagnostics.report(
+        DiagId::LimitExceeded, {file, 0, 0},
+        fmt::format("the instruction is {} bytes long; at most {} are read", text.size(), limits.max_bytes));
     return std::nullopt;
   }
   std::vector<Token> tokens = lex(text);

@@ -145,8 +145,8 @@ bool Builder::place(const Target& target, ir::ManeuverStep step, SourceRange anc
     case Target::Nth:
       if (!checkJunction(target.n, where)) return false;
       if (landmark_mode_) {
-        refuse(where, "after the " + landmark_ +
-                          " the junctions are not counted from the car; say 'at the next junction'");
+        refuse(where,
+               "after the " + landmark_ + " the junctions are not counted from the car; say 'at the next junction'");
         return false;
       }
       if (target.n == cur_) {
@@ -175,8 +175,9 @@ bool Builder::place(const Target& target, ir::ManeuverStep step, SourceRange anc
       return false;
     case Target::Count:
     case Target::FirstCount:
-      refuse(where, "a maneuver happens at one junction, not at several; say 'after the first two junctions' or "
-                    "'at the third junction'");
+      refuse(where,
+             "a maneuver happens at one junction, not at several; say 'after the first two junctions' or "
+             "'at the third junction'");
       return false;
     case Target::Landmark:
       if (landmark_mode_) {
@@ -221,7 +222,8 @@ bool Builder::add(const Phrase& p, const std::vector<Anchor>& anchors) {
       return false;
     }
     if (exit > 4) {
-      refuse(p.exit_range, fmt::format("the roundabouts of the knowledge base have four exits; there is no exit {}", exit));
+      refuse(p.exit_range,
+             fmt::format("the roundabouts of the knowledge base have four exits; there is no exit {}", exit));
       return false;
     }
   }
@@ -308,11 +310,15 @@ std::optional<ir::ManeuverSequence> Builder::finish(SourceRange whole) {
 // ---------------------------------------------------------------- helpers of Instruction.h
 
 std::string ordinalWord(int n) {
-  static const char* words[] = {"zeroth", "first", "second", "third", "fourth", "fifth", "sixth",
-                                "seventh", "eighth", "ninth", "tenth", "eleventh", "twelfth"};
+  static const char* words[] = {"zeroth",  "first",  "second", "third", "fourth",   "fifth",  "sixth",
+                                "seventh", "eighth", "ninth",  "tenth", "eleventh", "twelfth"};
   if (n >= 0 && n <= 12) return words[n];
   int last = n % 10, tens = n % 100;
-  const char* suffix = (tens >= 11 && tens <= 13) ? "th" : last == 1 ? "st" : last == 2 ? "nd" : last == 3 ? "rd" : "th";
+  const char* suffix = (tens >= 11 && tens <= 13) ? "th"
+                       : last == 1                ? "st"
+                       : last == 2                ? "nd"
+                       : last == 3                ? "rd"
+                                                  : "th";
   return std::to_string(n) + suffix;
 }
 
@@ -351,8 +357,10 @@ std::optional<ir::ManeuverSequence> resolveLandmarks(const ir::ManeuverSequence&
     auto found = landmark_junction.find(step.landmark);
     if (found == landmark_junction.end()) {
       if (error)
-        *error = "the instruction acts at the " + step.landmark + ", but the scenario does not say at which junction it "
-                 "is; give --scenario with {\"step\": N, \"landmark\": \"" + step.landmark + "\"}";
+        *error = "the instruction acts at the " + step.landmark +
+                 ", but the scenario does not say at which junction it "
+                 "is; give --scenario with {\"step\": N, \"landmark\": \"" +
+                 step.landmark + "\"}";
       return std::nullopt;
     }
     int junction = found->second;

@@ -36,7 +36,7 @@ struct Phrase {
   SourceRange counted_range;
   bool skip = false;  // "skip ...", "pass ...", "go past ..."
   bool stop = false;
-  int count = 0;      // "for three junctions"
+  int count = 0;  // "for three junctions"
   SourceRange count_range;
   SourceRange range;         // the maneuver words
   SourceRange clause_range;  // the whole clause

@@ -10,10 +10,10 @@ namespace {
 bool isLetter(char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; }
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
-constexpr std::array<std::string_view, 13> kCardinals = {"zero", "one", "two", "three", "four", "five", "six",
-                                                         "seven", "eight", "nine", "ten", "eleven", "twelve"};
-constexpr std::array<std::string_view, 13> kOrdinals = {"zeroth", "first", "second", "third", "fourth",
-                                                        "fifth",  "sixth", "seventh", "eighth", "ninth",
+constexpr std::array<std::string_view, 13> kCardinals = {"zero",  "one",   "two",  "three", "four",   "five",  "six",
+                                                         "seven", "eight", "nine", "ten",   "eleven", "twelve"};
+constexpr std::array<std::string_view, 13> kOrdinals = {"zeroth", "first",    "second",  "third",  "fourth",
+                                                        "fifth",  "sixth",    "seventh", "eighth", "ninth",
                                                         "tenth",  "eleventh", "twelfth"};
 
 }  // namespace
@@ -55,11 +55,12 @@ std::vector<Token> lex(std::string_view text) {
     token.begin = static_cast<std::uint32_t>(i);
     if (isLetter(c)) {
       std::size_t j = i + 1;
-      while (j < text.size() &&
-             (isLetter(text[j]) || ((text[j] == '-' || text[j] == '\'') && j + 1 < text.size() && isLetter(text[j + 1]))))
+      while (j < text.size() && (isLetter(text[j]) ||
+                                 ((text[j] == '-' || text[j] == '\'') && j + 1 < text.size() && isLetter(text[j + 1]))))
         ++j;
       token.kind = Tok::Word;
-      for (std::size_t k = i; k < j; ++k) token.text += static_cast<char>(std::tolower(static_cast<unsigned char>(text[k])));
+      for (std::size_t k = i; k < j; ++k)
+        token.text += static_cast<char>(std::tolower(static_cast<unsigned char>(text[k])));
       i = j;
     } else if (isDigit(c)) {
       std::size_t j = i;

@@ -16,9 +16,9 @@ enum class Tok : std::uint8_t { Word, Number, Comma, Semicolon, Period, Other, E
 
 struct Token {
   Tok kind = Tok::End;
-  std::string text;        // lower-cased word or the characters as written
-  std::int64_t value = 0;  // Number: its value (capped); words that are numbers too: see numberWord
-  bool ordinal = false;    // Number written "2nd", or an ordinal word ("second")
+  std::string text;                  // lower-cased word or the characters as written
+  std::int64_t value = 0;            // Number: its value (capped); words that are numbers too: see numberWord
+  bool ordinal = false;              // Number written "2nd", or an ordinal word ("second")
   std::uint32_t begin = 0, end = 0;  // byte offsets in the buffer
 };
 

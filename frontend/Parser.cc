@@ -42,7 +42,8 @@ bool endsLikeStatement(std::string_view s) {
 
 class FileParseRun {
  public:
-  FileParseRun(SourceManager& sources, DiagnosticEngine& diagnostics, const ParseOptions& options, const StatementSink& sink)
+  FileParseRun(SourceManager& sources, DiagnosticEngine& diagnostics, const ParseOptions& options,
+               const StatementSink& sink)
       : sources_(sources), diagnostics_(diagnostics), options_(options), sink_(sink), arithmetic_(diagnostics) {
     parser_.setStringEscapes(options.dialect != Dialect::Dlv2);
   }
@@ -65,9 +66,10 @@ class FileParseRun {
       }
     }
     if (seen == 0) {
-      diagnostics_.report(DiagId::EmptyInput, SourceRange{file, 0, 0},
-                          text.empty() ? "the input is empty; expected ASP rules or facts"
-                                       : "the input holds only comments and white space; expected ASP rules or facts")
+      diagnostics_
+          .report(DiagId::EmptyInput, SourceRange{file, 0, 0},
+                  text.empty() ? "the input is empty; expected ASP rules or facts"
+                               : "the input holds only comments and white space; expected ASP rules or facts")
           .note("write at least one fact, rule or directive, each ending with '.'");
     }
   }
@@ -149,11 +151,12 @@ class FileParseRun {
       std::uint32_t rest_begin = rest_base + static_cast<std::uint32_t>(skip);
       std::string trimmed_rest = rest.substr(skip);
       parser_.parse(trimmed_rest, file, rest_begin, scanned.non_ascii);
-      if (!terminated) reportMissingPeriod(file, rest_begin + static_cast<std::uint32_t>(trimRight(rest_view.substr(skip)).size()));
+      if (!terminated)
+        reportMissingPeriod(file, rest_begin + static_cast<std::uint32_t>(trimRight(rest_view.substr(skip)).size()));
       ScannedStatement rest_statement;
       rest_statement.block_comment = scanned.block_comment;
-      std::uint32_t rest_end = terminated ? scanned.end
-                                          : rest_begin + static_cast<std::uint32_t>(trimRight(rest_view.substr(skip)).size());
+      std::uint32_t rest_end =
+          terminated ? scanned.end : rest_begin + static_cast<std::uint32_t>(trimRight(rest_view.substr(skip)).size());
       build(file, rest_statement, SourceRange{file, rest_begin, rest_end});
       return true;
     }
@@ -205,17 +208,19 @@ class FileParseRun {
         std::size_t j = i + 1;
         while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_')) ++j;
         auto begin = scanned.begin + static_cast<std::uint32_t>(i);
-        diagnostics_.report(DiagId::TheoryUnsupported, SourceRange{file, begin, scanned.begin + static_cast<std::uint32_t>(j)},
-                            fmt::format("'{}' is a theory atom (clingo) or an external atom (DLV2); neither is supported",
-                                        text.substr(i, j - i)))
+        diagnostics_
+            .report(DiagId::TheoryUnsupported, SourceRange{file, begin, scanned.begin + static_cast<std::uint32_t>(j)},
+                    fmt::format("'{}' is a theory atom (clingo) or an external atom (DLV2); neither is supported",
+                                text.substr(i, j - i)))
             .note("express the condition with ordinary atoms, or give the data as facts");
         return;
       }
     }
     if (std::size_t dollar = text.find('$'); dollar != std::string_view::npos) {
       auto begin = scanned.begin + static_cast<std::uint32_t>(dollar);
-      diagnostics_.report(DiagId::TheoryUnsupported, SourceRange{file, begin, begin + 1},
-                          "'$' constraint variables (clingo's CSP syntax, '$x $= 1') are not supported")
+      diagnostics_
+          .report(DiagId::TheoryUnsupported, SourceRange{file, begin, begin + 1},
+                  "'$' constraint variables (clingo's CSP syntax, '$x $= 1') are not supported")
           .note("write the constraint over ordinary atoms and integer terms");
       return;
     }
@@ -240,8 +245,9 @@ class FileParseRun {
       if (c == ')' || c == ']' || c == '}') {
         if (open.empty() || closing(text[open.back()]) != c) {
           auto at = scanned.begin + i;
-          diagnostics_.report(DiagId::SyntaxError, SourceRange{file, at, at + 1},
-                              fmt::format("unexpected '{}' without a matching opening bracket", c))
+          diagnostics_
+              .report(DiagId::SyntaxError, SourceRange{file, at, at + 1},
+                      fmt::format("unexpected '{}' without a matching opening bracket", c))
               .note("remove it, or add the opening bracket it closes");
           return true;
         }
@@ -253,7 +259,8 @@ class FileParseRun {
     auto where = sources_.presumed(file, at);
     auto& d = diagnostics_.report(DiagId::SyntaxError, problem.range,
                                   fmt::format("unexpected {}: the '{}' at {}:{} is never closed; expected '{}'",
-                                              problem.at_end ? std::string("end of statement") : "'" + std::string(sources_.text(problem.range)) + "'",
+                                              problem.at_end ? std::string("end of statement")
+                                                             : "'" + std::string(sources_.text(problem.range)) + "'",
                                               text[open.back()], where.line, where.column, closing(text[open.back()])));
     d.note(fmt::format("close it with '{}'", closing(text[open.back()])), SourceRange{file, at, at + 1});
     return true;
@@ -267,10 +274,11 @@ class FileParseRun {
   void handleScript(FileId file, const ScannedStatement& scanned) {
     SourceRange range{file, scanned.begin, scanned.end};
     if (!options_.allow_scripts) {
-      diagnostics_.report(DiagId::ScriptRefused, scanned.script_header,
-                          fmt::format("'#script{}' is refused: a script runs arbitrary code",
-                                      scanned.script_language.empty() ? std::string()
-                                                                      : " (" + std::string(scanned.script_language) + ")"))
+      diagnostics_
+          .report(DiagId::ScriptRefused, scanned.script_header,
+                  fmt::format("'#script{}' is refused: a script runs arbitrary code",
+                              scanned.script_language.empty() ? std::string()
+                                                              : " (" + std::string(scanned.script_language) + ")"))
           .note("pass --allow-scripts to keep the block (humanav never runs it while checking)");
       return;
     }
@@ -326,9 +334,10 @@ class FileParseRun {
         diagnostics_
             .report(DiagId::ScriptRefused, t.range,
                     fmt::format("the external function call '@{}(...)' is refused: it runs script code", t.name.str()))
-            .note("without a #script, clingo makes '@f(...)' undefined and the literal holding it false, so the "
-                  "statement would silently never apply; compute the value with rules, or pass --allow-scripts "
-                  "with the #script that defines it");
+            .note(
+                "without a #script, clingo makes '@f(...)' undefined and the literal holding it false, so the "
+                "statement would silently never apply; compute the value with rules, or pass --allow-scripts "
+                "with the #script that defines it");
         return;  // its arguments are not looked at: the statement is refused already
       }
       for (const ir::Term& a : t.args) visit(a);
@@ -341,9 +350,9 @@ class FileParseRun {
     if (options_.dialect == Dialect::Auto) return;
     for (const auto& u : uses) {
       if (frontendSupports(options_.dialect, u.feature)) continue;
-      auto& d = diagnostics_.report(DiagId::DialectFeature, u.range,
-                                    fmt::format("{} is not {} syntax", featureName(u.feature),
-                                                dialectDisplayName(options_.dialect)));
+      auto& d = diagnostics_.report(
+          DiagId::DialectFeature, u.range,
+          fmt::format("{} is not {} syntax", featureName(u.feature), dialectDisplayName(options_.dialect)));
       d.note(dialectAdvice(u.feature, options_.dialect));
     }
   }
@@ -392,9 +401,9 @@ class FileParseRun {
       }
     }
     if (!resolved) {
-      refuse(fmt::format("'#include \"{}\"' is refused: the file is not inside an --include-path directory",
-                         include.path),
-             "move the file into an allowed directory or pass its directory with --include-path");
+      refuse(
+          fmt::format("'#include \"{}\"' is refused: the file is not inside an --include-path directory", include.path),
+          "move the file into an allowed directory or pass its directory with --include-path");
       return;
     }
     if (!options_.resolve_includes) {
@@ -409,15 +418,17 @@ class FileParseRun {
       return;
     }
     if (include_stack_.size() >= kMaxIncludeDepth) {
-      diagnostics_.report(DiagId::LimitExceeded, where,
-                          fmt::format("#include is nested deeper than {} files", kMaxIncludeDepth))
+      diagnostics_
+          .report(DiagId::LimitExceeded, where,
+                  fmt::format("#include is nested deeper than {} files", kMaxIncludeDepth))
           .note("flatten the includes");
       return;
     }
     ReadResult content = readInputFile(key, "the included file");
     if (!content.ok()) {
-      diagnostics_.report(content.status == ReadStatus::TooLarge ? DiagId::LimitExceeded : DiagId::IoError, where,
-                          content.message)
+      diagnostics_
+          .report(content.status == ReadStatus::TooLarge ? DiagId::LimitExceeded : DiagId::IoError, where,
+                  content.message)
           .note("check that the file exists, is a regular file and is readable");
       return;
     }
@@ -442,8 +453,8 @@ class FileParseRun {
 
 }  // namespace
 
-ParseSummary parseBuffer(FileId file, SourceManager& sources, DiagnosticEngine& diagnostics, const ParseOptions& options,
-                         const StatementSink& sink) {
+ParseSummary parseBuffer(FileId file, SourceManager& sources, DiagnosticEngine& diagnostics,
+                         const ParseOptions& options, const StatementSink& sink) {
   std::size_t errors_before = diagnostics.errorCount();
   FileParseRun run(sources, diagnostics, options, sink);
   run.parseFile(file);
@@ -464,9 +475,10 @@ ParseSummary parseBuffer(FileId file, SourceManager& sources, DiagnosticEngine& 
             break;
           }
         }
-      diagnostics.report(DiagId::DialectInferred, where,
-                         fmt::format("--from auto: reading the input as {}: {}", dialectDisplayName(guess.dialect),
-                                     guess.reason))
+      diagnostics
+          .report(
+              DiagId::DialectInferred, where,
+              fmt::format("--from auto: reading the input as {}: {}", dialectDisplayName(guess.dialect), guess.reason))
           .note(fmt::format("pass --from {} to choose the dialect explicitly", dialectName(guess.dialect)));
     }
   }
@@ -474,8 +486,8 @@ ParseSummary parseBuffer(FileId file, SourceManager& sources, DiagnosticEngine& 
   return summary;
 }
 
-ir::Program parseProgram(FileId file, SourceManager& sources, DiagnosticEngine& diagnostics, const ParseOptions& options,
-                         ParseSummary* summary) {
+ir::Program parseProgram(FileId file, SourceManager& sources, DiagnosticEngine& diagnostics,
+                         const ParseOptions& options, ParseSummary* summary) {
   ir::Program program;
   ParseSummary result = parseBuffer(file, sources, diagnostics, options, [&](ir::Statement&& statement) {
     program.features.merge(statement.features);

@@ -12,10 +12,10 @@
 namespace humanav::frontend {
 
 struct ParseOptions {
-  Dialect dialect = Dialect::Auto;          // --from
-  bool allow_scripts = false;               // --allow-scripts: keep #script blocks instead of refusing them
-  std::vector<std::string> include_paths;   // --include-path: #include is refused outside these
-  bool resolve_includes = true;             // read allowed #include files and parse them in place
+  Dialect dialect = Dialect::Auto;         // --from
+  bool allow_scripts = false;              // --allow-scripts: keep #script blocks instead of refusing them
+  std::vector<std::string> include_paths;  // --include-path: #include is refused outside these
+  bool resolve_includes = true;            // read allowed #include files and parse them in place
   // Deeper nesting is refused with [limit-exceeded]. ANTLR recurses a few frames per level: 200
   // levels stay far inside an 8 MiB stack even under AddressSanitizer (1000 did not).
   std::size_t max_nesting = 200;
@@ -23,9 +23,9 @@ struct ParseOptions {
 };
 
 struct ParseSummary {
-  Dialect dialect = Dialect::Auto;   // the dialect the text was read as (what auto chose)
+  Dialect dialect = Dialect::Auto;  // the dialect the text was read as (what auto chose)
   std::size_t statements = 0;
-  bool ok = true;                    // no errors
+  bool ok = true;  // no errors
 };
 
 // Receives statements one at a time, in source order, so that large inputs need not be kept.
@@ -43,7 +43,7 @@ ir::Program parseProgram(FileId file, SourceManager& sources, DiagnosticEngine& 
 // Chooses a dialect from the features a program used (for --from auto), with the reason.
 struct DialectGuess {
   Dialect dialect = Dialect::Clingo;
-  std::string reason;  // e.g. "uses disjunction 'v' and #maxint (DLV)"
+  std::string reason;         // e.g. "uses disjunction 'v' and #maxint (DLV)"
   bool by_file_name = false;  // the file name broke a tie
 };
 // `file_name` breaks a tie between dialects that fit equally well: `.lp` clingo, `.dl`/`.dlv` DLV,

@@ -30,10 +30,20 @@ std::size_t utf8Length(std::string_view text, std::size_t i) {
   std::uint32_t min_value;
   std::uint32_t value;
   if (c < 0x80) return 1;
-  if ((c & 0xE0) == 0xC0) { length = 2; min_value = 0x80; value = c & 0x1F; }
-  else if ((c & 0xF0) == 0xE0) { length = 3; min_value = 0x800; value = c & 0x0F; }
-  else if ((c & 0xF8) == 0xF0) { length = 4; min_value = 0x10000; value = c & 0x07; }
-  else return 0;
+  if ((c & 0xE0) == 0xC0) {
+    length = 2;
+    min_value = 0x80;
+    value = c & 0x1F;
+  } else if ((c & 0xF0) == 0xE0) {
+    length = 3;
+    min_value = 0x800;
+    value = c & 0x0F;
+  } else if ((c & 0xF8) == 0xF0) {
+    length = 4;
+    min_value = 0x10000;
+    value = c & 0x07;
+  } else
+    return 0;
   if (i + length > text.size()) return 0;
   for (std::size_t k = 1; k < length; ++k) {
     if ((byte(i + k) & 0xC0) != 0x80) return 0;
@@ -52,8 +62,9 @@ bool validateText(std::string_view text, FileId file, DiagnosticEngine& diagnost
       // Only NUL marks binary data: DLV2's own tests put other control bytes into strings.
       if (c == 0) {
         auto offset = static_cast<std::uint32_t>(i);
-        diagnostics.report(DiagId::BinaryInput, SourceRange{file, offset, offset + 1},
-                           "the input contains a NUL byte; expected ASP source text (is this a binary file?)")
+        diagnostics
+            .report(DiagId::BinaryInput, SourceRange{file, offset, offset + 1},
+                    "the input contains a NUL byte; expected ASP source text (is this a binary file?)")
             .note("give humanav a text file holding ASP rules");
         return false;
       }
@@ -63,8 +74,9 @@ bool validateText(std::string_view text, FileId file, DiagnosticEngine& diagnost
     std::size_t length = utf8Length(text, i);
     if (length == 0) {
       auto offset = static_cast<std::uint32_t>(i);
-      diagnostics.report(DiagId::InvalidUtf8, SourceRange{file, offset, offset + 1},
-                         fmt::format("byte 0x{:02X} is not valid UTF-8; expected a UTF-8 encoded file", c))
+      diagnostics
+          .report(DiagId::InvalidUtf8, SourceRange{file, offset, offset + 1},
+                  fmt::format("byte 0x{:02X} is not valid UTF-8; expected a UTF-8 encoded file", c))
           .note("convert the file to UTF-8 (e.g. with iconv) or remove the byte");
       return false;
     }
@@ -73,8 +85,8 @@ bool validateText(std::string_view text, FileId file, DiagnosticEngine& diagnost
   return true;
 }
 
-StatementScanner::StatementScanner(std::string_view text, FileId file, Dialect dialect,
-                                   DiagnosticEngine& diagnostics, ScannerLimits limits)
+StatementScanner::StatementScanner(std::string_view text, FileId file, Dialect dialect, DiagnosticEngine& diagnostics,
+                                   ScannerLimits limits)
     : text_(text), file_(file), dialect_(dialect), diagnostics_(diagnostics), limits_(limits) {
   if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;  // a UTF-8 byte order mark is not code
 }
@@ -90,10 +102,17 @@ bool StatementScanner::skipBlockComment() {
   std::uint32_t p = pos_;
   const auto n = static_cast<std::uint32_t>(text_.size());
   while (p + 1 < n) {
-    if (text_[p] == '%' && text_[p + 1] == '*') { ++depth; p += 2; continue; }
+    if (text_[p] == '%' && text_[p + 1] == '*') {
+      ++depth;
+      p += 2;
+      continue;
+    }
     if (text_[p] == '*' && text_[p + 1] == '%') {
       p += 2;
-      if (--depth == 0) { pos_ = p; return true; }
+      if (--depth == 0) {
+        pos_ = p;
+        return true;
+      }
       continue;
     }
     ++p;
@@ -115,7 +134,10 @@ bool StatementScanner::skipSpaceAndComments(ScannedStatement& out) {
       ++pos_;
       continue;
     }
-    if (isSpace(c)) { ++pos_; continue; }
+    if (isSpace(c)) {
+      ++pos_;
+      continue;
+    }
     if (c == '#' && pos_ + 1 < n && text_[pos_ + 1] == '!' && (pos_ == 0 || text_[pos_ - 1] == '\n')) {
       while (pos_ < n && text_[pos_] != '\n') ++pos_;  // clingo: a `#!` line (a shebang) is a comment
       continue;
@@ -131,8 +153,9 @@ bool StatementScanner::skipSpaceAndComments(ScannedStatement& out) {
         continue;
       }
       if (dialect_ != Dialect::Auto) {
-        diagnostics_.report(DiagId::UnterminatedComment, range(start, start + 2),
-                            "block comment '%*' is never closed; expected '*%' before the end of the file")
+        diagnostics_
+            .report(DiagId::UnterminatedComment, range(start, start + 2),
+                    "block comment '%*' is never closed; expected '*%' before the end of the file")
             .note("close the comment with '*%', or start each comment line with '%' only");
         pos_ = n;
         return false;
@@ -176,8 +199,9 @@ bool StatementScanner::scanScript(ScannedStatement& out, std::uint32_t start) {
   while (true) {
     std::size_t found = text_.find("#end", search);
     if (found == std::string_view::npos) {
-      diagnostics_.report(DiagId::SyntaxError, out.script_header,
-                          "'#script' block is never closed; expected '#end.' before the end of the file")
+      diagnostics_
+          .report(DiagId::SyntaxError, out.script_header,
+                  "'#script' block is never closed; expected '#end.' before the end of the file")
           .note("end the script block with a line '#end.'");
       out.kind = ScannedStatement::Kind::Refused;
       out.begin = start;
@@ -225,9 +249,9 @@ bool StatementScanner::next(ScannedStatement& out) {
   bool refused = false;
   auto overLimit = [&](std::uint32_t at, std::string_view what) {
     if (refused) return;
-    diagnostics_.report(DiagId::LimitExceeded, range(at, at + 1),
-                        fmt::format("{} nested deeper than the limit of {} levels (max_nesting)", what,
-                                    limits_.max_nesting))
+    diagnostics_
+        .report(DiagId::LimitExceeded, range(at, at + 1),
+                fmt::format("{} nested deeper than the limit of {} levels (max_nesting)", what, limits_.max_nesting))
         .note("split the term into smaller parts, or raise the limit if the input is trusted");
     refused = true;
   };
@@ -241,13 +265,20 @@ bool StatementScanner::next(ScannedStatement& out) {
       bool closed = false;
       while (p < n && text_[p] != '\n') {
         if (static_cast<unsigned char>(text_[p]) >= 0x80) out.non_ascii = true;
-        if (text_[p] == '\\' && escapes && p + 1 < n && text_[p + 1] != '\n') { p += 2; continue; }
-        if (text_[p] == '"') { closed = true; break; }
+        if (text_[p] == '\\' && escapes && p + 1 < n && text_[p + 1] != '\n') {
+          p += 2;
+          continue;
+        }
+        if (text_[p] == '"') {
+          closed = true;
+          break;
+        }
         ++p;
       }
       if (!closed) {
-        diagnostics_.report(DiagId::UnterminatedString, range(quote, quote + 1),
-                            "string literal is never closed; expected '\"' before the end of the line")
+        diagnostics_
+            .report(DiagId::UnterminatedString, range(quote, quote + 1),
+                    "string literal is never closed; expected '\"' before the end of the line")
             .note("close the string with '\"' on the same line (write \\\" for a quote inside it)");
         refused = true;
         break;  // the statement ends with the line: the next line starts afresh
@@ -266,8 +297,9 @@ bool StatementScanner::next(ScannedStatement& out) {
           continue;
         }
         if (dialect_ != Dialect::Auto) {
-          diagnostics_.report(DiagId::UnterminatedComment, range(comment_start, comment_start + 2),
-                              "block comment '%*' is never closed; expected '*%' before the end of the file")
+          diagnostics_
+              .report(DiagId::UnterminatedComment, range(comment_start, comment_start + 2),
+                      "block comment '%*' is never closed; expected '*%' before the end of the file")
               .note("close the comment with '*%', or start each comment line with '%' only");
           out.kind = ScannedStatement::Kind::Refused;
           out.end = n;
@@ -292,21 +324,33 @@ bool StatementScanner::next(ScannedStatement& out) {
     } else if (c == ')' || c == ']' || c == '}') {
       if (depth > 0) --depth;
     } else if (c == '.') {
-      if (p + 1 < n && text_[p + 1] == '.') { p += 2; continue; }
+      if (p + 1 < n && text_[p + 1] == '.') {
+        p += 2;
+        continue;
+      }
       bool space_after = p + 1 >= n || isSpace(text_[p + 1]) || text_[p + 1] == '%';
-      if (depth == 0 || space_after) { ++p; terminated = true; break; }
+      if (depth == 0 || space_after) {
+        ++p;
+        terminated = true;
+        break;
+      }
     } else if (c == '?' && depth == 0) {
       std::uint32_t q = p + 1;
       while (q < n && (text_[q] == ' ' || text_[q] == '\t' || text_[q] == '\r')) ++q;
-      if (q >= n || text_[q] == '\n' || text_[q] == '%') { ++p; terminated = true; break; }
+      if (q >= n || text_[q] == '\n' || text_[q] == '%') {
+        ++p;
+        terminated = true;
+        break;
+      }
     } else if (c == '\n') {
       out.line_breaks.push_back(p);
     }
     ++p;
     if (p - start > limits_.max_statement_bytes && !refused) {
-      diagnostics_.report(DiagId::LimitExceeded, range(start, start + 1),
-                          fmt::format("this statement is longer than the limit of {} bytes (max_statement_bytes)",
-                                      limits_.max_statement_bytes))
+      diagnostics_
+          .report(DiagId::LimitExceeded, range(start, start + 1),
+                  fmt::format("this statement is longer than the limit of {} bytes (max_statement_bytes)",
+                              limits_.max_statement_bytes))
           .note("split it into several statements, or check for a missing '.'");
       refused = true;
     }
@@ -333,7 +377,8 @@ bool StatementScanner::next(ScannedStatement& out) {
   } else {
     out.text = text_.substr(out.begin, out.end - out.begin);
   }
-  if (refused) out.kind = ScannedStatement::Kind::Refused;
+  if (refused)
+    out.kind = ScannedStatement::Kind::Refused;
   else if (!terminated) {
     if (trim(out.text).empty()) return false;
     out.kind = ScannedStatement::Kind::Incomplete;

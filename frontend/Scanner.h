@@ -33,11 +33,11 @@ struct ScannedStatement {
   // Points into the buffer when the statement holds no comment, otherwise into `storage`.
   std::string_view text;
   std::string storage;
-  std::vector<std::string> comments;          // `%` lines directly above, without the `%`
-  std::vector<std::uint32_t> line_breaks;     // offsets of newlines outside strings and comments (for recovery)
-  bool block_comment = false;                 // a `%* ... *%` comment was seen before or inside it
-  bool annotation = false;                    // a DLV2 `%@` annotation was seen before it
-  bool non_ascii = false;                     // holds bytes >= 0x80 (ANTLR counts code points)
+  std::vector<std::string> comments;       // `%` lines directly above, without the `%`
+  std::vector<std::uint32_t> line_breaks;  // offsets of newlines outside strings and comments (for recovery)
+  bool block_comment = false;              // a `%* ... *%` comment was seen before or inside it
+  bool annotation = false;                 // a DLV2 `%@` annotation was seen before it
+  bool non_ascii = false;                  // holds bytes >= 0x80 (ANTLR counts code points)
   // For Script: the language and the code between the header and `#end.`.
   std::string_view script_language;
   std::string_view script_code;

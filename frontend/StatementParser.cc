@@ -54,7 +54,10 @@ class FirstErrorListener : public antlr4::BaseErrorListener {
       }
     }
   }
-  void clear() { seen = false; expected.clear(); }
+  void clear() {
+    seen = false;
+    expected.clear();
+  }
 
   bool seen = false;
   std::size_t offending_type = 0;
@@ -195,25 +198,27 @@ void StatementParser::Impl::describeProblem() {
   }
   problem.names_expected = !expected.empty();
   if (problem.at_end) {
-    problem.message = expected.empty() ? "unexpected end of statement" : "unexpected end of statement, expected " + expected;
+    problem.message =
+        expected.empty() ? "unexpected end of statement" : "unexpected end of statement, expected " + expected;
     problem.note = "the statement is incomplete; finish it before its final '.'";
   } else if (listener.offending_type == AspLexer::UNKNOWN_CHAR) {
     problem.message = fmt::format("unexpected character '{}'{}", listener.offending_text,
                                   expected.empty() ? "" : ", expected " + expected);
     problem.note = "ASP does not use this character outside strings and comments; remove it";
   } else {
-    problem.message = fmt::format("unexpected {}{}",
-                                  listener.offending_type == AspLexer::IDENT || listener.offending_type == AspLexer::VARIABLE ||
-                                          listener.offending_type == AspLexer::NUMBER
-                                      ? fmt::format("{} '{}'",
-                                                    listener.offending_type == AspLexer::IDENT      ? "identifier"
-                                                    : listener.offending_type == AspLexer::VARIABLE ? "variable"
-                                                                                                   : "number",
-                                                    listener.offending_text)
-                                      : fmt::format("'{}'", listener.offending_text),
-                                  expected.empty() ? "" : ", expected " + expected);
-    problem.note = expected.empty() ? "check the statement against the ASP syntax near this point"
-                                    : "write " + expected + " here";
+    problem.message =
+        fmt::format("unexpected {}{}",
+                    listener.offending_type == AspLexer::IDENT || listener.offending_type == AspLexer::VARIABLE ||
+                            listener.offending_type == AspLexer::NUMBER
+                        ? fmt::format("{} '{}'",
+                                      listener.offending_type == AspLexer::IDENT      ? "identifier"
+                                      : listener.offending_type == AspLexer::VARIABLE ? "variable"
+                                                                                      : "number",
+                                      listener.offending_text)
+                        : fmt::format("'{}'", listener.offending_text),
+                    expected.empty() ? "" : ", expected " + expected);
+    problem.note =
+        expected.empty() ? "check the statement against the ASP syntax near this point" : "write " + expected + " here";
   }
 }
 
@@ -236,8 +241,10 @@ class Builder {
       ir::Statement statement = buildStatement(tree->statement());
       statement.range = statement_range;
       statement.features = features_;
-      if (argument_pools_.empty()) result.statements.push_back(std::move(statement));
-      else result.statements = unpoolStatement(std::move(statement));
+      if (argument_pools_.empty())
+        result.statements.push_back(std::move(statement));
+      else
+        result.statements = unpoolStatement(std::move(statement));
     } catch (const StatementDropped&) {
     }
     result.uses = std::move(uses_);
@@ -250,8 +257,8 @@ class Builder {
   SourceRange range(ParserRuleContext* ctx) const {
     if (!ctx || !ctx->start) return statement_range_;
     std::size_t start = ctx->start->getStartIndex();
-    std::size_t stop = ctx->stop && ctx->stop->getTokenIndex() >= ctx->start->getTokenIndex() ? ctx->stop->getStopIndex()
-                                                                                            : start - 1;
+    std::size_t stop =
+        ctx->stop && ctx->stop->getTokenIndex() >= ctx->start->getTokenIndex() ? ctx->stop->getStopIndex() : start - 1;
     return p_.tokenRange(start, stop);
   }
   SourceRange range(TerminalNode* node) const {
@@ -348,9 +355,12 @@ class Builder {
       ir::Term* slot = &weak.weight;
       for (auto* child : colon->children) {
         if (auto* term = dynamic_cast<P::TermContext*>(child)) {
-          if (slot == &weak.weight) weak.weight = buildTerm(term);
-          else weak.level = buildTerm(term);
-        } else if (auto* node = dynamic_cast<TerminalNode*>(child); node && node->getSymbol()->getType() == AspLexer::COLON) {
+          if (slot == &weak.weight)
+            weak.weight = buildTerm(term);
+          else
+            weak.level = buildTerm(term);
+        } else if (auto* node = dynamic_cast<TerminalNode*>(child);
+                   node && node->getSymbol()->getType() == AspLexer::COLON) {
           slot = nullptr;
         }
       }
@@ -395,9 +405,12 @@ class Builder {
   }
 
   void buildDisjunctionSeparator(P::DisjunctionSeparatorContext* ctx) {
-    if (ctx->BAR()) use(Feature::DisjunctionBar, range(ctx));
-    else if (ctx->SEMICOLON()) use(Feature::DisjunctionSemicolon, range(ctx));
-    else use(Feature::DisjunctionV, range(ctx));
+    if (ctx->BAR())
+      use(Feature::DisjunctionBar, range(ctx));
+    else if (ctx->SEMICOLON())
+      use(Feature::DisjunctionSemicolon, range(ctx));
+    else
+      use(Feature::DisjunctionV, range(ctx));
   }
 
   ir::Literal buildHeadLiteral(P::HeadLiteralContext* ctx) {
@@ -487,7 +500,8 @@ class Builder {
     head.left = buildLeftGuard(ctx->leftGuard());
     head.right = buildRightGuard(ctx->rightGuard());
     if (auto* elements = ctx->headAggregateElements())
-      for (auto* e : elements->headAggregateElement()) head.head_aggregate_elements.push_back(buildHeadAggregateElement(e));
+      for (auto* e : elements->headAggregateElement())
+        head.head_aggregate_elements.push_back(buildHeadAggregateElement(e));
   }
 
   ir::HeadAggregateElement buildHeadAggregateElement(P::HeadAggregateElementContext* ctx) {
@@ -625,16 +639,17 @@ class Builder {
         in_atom_arguments_ = true;
         auto* pool = ctx->argumentPool();
         // Only the atom's own argument list may be a pool of argument lists.
-        if (pool->terms().size() > 1) atom.args = buildArguments(pool, atom.range);
+        if (pool->terms().size() > 1)
+          atom.args = buildArguments(pool, atom.range);
         else {
           in_atom_arguments_ = false;
           atom.args = buildTerms(pool->terms(0));
         }
         in_atom_arguments_ = false;
-      }
-      else drop(DiagId::SyntaxError, atom.range,
-                fmt::format("'{}()' has empty parentheses; expected at least one argument", atom.predicate.str()),
-                fmt::format("write '{}' for an atom without arguments", atom.predicate.str()));
+      } else
+        drop(DiagId::SyntaxError, atom.range,
+             fmt::format("'{}()' has empty parentheses; expected at least one argument", atom.predicate.str()),
+             fmt::format("write '{}' for an atom without arguments", atom.predicate.str()));
     }
     return atom;
   }
@@ -684,14 +699,42 @@ class Builder {
     SourceRange where = range(ctx);
     std::size_t min_arity = 3, max_arity = 3;
     switch (name->start->getType()) {
-      case AspLexer::INT_BUILTIN: builtin.kind = ir::BuiltinKind::Int; min_arity = max_arity = 1; use(Feature::IntBuiltin, where); break;
-      case AspLexer::SUCC: builtin.kind = ir::BuiltinKind::Succ; min_arity = max_arity = 2; use(Feature::SuccPrec, where); break;
-      case AspLexer::PREC: builtin.kind = ir::BuiltinKind::Prec; min_arity = max_arity = 2; use(Feature::SuccPrec, where); break;
-      case AspLexer::MOD_BUILTIN: builtin.kind = ir::BuiltinKind::Mod; use(Feature::ModBuiltin, where); break;
-      case AspLexer::ABSDIFF: builtin.kind = ir::BuiltinKind::Absdiff; use(Feature::AbsdiffBuiltin, where); break;
-      case AspLexer::RAND: builtin.kind = ir::BuiltinKind::Rand; min_arity = 1; use(Feature::RandBuiltin, where); break;
-      case AspLexer::PLUS: builtin.kind = ir::BuiltinKind::Plus; use(Feature::ArithmeticPredicate, where); break;
-      default: builtin.kind = ir::BuiltinKind::Times; use(Feature::ArithmeticPredicate, where); break;
+      case AspLexer::INT_BUILTIN:
+        builtin.kind = ir::BuiltinKind::Int;
+        min_arity = max_arity = 1;
+        use(Feature::IntBuiltin, where);
+        break;
+      case AspLexer::SUCC:
+        builtin.kind = ir::BuiltinKind::Succ;
+        min_arity = max_arity = 2;
+        use(Feature::SuccPrec, where);
+        break;
+      case AspLexer::PREC:
+        builtin.kind = ir::BuiltinKind::Prec;
+        min_arity = max_arity = 2;
+        use(Feature::SuccPrec, where);
+        break;
+      case AspLexer::MOD_BUILTIN:
+        builtin.kind = ir::BuiltinKind::Mod;
+        use(Feature::ModBuiltin, where);
+        break;
+      case AspLexer::ABSDIFF:
+        builtin.kind = ir::BuiltinKind::Absdiff;
+        use(Feature::AbsdiffBuiltin, where);
+        break;
+      case AspLexer::RAND:
+        builtin.kind = ir::BuiltinKind::Rand;
+        min_arity = 1;
+        use(Feature::RandBuiltin, where);
+        break;
+      case AspLexer::PLUS:
+        builtin.kind = ir::BuiltinKind::Plus;
+        use(Feature::ArithmeticPredicate, where);
+        break;
+      default:
+        builtin.kind = ir::BuiltinKind::Times;
+        use(Feature::ArithmeticPredicate, where);
+        break;
     }
     builtin.args = buildTerms(ctx->terms());
     if (builtin.args.size() < min_arity || builtin.args.size() > max_arity)
@@ -1016,17 +1059,27 @@ class Builder {
     int radix = 10;
     std::string_view digits = text;
     switch (ctx->start->getType()) {
-      case AspLexer::HEX_NUMBER: radix = 16; digits.remove_prefix(2); break;
-      case AspLexer::OCT_NUMBER: radix = 8; digits.remove_prefix(2); break;
-      case AspLexer::BIN_NUMBER: radix = 2; digits.remove_prefix(2); break;
+      case AspLexer::HEX_NUMBER:
+        radix = 16;
+        digits.remove_prefix(2);
+        break;
+      case AspLexer::OCT_NUMBER:
+        radix = 8;
+        digits.remove_prefix(2);
+        break;
+      case AspLexer::BIN_NUMBER:
+        radix = 2;
+        digits.remove_prefix(2);
+        break;
       default: break;
     }
     if (radix != 10) use(Feature::NonDecimalNumber, where);
     std::int64_t value = 0;
     auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value, radix);
     if (error != std::errc() || end != digits.data() + digits.size())
-      drop(DiagId::LimitExceeded, where, fmt::format("the integer {} is too large; expected at most {}", text,
-                                                     std::numeric_limits<std::int64_t>::max()),
+      drop(DiagId::LimitExceeded, where,
+           fmt::format("the integer {} is too large; expected at most {}", text,
+                       std::numeric_limits<std::int64_t>::max()),
            "use a smaller number (clingo computes with 32-bit integers)");
     return ir::Term::integer(value, where);
   }
@@ -1067,7 +1120,9 @@ class Builder {
     return signature;
   }
 
-  std::vector<ir::Literal> optionalBody(P::BodyContext* ctx) { return ctx ? buildBody(ctx) : std::vector<ir::Literal>{}; }
+  std::vector<ir::Literal> optionalBody(P::BodyContext* ctx) {
+    return ctx ? buildBody(ctx) : std::vector<ir::Literal>{};
+  }
 
   ir::Statement buildDirective(P::DirectiveContext* ctx) {
     SourceRange where = range(ctx);
@@ -1100,8 +1155,10 @@ class Builder {
       constant.value = buildTerm(c->term());
       if (c->identifier(1)) {
         std::string modifier = c->identifier(1)->getText();
-        if (modifier == "default") constant.modifier = ir::ConstModifier::Default;
-        else if (modifier == "override") constant.modifier = ir::ConstModifier::Override;
+        if (modifier == "default")
+          constant.modifier = ir::ConstModifier::Default;
+        else if (modifier == "override")
+          constant.modifier = ir::ConstModifier::Override;
         else
           drop(DiagId::SyntaxError, range(c->identifier(1)),
                fmt::format("unknown #const modifier '{}'; expected 'default' or 'override'", modifier));
@@ -1120,7 +1177,8 @@ class Builder {
     if (auto* c = dynamic_cast<P::IncludeDirectiveContext*>(ctx)) {
       use(Feature::Include, where);
       ir::Include include;
-      if (c->STRING()) include.path = buildString(c->STRING()).name.str();
+      if (c->STRING())
+        include.path = buildString(c->STRING()).name.str();
       else {
         include.path = c->identifier()->getText();
         include.system = true;
@@ -1215,15 +1273,15 @@ class Builder {
     auto* c = dynamic_cast<P::UnknownDirectiveContext*>(ctx);
     std::string name = c->HASH_WORD()->getText();
     SourceRange keyword = range(c->HASH_WORD());
-    static const char* const kDataSources[] = {"#import_sql", "#export_sql", "#import_local_sparql",
-                                               "#import_remote_sparql", "#import", "#export", "#propagator"};
+    static const char* const kDataSources[] = {
+        "#import_sql", "#export_sql", "#import_local_sparql", "#import_remote_sparql",
+        "#import",     "#export",     "#propagator"};
     for (const char* source : kDataSources)
       if (name == source)
         drop(DiagId::UnsupportedConstruct, keyword,
              fmt::format("'{}' (a DLV/DLV2 external data source) is not supported", name),
              "load the data as facts instead");
-    if (name == "#end")
-      drop(DiagId::SyntaxError, keyword, "'#end.' without a '#script' block before it", "remove it");
+    if (name == "#end") drop(DiagId::SyntaxError, keyword, "'#end.' without a '#script' block before it", "remove it");
     drop(DiagId::SyntaxError, keyword, fmt::format("unknown directive '{}'", name),
          "expected one of #show, #const, #include, #program, #external, #minimize, #maximize, #heuristic, "
          "#defined, #project, #edge, #maxint, or an aggregate (#count, #sum, #min, #max)");

@@ -19,7 +19,7 @@ struct SyntaxProblem {
   SourceRange range;
   std::string message;
   std::string note;
-  bool at_end = false;  // the statement ended where more was expected
+  bool at_end = false;          // the statement ended where more was expected
   bool names_expected = false;  // the message says what was expected
 };
 
@@ -30,7 +30,7 @@ struct BuiltStatement {
   // Empty when the statement was refused (diagnosed). More than one when a pool over several
   // arguments (`p(1,2;3,4)`) was expanded, as clingo does, into one statement per alternative.
   std::vector<ir::Statement> statements;
-  std::vector<FeatureUse> uses;            // first use of each feature in the statement
+  std::vector<FeatureUse> uses;  // first use of each feature in the statement
 };
 
 class StatementParser {

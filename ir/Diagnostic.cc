@@ -129,8 +129,10 @@ void DiagnosticEngine::flush() {
     SourceRange r = sources_.spelling(d.range);
     return std::make_tuple(r.file, r.begin, r.end, static_cast<int>(d.diag), d.message);
   };
-  std::stable_sort(ready.begin(), ready.end(), [&](const Diagnostic& a, const Diagnostic& b) { return key(a) < key(b); });
-  ready.erase(std::unique(ready.begin(), ready.end(), [&](const Diagnostic& a, const Diagnostic& b) { return key(a) == key(b); }),
+  std::stable_sort(ready.begin(), ready.end(),
+                   [&](const Diagnostic& a, const Diagnostic& b) { return key(a) < key(b); });
+  ready.erase(std::unique(ready.begin(), ready.end(),
+                          [&](const Diagnostic& a, const Diagnostic& b) { return key(a) == key(b); }),
               ready.end());
   std::size_t errors_kept = 0;
   for (const Diagnostic& d : ready) {
@@ -157,7 +159,8 @@ static std::string locationText(const SourceManager& sources, const SourceRange&
   // Like clingo: the end column is exclusive (`1:1-11` spans columns 1 to 10).
   PresumedLocation e = sources.presumed(range.file, range.end);
   if (!b.valid()) return "";
-  if (!e.valid() || (e.line == b.line && e.column <= b.column)) return fmt::format("{}:{}:{}", b.file, b.line, b.column);
+  if (!e.valid() || (e.line == b.line && e.column <= b.column))
+    return fmt::format("{}:{}:{}", b.file, b.line, b.column);
   if (e.line == b.line) return fmt::format("{}:{}:{}-{}", b.file, b.line, b.column, e.column);
   return fmt::format("{}:{}:{}-{}:{}", b.file, b.line, b.column, e.line, e.column);
 }
@@ -200,7 +203,8 @@ std::size_t displayWidth(std::string_view text) {
 
 // Back to the start of a UTF-8 sequence (a window must not begin inside one).
 std::size_t sequenceStart(std::string_view text, std::size_t at) {
-  for (int back = 0; back < 3 && at > 0 && at < text.size() && (static_cast<unsigned char>(text[at]) & 0xc0) == 0x80; ++back)
+  for (int back = 0; back < 3 && at > 0 && at < text.size() && (static_cast<unsigned char>(text[at]) & 0xc0) == 0x80;
+       ++back)
     --at;
   return at;
 }
@@ -213,8 +217,10 @@ std::string printable(std::string_view text, bool keep_newlines) {
   for (std::size_t i = 0; i < text.size();) {
     Unit unit = unitAt(text, i, true);
     if (keep_newlines && text[i] == '\n') unit.escaped = false;
-    if (unit.escaped) appendEscaped(out, text.substr(i, unit.bytes));
-    else out.append(text.substr(i, unit.bytes));
+    if (unit.escaped)
+      appendEscaped(out, text.substr(i, unit.bytes));
+    else
+      out.append(text.substr(i, unit.bytes));
     i += unit.bytes;
   }
   return out;
@@ -227,8 +233,8 @@ static void printSnippet(std::ostream& out, const SourceManager& sources, const 
   std::string_view text = sources.lineText(spelled.file, line);
   std::string_view all = sources.text(spelled.file);
   // Where the shown line starts in the buffer (after a byte-order mark on line 1).
-  std::uint32_t line_begin = text.empty() ? sources.lineStart(spelled.file, line)
-                                          : static_cast<std::uint32_t>(text.data() - all.data());
+  std::uint32_t line_begin =
+      text.empty() ? sources.lineStart(spelled.file, line) : static_cast<std::uint32_t>(text.data() - all.data());
   constexpr std::size_t kMaxShown = 200;  // a 50 MB line is not printed whole
   std::size_t column = spelled.begin > line_begin ? spelled.begin - line_begin : 0;
   column = std::min(column, text.size());
@@ -237,8 +243,8 @@ static void printSnippet(std::ostream& out, const SourceManager& sources, const 
   if (window_end < text.size()) window_end = sequenceStart(text, window_end);
   std::string_view shown = text.substr(window_start, window_end - window_start);
   std::string gutter = fmt::format("{:>5}", line);
-  out << gutter << " | " << (window_start > 0 ? "..." : "") << printable(shown) << (window_end < text.size() ? "..." : "")
-      << "\n";
+  out << gutter << " | " << (window_start > 0 ? "..." : "") << printable(shown)
+      << (window_end < text.size() ? "..." : "") << "\n";
   std::string caret(gutter.size(), ' ');
   caret += " | ";
   if (window_start > 0) caret += "   ";
@@ -246,12 +252,15 @@ static void printSnippet(std::ostream& out, const SourceManager& sources, const 
   // (escaped ones included) is as wide as it is printed.
   for (std::size_t i = window_start; i < column;) {
     Unit unit = unitAt(text, i, true);
-    if (text[i] == '\t') caret += '\t';
-    else caret.append(unit.escaped ? 4 * unit.bytes : 1, ' ');
+    if (text[i] == '\t')
+      caret += '\t';
+    else
+      caret.append(unit.escaped ? 4 * unit.bytes : 1, ' ');
     i += unit.bytes;
   }
   caret += '^';
-  std::size_t underline_end = std::min<std::size_t>(spelled.end > line_begin ? spelled.end - line_begin : 0, window_end);
+  std::size_t underline_end =
+      std::min<std::size_t>(spelled.end > line_begin ? spelled.end - line_begin : 0, window_end);
   if (underline_end > column) {
     std::size_t first = column + unitAt(text, column, true).bytes;
     if (underline_end > first) caret.append(displayWidth(text.substr(first, underline_end - first)), '~');
@@ -264,7 +273,9 @@ void TextDiagnosticConsumer::handle(const Diagnostic& d, const SourceManager& so
   const char* start = "";
   const char* end = "";
   if (color_) {
-    start = d.severity >= Severity::Error ? "\033[1;31m" : d.severity == Severity::Warning ? "\033[1;35m" : "\033[1;36m";
+    start = d.severity >= Severity::Error     ? "\033[1;31m"
+            : d.severity == Severity::Warning ? "\033[1;35m"
+                                              : "\033[1;36m";
     end = "\033[0m";
   }
   // Everything that can hold input bytes (file names, messages quoting the input, the source line,
@@ -279,11 +290,13 @@ void TextDiagnosticConsumer::handle(const Diagnostic& d, const SourceManager& so
   }
   for (const FixIt& f : d.fixits) {
     if (f.range.begin == f.range.end)
-      out_ << "fix-it: insert '" << printable(f.replacement) << "' at " << printable(locationText(sources, f.range)) << "\n";
+      out_ << "fix-it: insert '" << printable(f.replacement) << "' at " << printable(locationText(sources, f.range))
+           << "\n";
     else if (f.replacement.empty())
       out_ << "fix-it: remove '" << printable(sources.text(f.range)) << "'\n";
     else
-      out_ << "fix-it: replace '" << printable(sources.text(f.range)) << "' with '" << printable(f.replacement) << "'\n";
+      out_ << "fix-it: replace '" << printable(sources.text(f.range)) << "' with '" << printable(f.replacement)
+           << "'\n";
   }
 }
 

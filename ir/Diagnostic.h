@@ -64,11 +64,11 @@ class DiagnosticConsumer {
 };
 
 struct DiagnosticOptions {
-  std::vector<std::string> enable;        // --warn=ID
-  std::vector<std::string> disable;       // --no-warn=ID
-  std::vector<std::string> as_error;      // -Werror=ID
-  bool all_warnings_as_errors = false;    // -Werror
-  std::size_t max_errors = 1000;          // further errors are counted, not kept
+  std::vector<std::string> enable;      // --warn=ID
+  std::vector<std::string> disable;     // --no-warn=ID
+  std::vector<std::string> as_error;    // -Werror=ID
+  bool all_warnings_as_errors = false;  // -Werror
+  std::size_t max_errors = 1000;        // further errors are counted, not kept
 };
 
 // Collects diagnostics, applies options and inline suppressions (`% humanav-ignore(id)` on the line

@@ -131,11 +131,11 @@ enum class LiteralKind : std::uint8_t { Atom, Comparison, Builtin, Aggregate, Bo
 struct Literal {
   NafSign sign = NafSign::None;
   LiteralKind kind = LiteralKind::Atom;
-  Atom atom;                 // kind Atom
-  Comparison comparison;     // kind Comparison
-  Builtin builtin;           // kind Builtin
-  Aggregate aggregate;       // kind Aggregate
-  bool boolean = true;       // kind Boolean (#true / #false)
+  Atom atom;              // kind Atom
+  Comparison comparison;  // kind Comparison
+  Builtin builtin;        // kind Builtin
+  Aggregate aggregate;    // kind Aggregate
+  bool boolean = true;    // kind Boolean (#true / #false)
   // A conditional literal `l : c1, ..., cn` (clingo). `conditional` with an empty condition is `l :`.
   bool conditional = false;
   std::vector<Literal> condition;
@@ -155,7 +155,7 @@ enum class HeadKind : std::uint8_t {
 };
 
 struct ChoiceElement {
-  Atom atom;                              // unused when `comparison` is set
+  Atom atom;  // unused when `comparison` is set
   std::vector<Literal> condition;
   SourceRange range;
   // clingo: an element that is a comparison (`{X=1; Y<2} = 1`). It counts as one true element
@@ -165,19 +165,19 @@ struct ChoiceElement {
 
 struct HeadAggregateElement {
   std::vector<Term> tuple;
-  Literal literal;                  // the atom it may derive
+  Literal literal;  // the atom it may derive
   std::vector<Literal> condition;
   SourceRange range;
 };
 
 struct Head {
   HeadKind kind = HeadKind::None;
-  std::vector<Literal> disjuncts;           // Disjunction
-  std::vector<ChoiceElement> choices;       // Choice
+  std::vector<Literal> disjuncts;                             // Disjunction
+  std::vector<ChoiceElement> choices;                         // Choice
   std::vector<HeadAggregateElement> head_aggregate_elements;  // Aggregate
-  AggregateFunction function = AggregateFunction::Count;     // Aggregate
-  std::optional<Guard> left;                // Choice / Aggregate
-  std::optional<Guard> right;               // Choice / Aggregate
+  AggregateFunction function = AggregateFunction::Count;      // Aggregate
+  std::optional<Guard> left;                                  // Choice / Aggregate
+  std::optional<Guard> right;                                 // Choice / Aggregate
   SourceRange range;
 };
 
@@ -192,10 +192,10 @@ struct Rule {
 // `:~ body. [weight@level, terms]` (clingo/ASP-Core-2) or `:~ body. [weight:level]` (DLV).
 struct WeakConstraint {
   std::vector<Literal> body;
-  Term weight;                  // defaults to 1 when omitted
-  std::optional<Term> level;    // nullopt = default level
-  std::vector<Term> terms;      // the tuple; empty for DLV
-  bool dlv_style = false;       // written as [W:L]
+  Term weight;                // defaults to 1 when omitted
+  std::optional<Term> level;  // nullopt = default level
+  std::vector<Term> terms;    // the tuple; empty for DLV
+  bool dlv_style = false;     // written as [W:L]
 };
 
 // #minimize{ w@l,t : body ; ... }. / #maximize
@@ -282,13 +282,27 @@ struct Script {  // #script (python) ... #end.  Kept verbatim, never executed un
   std::string code;
 };
 
-using StatementData = std::variant<Rule, WeakConstraint, Optimize, Query, Show, Const, MaxIntDecl, Include,
-                                   ProgramPart, ExternalDecl, HeuristicDecl, SignatureDecl /* defined */,
-                                   ProjectAtom, EdgeDecl, Script>;
+using StatementData =
+    std::variant<Rule, WeakConstraint, Optimize, Query, Show, Const, MaxIntDecl, Include, ProgramPart, ExternalDecl,
+                 HeuristicDecl, SignatureDecl /* defined */, ProjectAtom, EdgeDecl, Script>;
 
 enum class StatementKind : std::uint8_t {
-  Rule, WeakConstraint, Optimize, Query, Show, Const, MaxInt, Include, Program, External, Heuristic,
-  Defined, ProjectSignature, ProjectAtom, Edge, Script,
+  Rule,
+  WeakConstraint,
+  Optimize,
+  Query,
+  Show,
+  Const,
+  MaxInt,
+  Include,
+  Program,
+  External,
+  Heuristic,
+  Defined,
+  ProjectSignature,
+  ProjectAtom,
+  Edge,
+  Script,
 };
 std::string_view statementKindName(StatementKind kind);
 
@@ -304,10 +318,16 @@ struct Statement {
   SourceRange range;
   FeatureSet features;
   std::vector<FeatureUse> feature_uses;  // the first use of each feature in `features`, in source order
-  std::vector<std::string> comments;  // the `%` comment lines directly above, without the `%`
+  std::vector<std::string> comments;     // the `%` comment lines directly above, without the `%`
 
-  template <class T> T& as() { return std::get<T>(data); }
-  template <class T> const T& as() const { return std::get<T>(data); }
+  template <class T>
+  T& as() {
+    return std::get<T>(data);
+  }
+  template <class T>
+  const T& as() const {
+    return std::get<T>(data);
+  }
   Origin origin(const SourceManager& sources) const { return sources.buffer(range.file).origin; }
 };
 

@@ -1,9 +1,9 @@
 #include "ir/Maneuver.h"
 
-#include "ir/ProgramText.h"
-
 #include <cctype>
 #include <charconv>
+
+#include "ir/ProgramText.h"
 
 namespace humanav::ir {
 
@@ -69,11 +69,16 @@ bool setError(std::string* error, std::string message) {
 // One step without its kind prefix and landmark suffix.
 bool parseAction(std::string_view word, ManeuverStep& step, std::string* error) {
   std::string text = lower(trim(word));
-  if (text == "left") step.action = Action::Left;
-  else if (text == "straight") step.action = Action::Straight;
-  else if (text == "right") step.action = Action::Right;
-  else if (text == "u_turn" || text == "u-turn" || text == "uturn" || text == "back") step.action = Action::UTurn;
-  else if (text == "any" || text == "*") step.action = Action::Any;
+  if (text == "left")
+    step.action = Action::Left;
+  else if (text == "straight")
+    step.action = Action::Straight;
+  else if (text == "right")
+    step.action = Action::Right;
+  else if (text == "u_turn" || text == "u-turn" || text == "uturn" || text == "back")
+    step.action = Action::UTurn;
+  else if (text == "any" || text == "*")
+    step.action = Action::Any;
   else if (text.rfind("exit", 0) == 0) {
     std::string_view number = trim(std::string_view(text).substr(4));
     if (!number.empty() && (number.front() == ':' || number.front() == '=')) number = trim(number.substr(1));
@@ -104,7 +109,8 @@ std::optional<ManeuverSequence> parseManeuverList(std::string_view text, std::st
   std::size_t start = 0;
   while (start <= text.size()) {
     std::size_t comma = text.find(',', start);
-    std::string_view item = trim(text.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+    std::string_view item =
+        trim(text.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
     if (item.empty()) {
       setError(error, "empty step in the maneuver list (two commas in a row?)");
       return std::nullopt;
@@ -159,8 +165,10 @@ std::string formatManeuverStep(const ManeuverStep& step) {
     out += junctionKindName(step.junction);
     out += ':';
   }
-  if (step.action == Action::Exit) out += "exit " + std::to_string(step.exit.value_or(0));
-  else out += actionName(step.action);
+  if (step.action == Action::Exit)
+    out += "exit " + std::to_string(step.exit.value_or(0));
+  else
+    out += actionName(step.action);
   if (!step.landmark.empty()) out += "@" + step.landmark;
   return out;
 }

@@ -36,12 +36,12 @@ enum class AnchorKind : std::uint8_t {
 
 struct ManeuverStep {
   Action action = Action::Straight;
-  std::optional<int> exit;                    // Action::Exit: 1..4
+  std::optional<int> exit;  // Action::Exit: 1..4
   AnchorKind anchor = AnchorKind::Next;
-  int anchor_step = 0;                        // AtStep / After: 1-based junction index (0 = unset)
+  int anchor_step = 0;                            // AtStep / After: 1-based junction index (0 = unset)
   JunctionKind junction = JunctionKind::Unknown;  // required kind ("at the next intersection")
-  std::string landmark;                       // required landmark at that junction ("at the bus stop")
-  SourceRange range;                          // the words or flag text it came from
+  std::string landmark;                           // required landmark at that junction ("at the bus stop")
+  SourceRange range;                              // the words or flag text it came from
 };
 
 struct ManeuverSequence {

@@ -221,7 +221,8 @@ std::string dumpStatement(const Statement& s) {
     case StatementKind::Rule: {
       const Rule& r = s.as<Rule>();
       std::string head = dumpHead(r.head);
-      return kind + " " + head + (head.empty() ? ":-" + (r.body.empty() ? "" : " " + joinLiterals(r.body)) : dumpBody(r.body)) + ".";
+      return kind + " " + head +
+             (head.empty() ? ":-" + (r.body.empty() ? "" : " " + joinLiterals(r.body)) : dumpBody(r.body)) + ".";
     }
     case StatementKind::WeakConstraint: {
       const WeakConstraint& w = s.as<WeakConstraint>();
@@ -248,7 +249,9 @@ std::string dumpStatement(const Statement& s) {
     }
     case StatementKind::Const: {
       const Const& c = s.as<Const>();
-      std::string mod = c.modifier == ConstModifier::Default ? " [default]" : c.modifier == ConstModifier::Override ? " [override]" : "";
+      std::string mod = c.modifier == ConstModifier::Default    ? " [default]"
+                        : c.modifier == ConstModifier::Override ? " [override]"
+                                                                : "";
       return fmt::format("{} #const {} = {}.{}", kind, c.name.str(), dumpTerm(c.value), mod);
     }
     case StatementKind::MaxInt: return fmt::format("{} #maxint = {}.", kind, s.as<MaxIntDecl>().value);

@@ -77,8 +77,10 @@ std::optional<std::string> landmarkProblem(std::string_view text) {
 std::string normaliseLandmark(std::string_view text) {
   std::string out(text);
   for (char& c : out) {
-    if (c == ' ' || c == '-') c = '_';
-    else if (isUpper(c)) c = static_cast<char>(c - 'A' + 'a');
+    if (c == ' ' || c == '-')
+      c = '_';
+    else if (isUpper(c))
+      c = static_cast<char>(c - 'A' + 'a');
   }
   return out;
 }
@@ -91,20 +93,20 @@ std::string_view landmarkRule() {
 std::optional<std::string> sortValueProblem(Sort sort, const Term& term, std::int64_t horizon) {
   if (!term.isGround()) return "a value must be ground";
   if (sort == Sort::Landmark) {
-    if (term.kind == TermKind::String)
-      return "a landmark is a name such as gas_station, not a string";
+    if (term.kind == TermKind::String) return "a landmark is a name such as gas_station, not a string";
     if (term.kind != TermKind::Constant) return std::string(landmarkRule());
     return landmarkProblem(term.name.str());
   }
-  if (!sortAdmits(sort, term, horizon)) return "not a " + std::string(sortName(sort)) + " (" +
-                                                std::string(sortDescription(sort)) + ")";
+  if (!sortAdmits(sort, term, horizon))
+    return "not a " + std::string(sortName(sort)) + " (" + std::string(sortDescription(sort)) + ")";
   return std::nullopt;
 }
 
 std::optional<std::string> groundTermText(const Term& term, std::string* why) {
   switch (term.kind) {
     case TermKind::Integer:
-      if (term.value < std::numeric_limits<std::int32_t>::min() || term.value > std::numeric_limits<std::int32_t>::max()) {
+      if (term.value < std::numeric_limits<std::int32_t>::min() ||
+          term.value > std::numeric_limits<std::int32_t>::max()) {
         setWhy(why, "the integer " + std::to_string(term.value) + " does not fit clingo's 32 bits");
         return std::nullopt;
       }
@@ -153,7 +155,8 @@ std::string displayValue(std::string_view text, std::size_t max_bytes) {
       break;
     }
     auto byte = static_cast<unsigned char>(text[i]);
-    if (byte < 0x20 || byte == 0x7f) out += byte == '\n' ? std::string("\\n") : hexByte(byte);
+    if (byte < 0x20 || byte == 0x7f)
+      out += byte == '\n' ? std::string("\\n") : hexByte(byte);
     else if (byte == 0xc2 && i + 1 < text.size() && static_cast<unsigned char>(text[i + 1]) >= 0x80 &&
              static_cast<unsigned char>(text[i + 1]) <= 0x9f)
       out += hexByte(static_cast<unsigned char>(text[++i]));  // a C1 control (U+0080..U+009F)

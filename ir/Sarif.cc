@@ -14,8 +14,10 @@ std::string sarifUri(std::string_view path) {
   for (unsigned char c : path) {
     bool unreserved = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
                       c == '.' || c == '_' || c == '~' || c == '/';
-    if (unreserved) out += static_cast<char>(c);
-    else out += fmt::format("%{:02X}", c);
+    if (unreserved)
+      out += static_cast<char>(c);
+    else
+      out += fmt::format("%{:02X}", c);
   }
   return out;
 }
@@ -128,7 +130,8 @@ void SarifDiagnosticConsumer::handle(const Diagnostic& d, const SourceManager& s
     replacement["insertedContent"] = Json{{"text", f.replacement}};
     // One artifactChange per file: fix-its of one diagnostic may touch several.
     Json location = artifactLocation(sources, begin.file);
-    auto same = std::find_if(changes.begin(), changes.end(), [&](const Json& c) { return c["artifactLocation"] == location; });
+    auto same =
+        std::find_if(changes.begin(), changes.end(), [&](const Json& c) { return c["artifactLocation"] == location; });
     if (same == changes.end()) {
       Json change;
       change["artifactLocation"] = location;

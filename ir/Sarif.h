@@ -9,11 +9,10 @@
 // specification says (3.30.5-3.30.8); the text and JSON consumers count bytes.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "ir/Diagnostic.h"
 
@@ -21,9 +20,9 @@ namespace humanav {
 
 struct SarifToolInfo {
   std::string name = "humanav";
-  std::string version;              // e.g. "0.1.0"
+  std::string version;                         // e.g. "0.1.0"
   std::string doc_root = "docs/diagnostics/";  // the page of id X is doc_root + X + ".md"
-  std::string working_directory;    // %SRCROOT% (absolute; a file: URI is derived); empty: none
+  std::string working_directory;               // %SRCROOT% (absolute; a file: URI is derived); empty: none
 };
 
 class SarifDiagnosticConsumer : public DiagnosticConsumer {

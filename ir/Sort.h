@@ -16,25 +16,25 @@
 namespace humanav::ir {
 
 // One entry per sort: enum name, spelling in docs and messages, and what it holds.
-#define HUMANAV_SORTS(X)                                                                    \
-  X(Step, "step", "a junction ahead, an integer 1..H")                                    \
-  X(Stage, "stage", "a point of the drive, 0 (the start) or a step")                      \
-  X(JunctionKind, "junction_kind", "intersection or roundabout")                          \
-  X(Direction, "direction", "left, straight, right or back (relative to the heading)")    \
-  X(Side, "side", "left or right")                                                        \
-  X(Exit, "exit", "a roundabout exit, an integer 1..4")                                   \
-  X(Landmark, "landmark", "a landmark name such as gas_station or bus_stop")              \
-  X(Heading, "heading", "a compass heading: n, e, s or w")                                \
-  X(Coordinate, "coordinate", "a grid coordinate, a non-negative integer")                \
-  X(TrafficSide, "traffic_side", "right or left")                                         \
-  X(TurnIndex, "turn_index", "the position of a turn in a detour, an integer 1..4")       \
+#define HUMANAV_SORTS(X)                                                               \
+  X(Step, "step", "a junction ahead, an integer 1..H")                                 \
+  X(Stage, "stage", "a point of the drive, 0 (the start) or a step")                   \
+  X(JunctionKind, "junction_kind", "intersection or roundabout")                       \
+  X(Direction, "direction", "left, straight, right or back (relative to the heading)") \
+  X(Side, "side", "left or right")                                                     \
+  X(Exit, "exit", "a roundabout exit, an integer 1..4")                                \
+  X(Landmark, "landmark", "a landmark name such as gas_station or bus_stop")           \
+  X(Heading, "heading", "a compass heading: n, e, s or w")                             \
+  X(Coordinate, "coordinate", "a grid coordinate, a non-negative integer")             \
+  X(TrafficSide, "traffic_side", "right or left")                                      \
+  X(TurnIndex, "turn_index", "the position of a turn in a detour, an integer 1..4")    \
   X(PatternTag, "pattern_tag", "same or other (which side a detour turn is on)")
 
 enum class Sort : std::uint8_t {
 #define HUMANAV_SORT_ENUM(Name, Spelling, Doc) Name,
   HUMANAV_SORTS(HUMANAV_SORT_ENUM)
 #undef HUMANAV_SORT_ENUM
-  Count
+      Count
 };
 
 std::string_view sortName(Sort sort);         // e.g. "junction_kind"

@@ -83,8 +83,10 @@ std::uint32_t SourceManager::lineStart(FileId file, std::uint32_t line) const {
 static std::uint32_t toParentOffset(const Buffer& b, std::uint32_t offset) {
   const Segment* best = nullptr;
   for (const Segment& s : b.segments) {
-    if (s.offset <= offset) best = &s;
-    else break;
+    if (s.offset <= offset)
+      best = &s;
+    else
+      break;
   }
   if (!best) return b.segments.empty() ? 0 : b.segments.front().parent_offset;
   std::uint32_t delta = std::min(offset - best->offset, best->length);

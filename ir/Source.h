@@ -48,8 +48,8 @@ struct Buffer {
   std::string name;
   std::string text;
   Origin origin = Origin::User;
-  FileId parent = kInvalidFile;  // set for code cut out of another buffer (an LLM reply)
-  std::vector<Segment> segments; // how offsets map into the parent
+  FileId parent = kInvalidFile;            // set for code cut out of another buffer (an LLM reply)
+  std::vector<Segment> segments;           // how offsets map into the parent
   std::vector<std::uint32_t> line_starts;  // computed lazily
 };
 

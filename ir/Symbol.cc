@@ -43,7 +43,10 @@ class SymbolTable {
     using is_transparent = void;
     static std::string_view text(std::string_view t) { return t; }
     static std::string_view text(const char* record) { return view(record); }
-    template <class A, class B> bool operator()(const A& a, const B& b) const { return text(a) == text(b); }
+    template <class A, class B>
+    bool operator()(const A& a, const B& b) const {
+      return text(a) == text(b);
+    }
   };
 
   const char* store(std::string_view text) {

@@ -14,8 +14,10 @@ class Verifier {
 
   void statement(const Statement& s, std::size_t index) {
     where_ = fmt::format("statement {} ({})", index + 1, statementKindName(s.kind));
-    if (!s.range.valid()) fail("has no source range");
-    else if (s.range.file > sources_.size()) fail("range names an unknown buffer");
+    if (!s.range.valid())
+      fail("has no source range");
+    else if (s.range.file > sources_.size())
+      fail("range names an unknown buffer");
     else if (s.range.end < s.range.begin || s.range.end > sources_.buffer(s.range.file).text.size())
       fail("range lies outside its buffer");
     if (!kindMatches(s)) {
@@ -23,15 +25,15 @@ class Verifier {
       return;
     }
     if (s.kind == StatementKind::Rule) head(s.as<Rule>().head);
-    if (s.kind == StatementKind::WeakConstraint && s.as<WeakConstraint>().dlv_style && !s.as<WeakConstraint>().terms.empty())
+    if (s.kind == StatementKind::WeakConstraint && s.as<WeakConstraint>().dlv_style &&
+        !s.as<WeakConstraint>().terms.empty())
       fail("a DLV-style weak constraint carries tuple terms");
     if (s.kind == StatementKind::Show && s.as<Show>().kind == ShowKind::Signature && s.as<Show>().predicate.empty())
       fail("#show signature without a name");
     if (s.kind == StatementKind::Const && s.as<Const>().name.empty()) fail("#const without a name");
     // The parser bounds nesting (ParseOptions::max_nesting), so the shared walk cannot run deep.
     visit(
-        s, [&](const Literal& l) { literal(l); }, [&](const Atom& a) { atom(a); },
-        [&](const Term& t) { term(t); });
+        s, [&](const Literal& l) { literal(l); }, [&](const Atom& a) { atom(a); }, [&](const Term& t) { term(t); });
   }
 
  private:
@@ -76,7 +78,8 @@ class Verifier {
   // Called for every literal, atom and term node of the statement by ir::visit.
   void literal(const Literal& l) {
     if (!l.conditional && !l.condition.empty()) fail("a condition on a literal that is not conditional");
-    if (l.kind == LiteralKind::Aggregate && !l.aggregate.left && !l.aggregate.right) fail("an aggregate without a guard");
+    if (l.kind == LiteralKind::Aggregate && !l.aggregate.left && !l.aggregate.right)
+      fail("an aggregate without a guard");
     if (l.kind == LiteralKind::Builtin) builtin(l.builtin);
   }
 
@@ -88,7 +91,8 @@ class Verifier {
       case BuiltinKind::Prec: expected = 2; break;
       default: expected = 3; break;
     }
-    if (b.args.size() != expected) fail(fmt::format("a built-in has {} arguments, expected {}", b.args.size(), expected));
+    if (b.args.size() != expected)
+      fail(fmt::format("a built-in has {} arguments, expected {}", b.args.size(), expected));
   }
 
   void atom(const Atom& a) {

@@ -1,7 +1,7 @@
 // The parts of the knowledge base that need no parser: the embedded text and the generated facts.
-#include "kb/KnowledgeBase.h"
-
 #include <sstream>
+
+#include "kb/KnowledgeBase.h"
 
 namespace humanav::kb {
 namespace detail {

@@ -18,8 +18,6 @@ std::optional<ir::Program> parseDlv(FileId file, SourceManager& sources, Diagnos
 
 }  // namespace
 
-
-
 std::optional<FileId> addHandbookBuffer(SourceManager& sources, DiagnosticEngine& diagnostics,
                                         const std::string& kb_file) {
   if (kb_file.empty())
@@ -44,13 +42,10 @@ std::optional<ir::Program> loadHandbookBuffer(FileId file, SourceManager& source
   return parseDlv(file, sources, diagnostics, dialect);
 }
 
-
-
 std::optional<ir::Program> horizonFacts(int steps, SourceManager& sources, DiagnosticEngine& diagnostics) {
   FileId file = sources.addBuffer("<horizon>", horizonFactsText(steps), Origin::Synthesised);
   return parseDlv(file, sources, diagnostics, Dialect::Dlv);
 }
-
 
 std::optional<ir::Program> trafficFacts(TrafficSide side, SourceManager& sources, DiagnosticEngine& diagnostics) {
   if (side == TrafficSide::Right) return ir::Program{};  // the handbook's default needs no fact

@@ -14,7 +14,7 @@
 namespace humanav::kb {
 
 enum class TrafficSide : std::uint8_t { Right, Left };
-std::string_view trafficSideName(TrafficSide side);                 // "right", "left"
+std::string_view trafficSideName(TrafficSide side);                  // "right", "left"
 std::optional<TrafficSide> parseTrafficSide(std::string_view text);  // exactly "right" or "left"
 
 // The buffer name diagnostics and notes use for the embedded handbook.

@@ -2,9 +2,8 @@
 
 #include <cctype>
 #include <limits>
-#include <set>
-
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "frontend/Parser.h"
 #include "ir/InputFile.h"
@@ -20,9 +19,9 @@ struct JsonField {
   bool needs_step;
 };
 constexpr JsonField kJsonFields[] = {
-    {"junction", "sensed", true},       {"blocked", "blocked", true},
-    {"no_turn", "no_turn", true},       {"one_way_against", "one_way_against", true},
-    {"landmark", "landmark", true},     {"closed_exit", "closed_exit", true},
+    {"junction", "sensed", true},   {"blocked", "blocked", true},
+    {"no_turn", "no_turn", true},   {"one_way_against", "one_way_against", true},
+    {"landmark", "landmark", true}, {"closed_exit", "closed_exit", true},
     {"traffic", "traffic", false},
 };
 constexpr std::string_view kIgnoredFields[] = {"step", "comment"};
@@ -63,11 +62,14 @@ int jsonDepth(std::string_view text, std::size_t& at) {
   for (std::size_t i = 0; i < text.size(); ++i) {
     char c = text[i];
     if (in_string) {
-      if (c == '\\') ++i;
-      else if (c == '"') in_string = false;
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
       continue;
     }
-    if (c == '"') in_string = true;
+    if (c == '"')
+      in_string = true;
     else if (c == '{' || c == '[') {
       deepest = std::max(deepest, ++depth);
       if (deepest > kMaxJsonDepth) {
@@ -120,7 +122,8 @@ FieldRanges locateField(std::string_view line, FileId file, std::uint32_t line_b
 // A JSON value as an ASP term: integers stay integers, names that are identifiers become
 // constants, other strings stay strings (and then fail the sort check with a clear message).
 std::optional<ir::Term> jsonTerm(const nlohmann::json& value, SourceRange range, bool landmark) {
-  if (value.is_number_unsigned() && value.get<std::uint64_t>() > std::uint64_t(std::numeric_limits<std::int64_t>::max()))
+  if (value.is_number_unsigned() &&
+      value.get<std::uint64_t>() > std::uint64_t(std::numeric_limits<std::int64_t>::max()))
     return std::nullopt;
   if (value.is_number_integer()) return ir::Term::integer(value.get<std::int64_t>(), range);
   if (!value.is_string()) return std::nullopt;
@@ -217,8 +220,7 @@ void ScenarioReader::error(DiagId id, SourceRange range, std::string message) {
   diagnostics_.report(id, range, std::move(message));
 }
 
-bool ScenarioReader::checkArguments(const ir::Atom& atom, const ir::PredicateSignature& signature,
-                                    SourceRange report) {
+bool ScenarioReader::checkArguments(const ir::Atom& atom, const ir::PredicateSignature& signature, SourceRange report) {
   for (std::size_t i = 0; i < atom.args.size(); ++i) {
     const ir::Term& term = atom.args[i];
     ir::Sort sort = signature.arguments[i];
@@ -262,12 +264,13 @@ bool ScenarioReader::checkArguments(const ir::Atom& atom, const ir::PredicateSig
     std::string got = termText(term);
     std::string expected(ir::sortDescription(sort));
     Diagnostic& d = diagnostics_.report(DiagId::ScenarioBadValue, where,
-                                        "'" + got + "' is not a " + std::string(ir::sortName(sort)) +
-                                            " (expected " + expected + ") in '" + signature.typed() + "'");
+                                        "'" + got + "' is not a " + std::string(ir::sortName(sort)) + " (expected " +
+                                            expected + ") in '" + signature.typed() + "'");
     ++errors_;
     // Suggest the closest constant of an enumerated sort ("Roundabout" -> "roundabout").
     std::string lowered;
-    for (char c : std::string(term.name.str())) lowered += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (char c : std::string(term.name.str()))
+      lowered += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     std::string_view best;
     std::size_t best_distance = 0;
     for (std::string_view constant : ir::sortConstants(sort)) {
@@ -297,9 +300,9 @@ bool ScenarioReader::checkContradictions(const ir::Atom& atom, SourceRange repor
     std::string side = termText(atom.args[0]);
     for (const auto& [other, where] : traffic_) {
       if (other == side) continue;
-      Diagnostic& d = diagnostics_.report(DiagId::ScenarioContradiction, report,
-                                          "traffic is reported as " + side + "-hand here and as " + other +
-                                              "-hand before");
+      Diagnostic& d =
+          diagnostics_.report(DiagId::ScenarioContradiction, report,
+                              "traffic is reported as " + side + "-hand here and as " + other + "-hand before");
       ++errors_;
       d.note("the earlier report is here", where);
       return false;
@@ -309,9 +312,12 @@ bool ScenarioReader::checkContradictions(const ir::Atom& atom, SourceRange repor
   }
   // A closed exit implies a roundabout; a sensed kind is the kind.
   std::string kind;
-  if (predicate == "sensed") kind = termText(atom.args[1]);
-  else if (predicate == "closed_exit") kind = "roundabout";
-  else return true;
+  if (predicate == "sensed")
+    kind = termText(atom.args[1]);
+  else if (predicate == "closed_exit")
+    kind = "roundabout";
+  else
+    return true;
   std::int64_t step = atom.args[0].value;
   auto [it, inserted] = kinds_.emplace(step, KindReport{kind, report});
   if (inserted || it->second.kind == kind) return true;
@@ -333,14 +339,19 @@ bool ScenarioReader::accept(ir::Atom atom, SourceRange report, SourceRange value
   if (!signature || signature->role != ir::PredicateRole::Input || horizon_input || atom.classical_negation) {
     std::string shown = (atom.classical_negation ? "-" : "") + std::string(name) + "/" + std::to_string(atom.arity());
     std::string why;
-    if (horizon_input) why = "'" + shown + "' is set by the horizon (--horizon), not by a scenario";
-    else if (signature) why = "'" + shown + "' is derived by the knowledge base; a scenario reports only its inputs";
-    else why = "'" + shown + "' is not an input of the knowledge base";
-    Diagnostic& d = diagnostics_.report(DiagId::ScenarioUnknownPredicate, atom.range.valid() ? atom.range : report, why);
+    if (horizon_input)
+      why = "'" + shown + "' is set by the horizon (--horizon), not by a scenario";
+    else if (signature)
+      why = "'" + shown + "' is derived by the knowledge base; a scenario reports only its inputs";
+    else
+      why = "'" + shown + "' is not an input of the knowledge base";
+    Diagnostic& d =
+        diagnostics_.report(DiagId::ScenarioUnknownPredicate, atom.range.valid() ? atom.range : report, why);
     ++errors_;
     if (!signature && !horizon_input) {
       const ir::PredicateSignature* close = schema_.closest(name);
-      if (close && close->role == ir::PredicateRole::Input) d.note("did you mean '" + close->display() + "'?");
+      if (close && close->role == ir::PredicateRole::Input)
+        d.note("did you mean '" + close->display() + "'?");
       else {
         std::string inputs;
         for (const auto& s : schema_.signatures())
@@ -356,7 +367,8 @@ bool ScenarioReader::accept(ir::Atom atom, SourceRange report, SourceRange value
   std::string why;
   std::optional<std::string> text = programtext::groundAtomText(atom.predicate.str(), atom.args, &why);
   if (!text) {
-    error(DiagId::ScenarioBadValue, atom.range.valid() ? atom.range : report, "this fact cannot be written as a program: " + why);
+    error(DiagId::ScenarioBadValue, atom.range.valid() ? atom.range : report,
+          "this fact cannot be written as a program: " + why);
     return false;
   }
   ScenarioFact fact;
@@ -397,10 +409,13 @@ std::vector<ScenarioFact> ScenarioReader::feedJsonLine(FileId file, std::uint32_
   try {
     // Duplicate keys are refused (JSON leaves them undefined; the library would keep the last).
     std::vector<std::set<std::string>> keys;
-    nlohmann::json::parser_callback_t check = [&keys](int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+    nlohmann::json::parser_callback_t check = [&keys](int, nlohmann::json::parse_event_t event,
+                                                      nlohmann::json& parsed) {
       using Event = nlohmann::json::parse_event_t;
-      if (event == Event::object_start) keys.emplace_back();
-      else if (event == Event::object_end && !keys.empty()) keys.pop_back();
+      if (event == Event::object_start)
+        keys.emplace_back();
+      else if (event == Event::object_end && !keys.empty())
+        keys.pop_back();
       else if (event == Event::key && !keys.empty() && !keys.back().insert(parsed.get<std::string>()).second)
         throw DuplicateKey{parsed.get<std::string>()};
       return true;
@@ -416,11 +431,12 @@ std::vector<ScenarioFact> ScenarioReader::feedJsonLine(FileId file, std::uint32_
                             ? ranges.key
                             : SourceRange{file, static_cast<std::uint32_t>(begin + second),
                                           static_cast<std::uint32_t>(begin + second + quoted.size())};
-    Diagnostic& d = diagnostics_.report(DiagId::ScenarioSyntax, where,
-                                        "the key '" + programtext::displayValue(duplicate.key) +
-                                            "' appears twice in one report; give each field once");
+    Diagnostic& d = diagnostics_.report(
+        DiagId::ScenarioSyntax, where,
+        "the key '" + programtext::displayValue(duplicate.key) + "' appears twice in one report; give each field once");
     ++errors_;
-    if (first != std::string_view::npos && second != std::string_view::npos) d.note("the first one is here", ranges.key);
+    if (first != std::string_view::npos && second != std::string_view::npos)
+      d.note("the first one is here", ranges.key);
     return out;
   } catch (const nlohmann::json::parse_error& e) {
     // e.byte is the 1-based position where parsing failed.
@@ -436,7 +452,8 @@ std::vector<ScenarioFact> ScenarioReader::feedJsonLine(FileId file, std::uint32_
     return out;
   }
   if (!object.is_object()) {
-    error(DiagId::ScenarioSyntax, whole, "a scenario line must be a JSON object such as {\"step\": 1, \"junction\": \"roundabout\"}");
+    error(DiagId::ScenarioSyntax, whole,
+          "a scenario line must be a JSON object such as {\"step\": 1, \"junction\": \"roundabout\"}");
     return out;
   }
 
@@ -492,7 +509,8 @@ std::vector<ScenarioFact> ScenarioReader::feedJsonLine(FileId file, std::uint32_
             "\"step\" must be a junction number (an integer 1 or more), not " + shortJson(value));
       return out;
     }
-    if (value.is_number_unsigned() && value.get<std::uint64_t>() > std::uint64_t(std::numeric_limits<std::int64_t>::max())) {
+    if (value.is_number_unsigned() &&
+        value.get<std::uint64_t>() > std::uint64_t(std::numeric_limits<std::int64_t>::max())) {
       error(DiagId::ScenarioStepOutOfRange, ranges.value, "junction " + value.dump() + " is outside the horizon");
       return out;
     }
@@ -518,7 +536,8 @@ std::vector<ScenarioFact> ScenarioReader::feedJsonLine(FileId file, std::uint32_
     if (!term) {
       error(DiagId::ScenarioBadValue, ranges.value,
             "\"" + std::string(field->field) + "\" must be " +
-                (field->field == "closed_exit" ? "an exit number 1..4" : "a name in quotes") + ", not " + shortJson(value));
+                (field->field == "closed_exit" ? "an exit number 1..4" : "a name in quotes") + ", not " +
+                shortJson(value));
       continue;
     }
     ir::Atom atom;
@@ -551,8 +570,8 @@ std::vector<ScenarioFact> ScenarioReader::feedAsp(FileId file) {
   frontend::ParseOptions options;
   options.dialect = options_.dialect;
   options.resolve_includes = false;
-  frontend::ParseSummary summary = frontend::parseBuffer(
-      file, sources_, diagnostics_, options, [&](ir::Statement&& statement) {
+  frontend::ParseSummary summary =
+      frontend::parseBuffer(file, sources_, diagnostics_, options, [&](ir::Statement&& statement) {
         ++events_;
         bool fact = statement.kind == ir::StatementKind::Rule;
         if (fact) {
@@ -598,8 +617,8 @@ Scenario loadScenario(FileId file, SourceManager& sources, DiagnosticEngine& dia
   return scenario;
 }
 
-std::optional<Scenario> loadScenarioFile(const std::string& path, SourceManager& sources,
-                                         DiagnosticEngine& diagnostics, const ScenarioOptions& options) {
+std::optional<Scenario> loadScenarioFile(const std::string& path, SourceManager& sources, DiagnosticEngine& diagnostics,
+                                         const ScenarioOptions& options) {
   ReadResult read = readInputFile(path, "the scenario");
   if (!read.ok()) {
     diagnostics.report(read.status == ReadStatus::TooLarge ? DiagId::LimitExceeded : DiagId::IoError, {}, read.message);

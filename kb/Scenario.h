@@ -37,21 +37,21 @@ struct ScenarioOptions {
 
 // One extrinsic fact and where it came from.
 struct ScenarioFact {
-  ir::Statement statement;   // a ground fact; its range is the whole report
-  SourceRange value_range;   // the reported value ("roundabout"), for carets in --explain
-  std::size_t event = 0;     // 1-based index of the event (JSON line or ASP fact) it came from
-  std::string atom_text;     // the fact as program text, written by ir::programtext when accepted
+  ir::Statement statement;  // a ground fact; its range is the whole report
+  SourceRange value_range;  // the reported value ("roundabout"), for carets in --explain
+  std::size_t event = 0;    // 1-based index of the event (JSON line or ASP fact) it came from
+  std::string atom_text;    // the fact as program text, written by ir::programtext when accepted
 
   const ir::Atom& atom() const;
-  std::string text() const;          // e.g. "sensed(2,roundabout)", valid DLV and clingo (atom_text)
-  std::optional<int> step() const;   // the junction it is about, when its first argument is a step
+  std::string text() const;         // e.g. "sensed(2,roundabout)", valid DLV and clingo (atom_text)
+  std::optional<int> step() const;  // the junction it is about, when its first argument is a step
 };
 
 struct Scenario {
   std::vector<ScenarioFact> facts;
-  bool ok = true;                    // no errors were reported while reading it
-  ir::Program program() const;       // the facts as IR statements
-  std::string text() const;          // one "fact." per line
+  bool ok = true;               // no errors were reported while reading it
+  ir::Program program() const;  // the facts as IR statements
+  std::string text() const;     // one "fact." per line
 };
 
 // Reads events one at a time, remembering what was reported so far so that a later report that
@@ -91,9 +91,9 @@ class ScenarioReader {
   ScenarioOptions options_;
   const Schema& schema_;
   std::vector<ScenarioFact> facts_;
-  std::set<std::string> seen_;                 // texts of accepted facts (duplicates add nothing)
-  std::map<std::int64_t, KindReport> kinds_;   // step -> the kind reported (or implied) first
-  std::map<std::string, SourceRange> traffic_; // traffic side -> where it was reported
+  std::set<std::string> seen_;                  // texts of accepted facts (duplicates add nothing)
+  std::map<std::int64_t, KindReport> kinds_;    // step -> the kind reported (or implied) first
+  std::map<std::string, SourceRange> traffic_;  // traffic side -> where it was reported
   std::size_t events_ = 0;
   std::size_t errors_ = 0;
   bool in_json_ = false;  // reading a JSON line (a fix-it keeps the value's quotes)
@@ -103,7 +103,7 @@ class ScenarioReader {
 Scenario loadScenario(FileId file, SourceManager& sources, DiagnosticEngine& diagnostics,
                       const ScenarioOptions& options = {});
 // Reads a scenario file into an Origin::Scenario buffer; [io-error] and nullopt when unreadable.
-std::optional<Scenario> loadScenarioFile(const std::string& path, SourceManager& sources,
-                                         DiagnosticEngine& diagnostics, const ScenarioOptions& options = {});
+std::optional<Scenario> loadScenarioFile(const std::string& path, SourceManager& sources, DiagnosticEngine& diagnostics,
+                                         const ScenarioOptions& options = {});
 
 }  // namespace humanav::kb

@@ -22,13 +22,13 @@ struct PassContext {
   const SourceManager& sources;
   DiagnosticEngine& diagnostics;
   AnalysisManager& analyses;
-  Dialect dialect = Dialect::Auto;           // the dialect the program was read as (--from, or what auto chose)
-  Dialect requested = Dialect::Auto;         // --from as given (Auto: the dialect was inferred)
-  std::optional<Dialect> target;             // --to: the dialect the program is meant for
-  const Knowledge* knowledge = nullptr;      // --kb: the knowledge base's predicates and sorts; null without --kb
-  int horizon = 0;                           // --horizon (0: not given)
-  bool allow_scripts = false;                // --allow-scripts: #script and @f(...) are trusted
-  SolverContext* solver = nullptr;           // --kb with a whole program: the KB problems of the solver-backed checks
+  Dialect dialect = Dialect::Auto;       // the dialect the program was read as (--from, or what auto chose)
+  Dialect requested = Dialect::Auto;     // --from as given (Auto: the dialect was inferred)
+  std::optional<Dialect> target;         // --to: the dialect the program is meant for
+  const Knowledge* knowledge = nullptr;  // --kb: the knowledge base's predicates and sorts; null without --kb
+  int horizon = 0;                       // --horizon (0: not given)
+  bool allow_scripts = false;            // --allow-scripts: #script and @f(...) are trusted
+  SolverContext* solver = nullptr;       // --kb with a whole program: the KB problems of the solver-backed checks
 };
 
 class Pass {

@@ -74,7 +74,8 @@ void PassManager::initialize(PassContext& context) {
 
 void PassManager::runOnStatement(const ir::Statement& statement, PassContext& context) {
   if (!context.analyses.empty()) timed(0, [&] { context.analyses.observe(statement); });
-  for (std::size_t i = 0; i < passes_.size(); ++i) timed(i + 1, [&] { passes_[i]->runOnStatement(statement, context); });
+  for (std::size_t i = 0; i < passes_.size(); ++i)
+    timed(i + 1, [&] { passes_[i]->runOnStatement(statement, context); });
 }
 
 void PassManager::finish(PassContext& context) {

@@ -32,7 +32,8 @@ struct PassTiming {
 class PassManager {
  public:
   // Unknown check names are returned through `unknown` so the driver can report a usage error.
-  static std::optional<PassManager> create(const PassManagerOptions& options, std::vector<std::string>* unknown = nullptr);
+  static std::optional<PassManager> create(const PassManagerOptions& options,
+                                           std::vector<std::string>* unknown = nullptr);
 
   bool empty() const { return passes_.empty(); }
   // Whether a selected check needs the whole program kept (the caller then calls runOnProgram).

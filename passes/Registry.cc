@@ -4,18 +4,18 @@
 
 #include "passes/checks/ArityMismatch.h"
 #include "passes/checks/Contradiction.h"
-#include "passes/checks/NoEffect.h"
-#include "passes/checks/SubsumedConstraint.h"
-#include "passes/checks/VacuousConstraint.h"
 #include "passes/checks/DialectMixing.h"
 #include "passes/checks/DuplicateRule.h"
+#include "passes/checks/NoEffect.h"
 #include "passes/checks/PrologOr.h"
 #include "passes/checks/ScriptCall.h"
 #include "passes/checks/SingletonVariable.h"
 #include "passes/checks/SortMismatch.h"
+#include "passes/checks/SubsumedConstraint.h"
 #include "passes/checks/UndefinedPredicate.h"
 #include "passes/checks/UnsafeVariable.h"
 #include "passes/checks/UnusedRule.h"
+#include "passes/checks/VacuousConstraint.h"
 
 namespace humanav::passes {
 

@@ -15,7 +15,7 @@ namespace humanav::passes {
 class CheckRegistry {
  public:
   struct Entry {
-    DiagId id;                   // the name (diagInfo(id).id) and what --passes selects
+    DiagId id;                    // the name (diagInfo(id).id) and what --passes selects
     std::vector<DiagId> reports;  // id first, then any further ids the check reports
     std::function<std::unique_ptr<Pass>()> create;
     std::string_view name() const { return diagInfo(id).id; }

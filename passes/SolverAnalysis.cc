@@ -1,7 +1,8 @@
 #include "passes/SolverAnalysis.h"
 
-#include <algorithm>
 #include <fmt/format.h>
+
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -135,7 +136,8 @@ class Probe {
     solver::SolveOptions o = solveOptions(options_);
     o.model_limit = options_.max_models + 1;
     auto result = ground_.solver().solve(o, assumptions(on, {}));
-    if (result.status == solver::SolveStatus::Error || result.status == solver::SolveStatus::Unknown) return std::nullopt;
+    if (result.status == solver::SolveStatus::Error || result.status == solver::SolveStatus::Unknown)
+      return std::nullopt;
     if (result.models.size() > options_.max_models) return std::nullopt;
     std::set<std::vector<std::string>> all;
     for (auto& model : result.models) all.insert(std::move(model.atoms));
@@ -210,7 +212,8 @@ bool examine(Probe& probe, const planner::Problem& problem, const SolverAnalysis
           if (!probeable(body[k])) continue;
           auto holds = probe.sat(off, {litAtom(i, k)});
           if (!holds) return false;
-          if (!*holds) finding.reason = fmt::format("'{}' is never true under the knowledge base", atomText(body[k].atom));
+          if (!*holds)
+            finding.reason = fmt::format("'{}' is never true under the knowledge base", atomText(body[k].atom));
         }
         if (!finding.reason.empty()) {
           found.vacuous.emplace(i, std::move(finding));
@@ -249,7 +252,8 @@ bool examine(Probe& probe, const planner::Problem& problem, const SolverAnalysis
     auto models = probe.models(without);
     if (!models) continue;
     if (*models == *all_models) {
-      found.no_effect.emplace(i, StatementFinding{i, constraints[i].range, {}, "removing it leaves the same answer sets"});
+      found.no_effect.emplace(i,
+                              StatementFinding{i, constraints[i].range, {}, "removing it leaves the same answer sets"});
       on[i] = false;
     }
   }
@@ -284,7 +288,8 @@ SolverFindings analyseWithSolver(const std::vector<SolverScenario>& scenarios, D
         longer = std::move(found);
         continue;
       }
-      for (auto pair : {std::make_pair(&longer->subsumed, &found.subsumed), std::make_pair(&longer->no_effect, &found.no_effect)})
+      for (auto pair :
+           {std::make_pair(&longer->subsumed, &found.subsumed), std::make_pair(&longer->no_effect, &found.no_effect)})
         for (auto it = pair.first->begin(); it != pair.first->end();)
           it = pair.second->count(it->first) ? std::next(it) : pair.first->erase(it);
       continue;
@@ -331,18 +336,21 @@ SolverFindings analyseWithSolver(const std::vector<SolverScenario>& scenarios, D
       continue;
     }
     // Only what holds in every scenario (the same statement indices: one program, several scenarios).
-    for (auto pair : {std::make_pair(&common->vacuous, &found.vacuous), std::make_pair(&common->subsumed, &found.subsumed),
-                      std::make_pair(&common->no_effect, &found.no_effect)})
+    for (auto pair :
+         {std::make_pair(&common->vacuous, &found.vacuous), std::make_pair(&common->subsumed, &found.subsumed),
+          std::make_pair(&common->no_effect, &found.no_effect)})
       for (auto it = pair.first->begin(); it != pair.first->end();)
         it = pair.second->count(it->first) ? std::next(it) : pair.first->erase(it);
   }
-  bool any_longer = std::any_of(scenarios.begin(), scenarios.end(), [](const SolverScenario& s) { return s.longer_route; });
+  bool any_longer =
+      std::any_of(scenarios.begin(), scenarios.end(), [](const SolverScenario& s) { return s.longer_route; });
   if (common && any_longer) {
     if (!robust || !longer) {
       common->subsumed.clear();
       common->no_effect.clear();
     } else {
-      for (auto pair : {std::make_pair(&common->subsumed, &longer->subsumed), std::make_pair(&common->no_effect, &longer->no_effect)})
+      for (auto pair : {std::make_pair(&common->subsumed, &longer->subsumed),
+                        std::make_pair(&common->no_effect, &longer->no_effect)})
         for (auto it = pair.first->begin(); it != pair.first->end();)
           it = pair.second->count(it->first) ? std::next(it) : pair.first->erase(it);
     }

@@ -40,26 +40,26 @@ struct SolverScenario {
 };
 
 struct StatementFinding {
-  std::size_t index = 0;              // into Problem::constraints() (the program's statements)
-  SourceRange range;                  // the statement
-  std::vector<SourceRange> because;   // the statements that imply it (subsumed), or empty
-  std::string reason;                 // e.g. "'cross_left(5)' is never true under the knowledge base"
+  std::size_t index = 0;             // into Problem::constraints() (the program's statements)
+  SourceRange range;                 // the statement
+  std::vector<SourceRange> because;  // the statements that imply it (subsumed), or empty
+  std::string reason;                // e.g. "'cross_left(5)' is never true under the knowledge base"
 };
 
 struct SolverFindings {
-  bool decided = true;                       // false: a solve failed or timed out (diagnosed)
-  bool kb_inconsistent = false;              // KB + scenario alone has no answer set
-  std::string inconsistent_scenario;         // where the conflict (or the KB inconsistency) was found
-  std::vector<SourceRange> conflict;         // minimal conflicting statements (contradiction)
+  bool decided = true;                // false: a solve failed or timed out (diagnosed)
+  bool kb_inconsistent = false;       // KB + scenario alone has no answer set
+  std::string inconsistent_scenario;  // where the conflict (or the KB inconsistency) was found
+  std::vector<SourceRange> conflict;  // minimal conflicting statements (contradiction)
   std::vector<StatementFinding> vacuous;
   std::vector<StatementFinding> subsumed;
   std::vector<StatementFinding> no_effect;
 };
 
 struct SolverAnalysisOptions {
-  double time_limit_seconds = 60;   // per solve (generous: a loaded machine must not turn a proof into a timeout)
-  std::size_t max_statements = 200; // beyond this, only the contradiction is computed
-  std::size_t max_models = 2000;    // no-effect compares at most this many answer sets
+  double time_limit_seconds = 60;    // per solve (generous: a loaded machine must not turn a proof into a timeout)
+  std::size_t max_statements = 200;  // beyond this, only the contradiction is computed
+  std::size_t max_models = 2000;     // no-effect compares at most this many answer sets
 };
 
 // Runs the whole analysis over every scenario. `program_dialect` is the dialect the program was

@@ -70,13 +70,14 @@ std::optional<std::pair<Rank, std::string>> rank(const ir::Atom& used, const Can
     reason += shared.size() > 1 ? "s" : "";
     for (std::size_t i = 0; i < shared.size(); ++i) reason += (i ? ", '" : " '") + shared[i] + "'";
   }
-  return std::make_pair(Rank{same_arity ? 0 : 1, sorts_refuse, typo ? 0 : 1, -static_cast<int>(shared.size()), distance},
-                        reason);
+  return std::make_pair(
+      Rank{same_arity ? 0 : 1, sorts_refuse, typo ? 0 : 1, -static_cast<int>(shared.size()), distance}, reason);
 }
 
 }  // namespace
 
-std::optional<Suggestion> suggestPredicate(const ir::Atom& used, const DefUseIndex& program, const Knowledge* knowledge) {
+std::optional<Suggestion> suggestPredicate(const ir::Atom& used, const DefUseIndex& program,
+                                           const Knowledge* knowledge) {
   std::vector<Candidate> candidates;
   auto add = [&](Candidate c) {
     if (c.key.name == used.predicate) return;  // another arity: [arity-mismatch]'s business
@@ -86,13 +87,12 @@ std::optional<Suggestion> suggestPredicate(const ir::Atom& used, const DefUseInd
   };
   for (std::size_t i = 0; i < program.predicates().size(); ++i)
     if (program.predicates().value(i).defined() && program.predicates().key(i).negated == used.classical_negation)
-      add({program.predicates().key(i), false, knowledge ? knowledge->signature(program.predicates().key(i).name,
-                                                                                 program.predicates().key(i).arity)
-                                                         : nullptr});
+      add({program.predicates().key(i), false,
+           knowledge ? knowledge->signature(program.predicates().key(i).name, program.predicates().key(i).arity)
+                     : nullptr});
   if (knowledge && knowledge->schema && !used.classical_negation) {
     for (const ir::PredicateSignature& s : knowledge->schema->signatures())
-      if (knowledge->knows(s.name, s.arity()))
-        add({{s.name, static_cast<std::uint32_t>(s.arity()), false}, true, &s});
+      if (knowledge->knows(s.name, s.arity())) add({{s.name, static_cast<std::uint32_t>(s.arity()), false}, true, &s});
     for (const auto& [sig, range] : knowledge->mentioned)
       add({{sig.first, static_cast<std::uint32_t>(sig.second), false}, true, nullptr});
   }

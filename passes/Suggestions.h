@@ -21,7 +21,8 @@ struct Suggestion {
 };
 
 // `used` is the atom as written (its arguments are checked against KB sorts).
-std::optional<Suggestion> suggestPredicate(const ir::Atom& used, const DefUseIndex& program, const Knowledge* knowledge);
+std::optional<Suggestion> suggestPredicate(const ir::Atom& used, const DefUseIndex& program,
+                                           const Knowledge* knowledge);
 
 // The words of a snake_case or camelCase name ("go_straight" -> go, straight).
 std::vector<std::string> nameWords(std::string_view name);

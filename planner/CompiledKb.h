@@ -21,7 +21,7 @@ struct CompiledKbLine {
 };
 
 struct CompiledKb {
-  std::string_view clingo;       // the handbook emitted for clingo, without the horizon facts
+  std::string_view clingo;  // the handbook emitted for clingo, without the horizon facts
   const CompiledKbLine* map = nullptr;
   std::size_t map_size = 0;
   std::uint64_t source_hash = 0;  // FNV-1a of the handbook bytes it was compiled from

@@ -73,7 +73,8 @@ std::optional<DescribeResult> describe(const Problem& problem, SourceManager& so
       actions.insert(step.maneuver.value_or(ir::Action::Any));
       kinds.insert(step.junction);
       std::set<std::string> here(step.landmarks.begin(), step.landmarks.end());
-      if (!landmarks) landmarks = here;
+      if (!landmarks)
+        landmarks = here;
       else {
         std::set<std::string> common;
         std::set_intersection(landmarks->begin(), landmarks->end(), here.begin(), here.end(),
@@ -142,8 +143,8 @@ std::optional<DescribeResult> describe(const Problem& problem, SourceManager& so
     out.reading = frontend::sequenceToWords(*out.maneuvers) + " (only with the junction kinds listed)";
   } else {
     out.ambiguous = true;
-    out.reading = "the constraints do not follow one sequence: they allow " + std::to_string(all.size()) +
-                  " readings" + (out.exhausted ? "" : " (or more: not every answer set was enumerated)");
+    out.reading = "the constraints do not follow one sequence: they allow " + std::to_string(all.size()) + " readings" +
+                  (out.exhausted ? "" : " (or more: not every answer set was enumerated)");
   }
   if (all.size() > options.max_alternatives) all.resize(options.max_alternatives);
   out.alternatives = std::move(all);
@@ -186,7 +187,8 @@ std::string describeResultToText(const DescribeResult& result) {
     out += "  " + std::to_string(i + 1) + ". " + ir::formatManeuverSequence(reading.maneuvers) + "  (" +
            std::to_string(reading.plans) + (reading.plans == 1 ? " plan" : " plans") + "; junctions: ";
     std::size_t steps = reading.maneuvers.steps.size();
-    if (steps < 20 && reading.junctions.size() == (std::size_t{1} << steps)) out += "any kinds";
+    if (steps < 20 && reading.junctions.size() == (std::size_t{1} << steps))
+      out += "any kinds";
     else
       for (std::size_t k = 0; k < reading.junctions.size(); ++k) out += (k ? " | " : "") + reading.junctions[k];
     out += ")\n";

@@ -9,11 +9,10 @@
 // (the exit a direction leads to depends on the traffic side; the plans show both).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "ir/Maneuver.h"
 #include "planner/Plan.h"
@@ -28,19 +27,19 @@ struct Reading {
 };
 
 struct DescribeOptions {
-  std::size_t model_limit = 20000;   // answer sets enumerated at most
-  std::size_t max_alternatives = 20; // readings listed at most (the count is always given)
+  std::size_t model_limit = 20000;    // answer sets enumerated at most
+  std::size_t max_alternatives = 20;  // readings listed at most (the count is always given)
 };
 
 struct DescribeResult {
   std::optional<ir::ManeuverSequence> maneuvers;  // the exact reading, when there is one
   std::string reading;                            // in words
   bool ambiguous = false;
-  bool inconsistent = false;                      // no plan at all
-  bool exhausted = true;                          // every answer set was seen
+  bool inconsistent = false;  // no plan at all
+  bool exhausted = true;      // every answer set was seen
   std::size_t answer_sets = 0;
-  std::vector<Reading> alternatives;              // when ambiguous (and the single one otherwise)
-  std::size_t readings = 0;                       // how many readings there are in all
+  std::vector<Reading> alternatives;  // when ambiguous (and the single one otherwise)
+  std::size_t readings = 0;           // how many readings there are in all
 };
 
 std::optional<DescribeResult> describe(const Problem& problem, SourceManager& sources, DiagnosticEngine& diagnostics,

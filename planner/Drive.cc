@@ -39,8 +39,7 @@ void collectLandmarks(const std::vector<SensorFact>& facts, std::set<std::string
 void collectLandmarks(const Problem& problem, std::set<std::string>& out) {
   for (const auto& constraint : problem.constraints())
     ir::forEachAtom(constraint.statement, [&](const ir::Atom& atom, bool, bool) {
-      if (atom.predicate.str() == "landmark" && atom.args.size() == 2 &&
-          atom.args[1].kind == ir::TermKind::Constant)
+      if (atom.predicate.str() == "landmark" && atom.args.size() == 2 && atom.args[1].kind == ir::TermKind::Constant)
         out.insert(std::string(atom.args[1].name.str()));
     });
   collectLandmarks(problem.scenarioFacts(), out);
@@ -101,15 +100,14 @@ struct DriveSession::Impl {
   DiagnosticEngine& diagnostics;
   DriveOptions options;
   std::set<std::string> landmarks;
-  std::set<std::string> declared;             // every external atom of the current grounding
-  std::map<std::string, SensorFact> active;   // reported facts, by atom
-  std::map<int, std::string> fixed;           // passed junctions: their maneuver atom
+  std::set<std::string> declared;            // every external atom of the current grounding
+  std::map<std::string, SensorFact> active;  // reported facts, by atom
+  std::map<int, std::string> fixed;          // passed junctions: their maneuver atom
   std::unique_ptr<GroundProblem> ground;
   std::size_t events = 0;
 
   Impl(const Problem& p, SourceManager& s, DiagnosticEngine& d, DriveOptions o)
       : problem(p), sources(s), diagnostics(d), options(std::move(o)) {}
-
 
   // A fresh grounding with every known sensor fact as an external, the active ones set true.
   bool reground() {
@@ -221,8 +219,7 @@ struct DriveSession::Impl {
       update.impossible = true;
       update.conflict = conflict();
       std::string why;
-      for (const auto& entry : update.conflict)
-        why += (why.empty() ? "" : "; ") + conflictEntryToText(entry);
+      for (const auto& entry : update.conflict) why += (why.empty() ? "" : "; ") + conflictEntryToText(entry);
       if (!update.message.empty()) update.message += "; ";
       update.message += "the instruction cannot be followed any more" +
                         (why.empty() ? std::string(" (the knowledge base alone is inconsistent)") : ": " + why);
@@ -263,9 +260,10 @@ DriveUpdate DriveSession::apply(const std::vector<SensorFact>& facts) {
         auto old = splitAtom(it->first);
         if (old && old->predicate == "sensed" && old->args.size() == 2 && old->args[0] == atom->args[0] &&
             it->first != fact.atom) {
-          message += (message.empty() ? "" : "; ") + ("junction " + atom->args[0] + " is a " + atom->args[1] +
-                                                      ", not a " + old->args[1]);
-          if (!needs_ground && s.declared.count(it->first)) s.ground->solver().assignExternal(sensorAtom(it->first), false);
+          message += (message.empty() ? "" : "; ") +
+                     ("junction " + atom->args[0] + " is a " + atom->args[1] + ", not a " + old->args[1]);
+          if (!needs_ground && s.declared.count(it->first))
+            s.ground->solver().assignExternal(sensorAtom(it->first), false);
           it = s.active.erase(it);
         } else {
           ++it;
@@ -278,8 +276,10 @@ DriveUpdate DriveSession::apply(const std::vector<SensorFact>& facts) {
     }
     s.active[fact.atom] = fact;
     if (!needs_ground) {
-      if (!s.declared.count(fact.atom)) needs_ground = true;
-      else s.ground->solver().assignExternal(sensorAtom(fact.atom), true);
+      if (!s.declared.count(fact.atom))
+        needs_ground = true;
+      else
+        s.ground->solver().assignExternal(sensorAtom(fact.atom), true);
     }
   }
   bool regrounded = false;
@@ -314,8 +314,9 @@ DriveUpdate DriveSession::pass(int step) {
   for (int t = s.currentStep(); t <= step && t <= s.problem.horizon(); t = s.currentStep()) {
     passed(t);
     if (!s.fixed.count(t)) {
-      message = "passed junction " + std::to_string(step) + ", but the plans do not agree on the maneuver at junction " +
-                std::to_string(t) + "; it stays the next one";
+      message = "passed junction " + std::to_string(step) +
+                ", but the plans do not agree on the maneuver at junction " + std::to_string(t) +
+                "; it stays the next one";
       break;
     }
   }
@@ -330,8 +331,10 @@ nlohmann::ordered_json driveUpdateToJson(const DriveUpdate& update, bool timing)
   if (update.next) {
     nlohmann::ordered_json next;
     next["step"] = update.next->step;
-    if (update.next->maneuver) next["maneuver"] = std::string(ir::actionName(*update.next->maneuver));
-    else next["maneuver"] = nullptr;
+    if (update.next->maneuver)
+      next["maneuver"] = std::string(ir::actionName(*update.next->maneuver));
+    else
+      next["maneuver"] = nullptr;
     if (update.next->exit) next["exit"] = *update.next->exit;
     if (!update.next->options.empty()) next["options"] = update.next->options;
     next["certain"] = update.next->certain;

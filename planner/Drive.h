@@ -6,12 +6,11 @@
 #pragma once
 
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "planner/Planner.h"
 #include "planner/Problem.h"
@@ -20,9 +19,9 @@
 namespace humanav::planner {
 
 struct DriveOptions {
-  std::size_t model_limit = 100;      // plans enumerated per event (0 = all)
-  bool incremental = true;            // false: a fresh solver per event (the benchmark's baseline)
-  std::vector<std::string> landmarks; // landmark names to declare up front besides those in the inputs
+  std::size_t model_limit = 100;       // plans enumerated per event (0 = all)
+  bool incremental = true;             // false: a fresh solver per event (the benchmark's baseline)
+  std::vector<std::string> landmarks;  // landmark names to declare up front besides those in the inputs
 };
 
 struct NextManeuver {
@@ -42,15 +41,15 @@ struct DriveUpdate {
   std::vector<SensorFact> facts;        // what this event reported
   bool regrounded = false;              // the event needed a new grounding (a constant not known in advance)
   std::string message;
-  double seconds = 0;                   // time spent solving this event
+  double seconds = 0;  // time spent solving this event
 };
 
 class DriveSession {
  public:
   // `problem` must outlive the session. `known_facts`: facts that may be reported later (e.g. the
   // whole event file when it is read ahead), so their constants are declared up front.
-  DriveSession(const Problem& problem, SourceManager& sources, DiagnosticEngine& diagnostics,
-               DriveOptions options = {}, const std::vector<SensorFact>& known_facts = {});
+  DriveSession(const Problem& problem, SourceManager& sources, DiagnosticEngine& diagnostics, DriveOptions options = {},
+               const std::vector<SensorFact>& known_facts = {});
   ~DriveSession();
 
   bool start();  // grounds; false on a grounding error (diagnosed)

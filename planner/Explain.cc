@@ -73,8 +73,10 @@ std::vector<std::string> alternativesAt(ir::JunctionKind kind) {
 }
 
 std::string maneuverAtomOf(std::string_view word, int step) {
-  std::string predicate = word == "left" ? "cross_left" : word == "straight" ? "cross_straight"
-                          : word == "right" ? "cross_right" : "u_turn";
+  std::string predicate = word == "left"       ? "cross_left"
+                          : word == "straight" ? "cross_straight"
+                          : word == "right"    ? "cross_right"
+                                               : "u_turn";
   return predicate + "(" + std::to_string(step) + ")";
 }
 
@@ -163,8 +165,7 @@ std::optional<std::vector<PlanExplanation>> explain(const Problem& problem, Sour
         std::string atom = queue.front();
         queue.pop_front();
         if (auto fact = scenario.find(atom); fact != scenario.end()) {
-          if (facts_seen.insert(atom).second)
-            out.sensor_facts.push_back(conflictEntry(fact->second->range, sources));
+          if (facts_seen.insert(atom).second) out.sensor_facts.push_back(conflictEntry(fact->second->range, sources));
           continue;
         }
         auto [first, last] = supports.equal_range(atom);
@@ -199,7 +200,8 @@ std::optional<std::vector<PlanExplanation>> explain(const Problem& problem, Sour
           assumptions.push_back(maneuverAtomOf(word, step.step));
           auto solveWith = [&](const std::vector<bool>& on) {
             std::vector<std::string> all = assumptions;
-            for (std::size_t i = 0; i < on.size(); ++i) all.push_back((on[i] ? "" : "-") + problem.constraints()[i].guard);
+            for (std::size_t i = 0; i < on.size(); ++i)
+              all.push_back((on[i] ? "" : "-") + problem.constraints()[i].guard);
             return ground.solver().solve(one, all).status;
           };
           std::vector<bool> on(problem.constraints().size(), true);
@@ -246,9 +248,12 @@ nlohmann::ordered_json explanationToJson(const PlanExplanation& explanation) {
     for (const auto& alternative : step.alternatives) {
       nlohmann::ordered_json a;
       a["maneuver"] = alternative.maneuver;
-      if (alternative.also_a_plan) a["ruled_out_by"] = "nothing: another plan does it";
-      else if (alternative.excluded_by_kb) a["ruled_out_by"] = "the knowledge base and the scenario";
-      else a["ruled_out_by"] = "constraints";
+      if (alternative.also_a_plan)
+        a["ruled_out_by"] = "nothing: another plan does it";
+      else if (alternative.excluded_by_kb)
+        a["ruled_out_by"] = "the knowledge base and the scenario";
+      else
+        a["ruled_out_by"] = "constraints";
       nlohmann::ordered_json constraints = nlohmann::ordered_json::array();
       for (const auto& entry : alternative.constraints) constraints.push_back(conflictEntryToJson(entry));
       a["constraints"] = constraints;
@@ -265,15 +270,19 @@ std::string explanationToText(const PlanExplanation& explanation) {
   std::string out = planToText(explanation.plan) + "\n";
   for (const auto& step : explanation.steps) {
     out += "  step " + std::to_string(step.step) + ": " + step.maneuver + "\n";
-    for (const auto& use : step.rules) out += "    rule " + conflictEntryToText(use.rule) + "  (derives " + use.instance + ")\n";
+    for (const auto& use : step.rules)
+      out += "    rule " + conflictEntryToText(use.rule) + "  (derives " + use.instance + ")\n";
     for (const auto& fact : step.sensor_facts) out += "    sensor " + conflictEntryToText(fact) + "\n";
     for (const auto& alternative : step.alternatives) {
       out += "    not " + alternative.maneuver + ": ";
-      if (alternative.also_a_plan) out += "not ruled out (another plan does it)\n";
-      else if (alternative.excluded_by_kb) out += "ruled out by the knowledge base and the scenario\n";
+      if (alternative.also_a_plan)
+        out += "not ruled out (another plan does it)\n";
+      else if (alternative.excluded_by_kb)
+        out += "ruled out by the knowledge base and the scenario\n";
       else {
         out += "would violate\n";
-        for (const auto& entry : alternative.constraints) out += "      constraint " + conflictEntryToText(entry) + "\n";
+        for (const auto& entry : alternative.constraints)
+          out += "      constraint " + conflictEntryToText(entry) + "\n";
       }
     }
   }

@@ -12,11 +12,10 @@
 //    base and scenario alone rule it out, that is said instead.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "planner/Plan.h"
 #include "planner/Problem.h"
@@ -25,21 +24,21 @@
 namespace humanav::planner {
 
 struct RuleUse {
-  ConflictEntry rule;          // file:line and text of the rule
-  std::string instance;        // the ground head atom it supports
+  ConflictEntry rule;    // file:line and text of the rule
+  std::string instance;  // the ground head atom it supports
 };
 
 struct Alternative {
-  std::string maneuver;                 // "left", "straight", ...
-  bool excluded_by_kb = false;          // the knowledge base and scenario rule it out on their own
-  bool also_a_plan = false;             // another answer set does it: the constraints leave it open
+  std::string maneuver;                    // "left", "straight", ...
+  bool excluded_by_kb = false;             // the knowledge base and scenario rule it out on their own
+  bool also_a_plan = false;                // another answer set does it: the constraints leave it open
   std::vector<ConflictEntry> constraints;  // subset-minimal set of statements that rule it out
 };
 
 struct StepExplanation {
   int step = 0;
   std::string maneuver;
-  std::vector<RuleUse> rules;           // supports of the maneuver, junction kind and exit atoms
+  std::vector<RuleUse> rules;  // supports of the maneuver, junction kind and exit atoms
   std::vector<ConflictEntry> sensor_facts;
   std::vector<Alternative> alternatives;
 };

@@ -23,13 +23,18 @@ std::optional<GroundAtom> splitAtom(std::string_view text) {
   for (std::size_t i = open + 1; i + 1 < text.size(); ++i) {
     char c = text[i];
     if (in_string) {
-      if (c == '\\') ++i;
-      else if (c == '"') in_string = false;
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
       continue;
     }
-    if (c == '"') in_string = true;
-    else if (c == '(') ++depth;
-    else if (c == ')') --depth;
+    if (c == '"')
+      in_string = true;
+    else if (c == '(')
+      ++depth;
+    else if (c == ')')
+      --depth;
     else if (c == ',' && depth == 0) {
       atom.args.emplace_back(text.substr(start, i - start));
       start = i + 1;
@@ -130,7 +135,8 @@ Plan readPlanSymbols(const std::vector<solver::ModelAtom>& atoms, int horizon) {
     std::size_t arity = atom.args.size();
     std::optional<ir::Action> action;
     if (p == "junction" && arity == 2) {
-      if (auto kind = ir::parseJunctionKind(argText(atom.args[1])); kind && later(slot.junction, atom)) step.junction = *kind;
+      if (auto kind = ir::parseJunctionKind(argText(atom.args[1])); kind && later(slot.junction, atom))
+        step.junction = *kind;
     } else if (p == "cross_left" && arity == 1) {
       action = ir::Action::Left;
     } else if (p == "cross_straight" && arity == 1) {
@@ -202,8 +208,10 @@ nlohmann::ordered_json stepToJson(const PlanStep& step) {
   nlohmann::ordered_json j;
   j["step"] = step.step;
   j["junction"] = std::string(ir::junctionKindName(step.junction));
-  if (step.maneuver) j["maneuver"] = maneuverWord(step);
-  else j["maneuver"] = nullptr;
+  if (step.maneuver)
+    j["maneuver"] = maneuverWord(step);
+  else
+    j["maneuver"] = nullptr;
   if (step.exit) j["exit"] = *step.exit;
   if (step.detour) j["detour"] = true;
   if (!step.landmarks.empty()) j["landmarks"] = step.landmarks;
@@ -241,7 +249,8 @@ std::string planToText(const Plan& plan) {
   std::string out;
   for (const auto& step : plan.steps) {
     if (!out.empty()) out += ", ";
-    out += std::to_string(step.step) + " " + std::string(ir::junctionKindName(step.junction)) + ": " + maneuverWord(step);
+    out +=
+        std::to_string(step.step) + " " + std::string(ir::junctionKindName(step.junction)) + ": " + maneuverWord(step);
     if (step.exit) out += " (exit " + std::to_string(*step.exit) + ")";
     if (step.detour) out += " [detour]";
     for (const auto& landmark : step.landmarks) out += " @" + landmark;

@@ -1,12 +1,11 @@
 // Plans: what an answer set of KB + scenario + constraints says the car does at each junction.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "ir/Maneuver.h"
 #include "solver/Solver.h"

@@ -8,9 +8,8 @@
 namespace humanav::planner {
 
 const std::vector<std::string>& planSignatures() {
-  static const std::vector<std::string> signatures = {
-      "junction/2", "cross_left/1", "cross_straight/1", "cross_right/1", "u_turn/1",
-      "take_exit/2", "detour/1", "landmark/2"};
+  static const std::vector<std::string> signatures = {"junction/2", "cross_left/1", "cross_straight/1", "cross_right/1",
+                                                      "u_turn/1",   "take_exit/2",  "detour/1",         "landmark/2"};
   return signatures;
 }
 

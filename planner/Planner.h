@@ -3,11 +3,10 @@
 
 #include <cstddef>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "planner/Plan.h"
 #include "planner/Problem.h"
@@ -61,8 +60,8 @@ class GroundProblem {
 struct PlanResult {
   solver::SolveStatus status = solver::SolveStatus::Unknown;
   std::size_t answer_sets = 0;
-  bool exhausted = true;              // false: stopped at the model limit
-  std::vector<Plan> plans;            // sorted, distinct
+  bool exhausted = true;                         // false: stopped at the model limit
+  std::vector<Plan> plans;                       // sorted, distinct
   std::vector<std::vector<std::string>> models;  // the shown atoms of each answer set, in `plans` order
                                                  // (only when the grounding keeps atom text)
 };

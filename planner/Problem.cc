@@ -116,7 +116,7 @@ std::optional<Problem> Problem::load(const ProblemOptions& options, SourceManage
   } else {
     const bool from_buffer = options.kb_buffer != kInvalidFile;
     solver::ScopedStat stat(options.stats, "parse",
-                            from_buffer              ? std::string(sources.buffer(options.kb_buffer).name)
+                            from_buffer               ? std::string(sources.buffer(options.kb_buffer).name)
                             : options.kb_file.empty() ? std::string(kb::kHandbookName)
                                                       : options.kb_file);
     auto handbook = from_buffer ? kb::loadHandbookBuffer(options.kb_buffer, sources, diagnostics)
@@ -168,7 +168,8 @@ std::optional<Problem> Problem::load(const ProblemOptions& options, SourceManage
   if (compiled) {
     // The handbook as compiled by the build, with the horizon and traffic facts printed directly.
     solver::ScopedStat stat(options.stats, "emit", "the compiled handbook and the horizon facts");
-    problem.kb_emitted_ = assembleKb(builtinCompiledKb(), handbook_file, problem.horizon_, constraint_maxint, problem.traffic_, sources);
+    problem.kb_emitted_ =
+        assembleKb(builtinCompiledKb(), handbook_file, problem.horizon_, constraint_maxint, problem.traffic_, sources);
   } else {
     // Horizon and traffic facts, emitted for clingo like the handbook (they carry DLV's #maxint).
     auto facts_program = kb::horizonFacts(problem.horizon_, sources, diagnostics);
@@ -202,7 +203,8 @@ std::string Problem::scenarioText() const {
 
 std::string Problem::guardExternals() const {
   std::string text;
-  for (const auto& constraint : constraints_) text += "#external " + constraint.guard + ". [free]\n";  // free: switched by assumptions
+  for (const auto& constraint : constraints_)
+    text += "#external " + constraint.guard + ". [free]\n";  // free: switched by assumptions
   return text;
 }
 

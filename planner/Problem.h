@@ -22,9 +22,8 @@ using Traffic = kb::TrafficSide;
 // bridges, explanation probes); constraint files that name one of them are refused
 // ([reserved-name]). Other `hv_` names (the emitters' fresh auxiliaries, e.g. `hv_agg` in the
 // output of `fix --to dlv`) are the user's to keep.
-inline constexpr std::string_view kReservedPredicates[] = {"hv_body", "hv_expect", "hv_fire", "hv_in",
-                                                           "hv_lit",  "hv_on",     "hv_support",
-                                                           "hv_unwritable_fact"};
+inline constexpr std::string_view kReservedPredicates[] = {"hv_body", "hv_expect", "hv_fire",    "hv_in",
+                                                           "hv_lit",  "hv_on",     "hv_support", "hv_unwritable_fact"};
 bool isReservedPredicate(std::string_view name);
 
 // One extrinsic fact (a scenario line or a sensor event), as clingo text, with where it came from.
@@ -52,9 +51,9 @@ struct ProblemOptions {
 // One constraint-file statement, the unit of guards, explanations and minimal conflicts.
 struct ConstraintStatement {
   ir::Statement statement;
-  std::string clingo;   // the statement alone, emitted for clingo (no guard)
-  std::string guard;    // its guard atom, e.g. "hv_on(3)"
-  SourceRange range;    // where it is written (in the reply, for an LLM reply)
+  std::string clingo;  // the statement alone, emitted for clingo (no guard)
+  std::string guard;   // its guard atom, e.g. "hv_on(3)"
+  SourceRange range;   // where it is written (in the reply, for an LLM reply)
 };
 
 class Problem {

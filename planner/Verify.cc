@@ -84,13 +84,14 @@ std::vector<ConflictEntry> findConflict(const Problem& problem, const SourceMana
 
 }  // namespace
 
-std::optional<VerifyResult> verify(const Problem& problem, const ir::ManeuverSequence& expected,
-                                   SourceManager& sources, DiagnosticEngine& diagnostics) {
+std::optional<VerifyResult> verify(const Problem& problem, const ir::ManeuverSequence& expected, SourceManager& sources,
+                                   DiagnosticEngine& diagnostics) {
   for (const ir::ManeuverStep& step : expected.steps) {
     if (step.landmark.empty()) continue;
     if (auto problem_text = ir::programtext::landmarkProblem(step.landmark)) {
-      diagnostics.report(DiagId::ScenarioBadValue, step.range,
-                         "'" + ir::programtext::displayValue(step.landmark) + "' is not a landmark name: " + *problem_text);
+      diagnostics.report(
+          DiagId::ScenarioBadValue, step.range,
+          "'" + ir::programtext::displayValue(step.landmark) + "' is not a landmark name: " + *problem_text);
       return std::nullopt;
     }
   }
@@ -177,14 +178,14 @@ nlohmann::ordered_json verifyResultToJson(const VerifyResult& result) {
 std::string verifyResultToText(const VerifyResult& result) {
   std::string out = "verdict: " + std::string(verdictName(result.verdict)) + "\n";
   out += result.summary + "\n";
-  out += "answer sets: " + std::to_string(result.answer_sets) + ", expected plans: " +
-         std::to_string(result.expected_plans) + "\n";
-  if (result.counterexample) out += "counterexample (admitted, breaks the sequence): " + planToText(*result.counterexample) + "\n";
+  out += "answer sets: " + std::to_string(result.answer_sets) +
+         ", expected plans: " + std::to_string(result.expected_plans) + "\n";
+  if (result.counterexample)
+    out += "counterexample (admitted, breaks the sequence): " + planToText(*result.counterexample) + "\n";
   if (result.missing) out += "missing (intended, excluded): " + planToText(*result.missing) + "\n";
   if (!result.conflict.empty()) {
     out += "smallest conflicting set:\n";
-    for (const auto& entry : result.conflict)
-      out += "  " + conflictEntryToText(entry) + "\n";
+    for (const auto& entry : result.conflict) out += "  " + conflictEntryToText(entry) + "\n";
   }
   return out;
 }

@@ -10,11 +10,10 @@
 // atoms switched by assumptions.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "ir/Maneuver.h"
 #include "planner/Plan.h"
@@ -33,19 +32,19 @@ struct ConflictEntry {
 
 struct VerifyResult {
   Verdict verdict = Verdict::Inconsistent;
-  std::size_t answer_sets = 0;     // |C| (answer sets)
-  std::size_t expected_plans = 0;  // |E|
-  std::optional<Plan> counterexample;  // a plan in C that breaks the sequence (unsound cases)
-  std::optional<Plan> missing;         // an intended plan that the constraints exclude (incomplete cases)
-  std::vector<ConflictEntry> conflict; // inconsistent: a subset-minimal set of conflicting statements
-  std::string summary;                 // one sentence in plain words
+  std::size_t answer_sets = 0;          // |C| (answer sets)
+  std::size_t expected_plans = 0;       // |E|
+  std::optional<Plan> counterexample;   // a plan in C that breaks the sequence (unsound cases)
+  std::optional<Plan> missing;          // an intended plan that the constraints exclude (incomplete cases)
+  std::vector<ConflictEntry> conflict;  // inconsistent: a subset-minimal set of conflicting statements
+  std::string summary;                  // one sentence in plain words
 };
 
 // The clingo text that requires the expected sequence while `hv_expect` holds.
 std::string expectedProgram(const ir::ManeuverSequence& expected);
 
-std::optional<VerifyResult> verify(const Problem& problem, const ir::ManeuverSequence& expected,
-                                   SourceManager& sources, DiagnosticEngine& diagnostics);
+std::optional<VerifyResult> verify(const Problem& problem, const ir::ManeuverSequence& expected, SourceManager& sources,
+                                   DiagnosticEngine& diagnostics);
 
 nlohmann::ordered_json verifyResultToJson(const VerifyResult& result);
 std::string verifyResultToText(const VerifyResult& result);

@@ -8,7 +8,8 @@
 set -euo pipefail
 build_dir=build
 packages=(cmake ninja-build g++ antlr4 libantlr4-runtime-dev libfmt-dev libgtest-dev libgmock-dev
-          libbenchmark-dev libcurl4-openssl-dev nlohmann-json3-dev gringo dpkg-dev xz-utils python3 ccache libabsl-dev)
+          libbenchmark-dev libcurl4-openssl-dev nlohmann-json3-dev gringo dpkg-dev xz-utils python3 ccache libabsl-dev
+          clang-format)
 for arg in "$@"; do
   case "$arg" in
     --fuzz) packages+=(clang libclang-rt-14-dev) ;;

@@ -173,7 +173,7 @@ class DirectiveScanner {
 std::vector<DirectiveHit> findDirectives(std::string_view text) { return DirectiveScanner(text).run(); }
 
 bool refuseUnsafeDirectives(const std::string& text, const backend::SourceMap* map, bool allow_scripts,
-                          DiagnosticEngine& diagnostics) {
+                            DiagnosticEngine& diagnostics) {
   if (text.find('\0') != std::string::npos) {
     diagnostics.report(DiagId::SolverError, {},
                        "the text handed to the solver contains a NUL byte; clingo would ignore everything after it");

@@ -291,8 +291,8 @@ struct Solver::Impl {
       if (symbol.type() == Clingo::SymbolType::Number) {
         arg.kind = ModelArg::Kind::Number;
         arg.number = symbol.number();
-      } else if (symbol.type() == Clingo::SymbolType::Function && !symbol.is_negative() &&
-                 symbol.arguments().empty() && symbol.name()[0] != '\0') {
+      } else if (symbol.type() == Clingo::SymbolType::Function && !symbol.is_negative() && symbol.arguments().empty() &&
+                 symbol.name()[0] != '\0') {
         arg.kind = ModelArg::Kind::Constant;
         arg.name = symbol.name();
       } else {

@@ -48,8 +48,9 @@ struct Model {
   std::vector<std::string> atoms;   // the shown atoms, clingo's text, sorted (when text_atoms)
   std::vector<std::int64_t> costs;  // optimisation costs, highest priority first
   bool optimal = false;
-  std::vector<ModelAtom> symbols{};  // the shown atoms in clingo's order (when symbol_atoms); last, so
-                                    // that {atoms, costs, optimal} still initialises a Model (no -Wmissing-field-initializers)
+  std::vector<ModelAtom>
+      symbols{};  // the shown atoms in clingo's order (when symbol_atoms); last, so
+                  // that {atoms, costs, optimal} still initialises a Model (no -Wmissing-field-initializers)
 };
 
 enum class SolveStatus : std::uint8_t { Satisfiable, Unsatisfiable, Unknown, Error };
@@ -61,7 +62,7 @@ struct SolveResult {
   bool exhausted = false;       // the search space was fully explored
   std::optional<std::vector<std::int64_t>> optimum;
   double seconds = 0;
-  bool interrupted = false;     // interruptSearch() stopped the search (the models are those found so far)
+  bool interrupted = false;  // interruptSearch() stopped the search (the models are those found so far)
 };
 
 // Asks every live Solver to stop its search as soon as it can; a search that starts later stops at

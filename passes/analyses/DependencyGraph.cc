@@ -46,7 +46,8 @@ void DependencyGraph::observe(const ir::Statement& s) {
       return;
     }
     for (std::uint32_t h : heads) {
-      std::uint64_t key = (static_cast<std::uint64_t>(h) << 33) | (static_cast<std::uint64_t>(id) << 1) | (o.positive ? 1 : 0);
+      std::uint64_t key =
+          (static_cast<std::uint64_t>(h) << 33) | (static_cast<std::uint64_t>(id) << 1) | (o.positive ? 1 : 0);
       if (seen_edges_.insert({key}).second) nodes_[h].edges.push_back({id, o.positive});
     }
   });

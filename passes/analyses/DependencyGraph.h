@@ -21,14 +21,14 @@ class DependencyGraph : public Analysis {
   };
   struct Node {
     PredicateKey key;
-    std::vector<Edge> edges;   // what this predicate's rules read
-    std::uint32_t scc = 0;     // index into components()
-    bool root = false;         // read by a constraint, a weak constraint, #minimize, #show, a query, a directive
+    std::vector<Edge> edges;  // what this predicate's rules read
+    std::uint32_t scc = 0;    // index into components()
+    bool root = false;        // read by a constraint, a weak constraint, #minimize, #show, a query, a directive
   };
   struct Component {
     std::vector<std::uint32_t> nodes;
-    bool recursive = false;           // more than one node, or a node that reads itself
-    bool negative_cycle = false;      // a negative edge inside: the program is not stratified here
+    bool recursive = false;       // more than one node, or a node that reads itself
+    bool negative_cycle = false;  // a negative edge inside: the program is not stratified here
   };
 
   void observe(const ir::Statement& statement) override;

@@ -74,7 +74,8 @@ void DefUseIndex::observe(const ir::Statement& s) {
   }
   // Fast path: a plain fact defines one predicate and uses nothing.
   if (s.kind == ir::StatementKind::Rule && s.as<ir::Rule>().isFact() &&
-      s.as<ir::Rule>().head.disjuncts[0].kind == ir::LiteralKind::Atom && !s.as<ir::Rule>().head.disjuncts[0].conditional) {
+      s.as<ir::Rule>().head.disjuncts[0].kind == ir::LiteralKind::Atom &&
+      !s.as<ir::Rule>().head.disjuncts[0].conditional) {
     Entry& e = predicates_[PredicateKey::of(s.as<ir::Rule>().head.disjuncts[0].atom)];
     if (e.definitions++ == 0) e.first_definition = s.range;
     e.defined_by |= static_cast<std::uint8_t>(DefKind::Fact);
@@ -83,7 +84,8 @@ void DefUseIndex::observe(const ir::Statement& s) {
   const UseKind use = useOf(s);
   DefKind def = DefKind::Rule;
   if (s.kind == ir::StatementKind::External) def = DefKind::External;
-  if (s.kind == ir::StatementKind::Rule && s.as<ir::Rule>().head.kind != ir::HeadKind::Disjunction) def = DefKind::Choice;
+  if (s.kind == ir::StatementKind::Rule && s.as<ir::Rule>().head.kind != ir::HeadKind::Disjunction)
+    def = DefKind::Choice;
   const ir::Atom* last_defined = nullptr;
   ir::visit(s, [&](const ir::Atom& a, const ir::Occurrence& o) {
     Entry& e = predicates_[PredicateKey::of(a)];

@@ -96,21 +96,27 @@ class SignatureTable : public Analysis {
 // What defines a predicate and what uses it.
 enum class DefKind : std::uint8_t { Fact = 1, Rule = 2, Choice = 4, External = 8, Declared = 16 /* #defined */ };
 enum class UseKind : std::uint16_t {
-  RuleBody = 1, Constraint = 2, WeakConstraint = 4, Optimize = 8, Show = 16, Query = 32, Directive = 64,
+  RuleBody = 1,
+  Constraint = 2,
+  WeakConstraint = 4,
+  Optimize = 8,
+  Show = 16,
+  Query = 32,
+  Directive = 64,
 };
 
 class DefUseIndex : public Analysis {
  public:
   struct Entry {
-    SourceRange first_definition;  // invalid when nothing defines it
-    SourceRange first_use;         // invalid when nothing uses it
-    std::size_t definitions = 0;   // statements that define it
-    std::size_t uses = 0;          // literal occurrences outside heads
-    std::uint8_t defined_by = 0;   // DefKind bits
-    std::uint16_t used_by = 0;     // UseKind bits
-    bool used_negatively = false;  // under `not` somewhere
+    SourceRange first_definition;            // invalid when nothing defines it
+    SourceRange first_use;                   // invalid when nothing uses it
+    std::size_t definitions = 0;             // statements that define it
+    std::size_t uses = 0;                    // literal occurrences outside heads
+    std::uint8_t defined_by = 0;             // DefKind bits
+    std::uint16_t used_by = 0;               // UseKind bits
+    bool used_negatively = false;            // under `not` somewhere
     std::optional<ir::Atom> first_use_atom;  // the atom at first_use, as written
-    std::vector<SourceRange> use_sites;  // the first kMaxSites atoms that use it (for fix-its)
+    std::vector<SourceRange> use_sites;      // the first kMaxSites atoms that use it (for fix-its)
     static constexpr std::size_t kMaxSites = 32;
     bool defined() const { return defined_by != 0; }
     bool used() const { return used_by != 0; }

@@ -35,8 +35,8 @@ void ArityMismatchCheck::finish(PassContext& context) {
         std::size_t expected = kb ? kb->arity() : kb_arities.front();
         Diagnostic& d = context.diagnostics.report(
             DiagId::ArityMismatch, at,
-            fmt::format("'{}' has {} here, but the knowledge base's '{}' takes {}", key.name.str(), arguments(key.arity),
-                        key.name.str(), arguments(expected)));
+            fmt::format("'{}' has {} here, but the knowledge base's '{}' takes {}", key.name.str(),
+                        arguments(key.arity), key.name.str(), arguments(expected)));
         if (kb) d.note(describeKbPredicate(*kb));
         continue;
       }
@@ -47,7 +47,8 @@ void ArityMismatchCheck::finish(PassContext& context) {
     for (std::size_t j = 0; j < index.predicates().size(); ++j) {
       const PredicateKey& other = index.predicates().key(j);
       const DefUseIndex::Entry& def = index.predicates().value(j);
-      if (other.name != key.name || other.negated != key.negated || other.arity == key.arity || !def.defined()) continue;
+      if (other.name != key.name || other.negated != key.negated || other.arity == key.arity || !def.defined())
+        continue;
       Diagnostic& d = context.diagnostics.report(
           DiagId::ArityMismatch, e->first_use,
           fmt::format("'{}' is used with {} here, but it is defined with {} ('{}'), so this atom is always false",

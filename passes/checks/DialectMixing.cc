@@ -219,11 +219,13 @@ void DialectMixingCheck::finish(PassContext& context) {
           fmt::format("the program mixes dialects: {} is {} syntax, but most of the program is {}, which lacks it",
                       featureName(f), frontend::frontendSupports(other, f) ? other_name : "not " + best_name,
                       best_name));
-      if (first_other) d.note(fmt::format("the first {} construct: {}", other_name, featureName(first_other->first)),
-                              first_other->second);
-      if (anchor) d.note(fmt::format("the first {} construct: {}", best_name, featureName(anchor->first)), anchor->second);
-      d.note(frontend::dialectAdvice(f, best) + fmt::format(" (or pass --to {} to check against one dialect)",
-                                                            dialectName(best)));
+      if (first_other)
+        d.note(fmt::format("the first {} construct: {}", other_name, featureName(first_other->first)),
+               first_other->second);
+      if (anchor)
+        d.note(fmt::format("the first {} construct: {}", best_name, featureName(anchor->first)), anchor->second);
+      d.note(frontend::dialectAdvice(f, best) +
+             fmt::format(" (or pass --to {} to check against one dialect)", dialectName(best)));
       auto fix = use.fixes.find(familyOf(best));
       if (fix != use.fixes.end()) d.fix(use.range, bracketed(fix->second, use.range, context.sources));
     }

@@ -24,8 +24,10 @@ void compactText(std::string_view text, F&& emit) {
     char c = text[i];
     if (in_string) {
       emit(c);
-      if (c == '\\' && i + 1 < text.size()) emit(text[++i]);
-      else if (c == '"') in_string = false;
+      if (c == '\\' && i + 1 < text.size())
+        emit(text[++i]);
+      else if (c == '"')
+        in_string = false;
       continue;
     }
     if (c == '"') in_string = true;
@@ -134,7 +136,8 @@ void DuplicateRuleCheck::runOnStatement(const ir::Statement& s, PassContext& con
     return;
   }
   if (s.kind == ir::StatementKind::Rule && s.as<ir::Rule>().isFact()) {
-    if (!s.range.valid() || (s.range.file == last_fact_.file && s.range.begin == last_fact_.begin)) return;  // the alternatives of one pool differ
+    if (!s.range.valid() || (s.range.file == last_fact_.file && s.range.begin == last_fact_.begin))
+      return;  // the alternatives of one pool differ
     last_fact_ = s.range;
     if (files_.empty() || files_.back().file != s.range.file) files_.push_back({facts_.size(), s.range.file});
     facts_.push_back({hashText(context.sources.text(s.range), part_), s.range.begin, s.range.end});
@@ -175,9 +178,9 @@ void DuplicateRuleCheck::finish(PassContext& context) {
   }
   std::vector<Fact>().swap(facts_);
   if (unreported_ > 0)
-    context.diagnostics.report(DiagId::DuplicateRule, last_unreported_,
-                               fmt::format("{} more statements repeat earlier ones (only the first {} are listed)",
-                                           unreported_, kMaxReports));
+    context.diagnostics.report(
+        DiagId::DuplicateRule, last_unreported_,
+        fmt::format("{} more statements repeat earlier ones (only the first {} are listed)", unreported_, kMaxReports));
 }
 
 void DuplicateRuleCheck::report(SourceRange duplicate, SourceRange original, PassContext& context) {

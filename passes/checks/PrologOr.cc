@@ -23,14 +23,16 @@ std::size_t semicolonBetween(std::string_view gap) {
 std::vector<Symbol> variables(const ir::Literal& l) {
   std::vector<Symbol> out;
   ir::visit(l, ir::Occurrence{}, [&](const ir::Term& t) {
-    if (t.kind == ir::TermKind::Variable && std::find(out.begin(), out.end(), t.name) == out.end()) out.push_back(t.name);
+    if (t.kind == ir::TermKind::Variable && std::find(out.begin(), out.end(), t.name) == out.end())
+      out.push_back(t.name);
   });
   std::sort(out.begin(), out.end());
   return out;
 }
 
 bool alternatives(const ir::Literal& a, const ir::Literal& b) {
-  if (a.kind != ir::LiteralKind::Atom || b.kind != ir::LiteralKind::Atom || a.sign != b.sign || b.conditional) return false;
+  if (a.kind != ir::LiteralKind::Atom || b.kind != ir::LiteralKind::Atom || a.sign != b.sign || b.conditional)
+    return false;
   if (a.atom.predicate == b.atom.predicate && a.atom.arity() == b.atom.arity()) return true;
   std::vector<Symbol> va = variables(a), vb = variables(b);
   return !va.empty() && va == vb;
@@ -53,7 +55,8 @@ void PrologOrCheck::runOnStatement(const ir::Statement& s, PassContext& context)
     SourceRange gap{l.range.file, l.range.end, next.range.begin};
     std::size_t at = semicolonBetween(context.sources.text(gap));
     if (at == std::string_view::npos) continue;
-    SourceRange where{gap.file, gap.begin + static_cast<std::uint32_t>(at), gap.begin + static_cast<std::uint32_t>(at) + 1};
+    SourceRange where{gap.file, gap.begin + static_cast<std::uint32_t>(at),
+                      gap.begin + static_cast<std::uint32_t>(at) + 1};
     context.diagnostics
         .report(DiagId::PrologSyntax, where,
                 "';' between body literals is Prolog's 'or', but clingo reads it as 'and' (and DLV not at all): "

@@ -15,8 +15,9 @@ void ScriptCallCheck::runOnStatement(const ir::Statement& s, PassContext& contex
                 fmt::format("'@{}(...)' calls a script function, which runs arbitrary code while grounding; script "
                             "calls are refused in untrusted input",
                             t.name.str()))
-        .note("compute the value with ASP arithmetic or facts instead, or pass --allow-scripts if the program and "
-              "its #script are trusted");
+        .note(
+            "compute the value with ASP arithmetic or facts instead, or pass --allow-scripts if the program and "
+            "its #script are trusted");
   });
 }
 

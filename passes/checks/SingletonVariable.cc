@@ -80,7 +80,8 @@ void SingletonVariableCheck::runOnStatement(const ir::Statement& s, PassContext&
         seen.push_back({t.name, 1, t.range, false});
       });
   for (Seen& v : seen)
-    v.in_positive_atom = std::find(in_positive_atoms.begin(), in_positive_atoms.end(), v.name) != in_positive_atoms.end();
+    v.in_positive_atom =
+        std::find(in_positive_atoms.begin(), in_positive_atoms.end(), v.name) != in_positive_atoms.end();
   for (const Seen& v : seen) {
     if (v.count != 1 || !v.in_positive_atom) continue;
     std::string_view name = v.name.str();

@@ -93,8 +93,8 @@ class Checker {
         if (sortGroup(v.sort) != sortGroup(sort)) {
           context_.diagnostics
               .report(DiagId::SortMismatch, t.range,
-                      fmt::format("variable '{}' is {} here in '{}', but {} in '{}'", t.name.str(),
-                                  expected(sort, 0), sig.display(), expected(v.sort, 0), v.in))
+                      fmt::format("variable '{}' is {} here in '{}', but {} in '{}'", t.name.str(), expected(sort, 0),
+                                  sig.display(), expected(v.sort, 0), v.in))
               .note(fmt::format("'{}' first gets its sort here", t.name.str()), v.range);
         }
         return;
@@ -105,10 +105,9 @@ class Checker {
     if (!t.isGround() || ir::sortAdmits(sort, t, context_.horizon)) return;
     if (sort == Sort::Landmark) return;  // an open sort
     std::string written = ir::dumpTerm(t);
-    Diagnostic& d = context_.diagnostics.report(
-        DiagId::SortMismatch, t.range,
-        fmt::format("argument {} of '{}' must be {}, not '{}'", i + 1, sig.typed(), expected(sort, context_.horizon),
-                    written));
+    Diagnostic& d = context_.diagnostics.report(DiagId::SortMismatch, t.range,
+                                                fmt::format("argument {} of '{}' must be {}, not '{}'", i + 1,
+                                                            sig.typed(), expected(sort, context_.horizon), written));
     if (t.kind == ir::TermKind::Constant && integerSort(sort) && looksLikeVariable(t.name.str())) {
       d.note(fmt::format("'{}' is a constant: ASP variables start with an upper-case letter; did you mean '{}'?",
                          t.name.str(), capitalised(t.name.str())));

@@ -36,9 +36,10 @@ void UndefinedPredicateCheck::finish(PassContext& context) {
     if (knowledge && !key.negated && knowledge->knows(key.name, key.arity)) continue;
     if (definedOtherwise(key, index, knowledge)) continue;
     std::string message =
-        knowledge ? fmt::format("'{}' is not a predicate of the knowledge base, and no rule, fact or #external of the "
-                                "program defines it",
-                                key.display())
+        knowledge ? fmt::format(
+                        "'{}' is not a predicate of the knowledge base, and no rule, fact or #external of the "
+                        "program defines it",
+                        key.display())
                   : fmt::format("'{}' is used but no rule, fact or #external defines it, so it is always false",
                                 key.display());
     std::optional<Suggestion> suggestion;

@@ -293,7 +293,8 @@ void bind(const std::vector<Literal>& literals, VarSet& bound) {
         if (subset(rhs, bound)) bindingVariables(l.comparison.lhs, bound);
         if (subset(lhs, bound)) bindingVariables(l.comparison.rhs, bound);
         // X = a..b binds X
-        if (l.comparison.rhs.kind == TermKind::Interval && subset(rhs, bound)) bindingVariables(l.comparison.lhs, bound);
+        if (l.comparison.rhs.kind == TermKind::Interval && subset(rhs, bound))
+          bindingVariables(l.comparison.lhs, bound);
       } else if (l.kind == LiteralKind::Aggregate) {
         for (const auto* g : {&l.aggregate.left, &l.aggregate.right})
           if (*g && (*g)->op == ir::CompareOp::Eq) bindingVariables((*g)->term, bound);
@@ -301,9 +302,7 @@ void bind(const std::vector<Literal>& literals, VarSet& bound) {
         const auto& a = l.builtin.args;
         VarSet in;
         switch (l.builtin.kind) {
-          case ir::BuiltinKind::Int:
-            bindingVariables(a[0], bound);
-            break;
+          case ir::BuiltinKind::Int: bindingVariables(a[0], bound); break;
           case ir::BuiltinKind::Succ:
           case ir::BuiltinKind::Prec: {
             VarSet x, y;

@@ -36,15 +36,18 @@ void UnusedRuleCheck::finish(PassContext& context) {
     if (e->defined_by & (static_cast<std::uint8_t>(DefKind::External) | static_cast<std::uint8_t>(DefKind::Declared)))
       continue;
     if (!key.name.str().empty() && key.name.str()[0] == '_') continue;  // hidden by convention
-    std::string what = e->used() ? "only rules that are themselves unused read it"
-                                 : "no rule, constraint or #show reads it";
-    Diagnostic& d = context.diagnostics.report(
-        DiagId::UnusedRule, e->first_definition,
-        fmt::format("'{}' is derived here but nothing needs it: {}", key.display(), what));
-    if (e->definitions > 1) d.note(fmt::format("{} statements define '{}'; this is the first", e->definitions, key.display()));
+    std::string what =
+        e->used() ? "only rules that are themselves unused read it" : "no rule, constraint or #show reads it";
+    Diagnostic& d =
+        context.diagnostics.report(DiagId::UnusedRule, e->first_definition,
+                                   fmt::format("'{}' is derived here but nothing needs it: {}", key.display(), what));
+    if (e->definitions > 1)
+      d.note(fmt::format("{} statements define '{}'; this is the first", e->definitions, key.display()));
     if (knowledge)
-      d.note("with --kb, what counts is what constraints, #show and the knowledge base read; remove the rule or use "
-             "'" + key.display() + "' in a constraint");
+      d.note(
+          "with --kb, what counts is what constraints, #show and the knowledge base read; remove the rule or use "
+          "'" +
+          key.display() + "' in a constraint");
     else
       d.note(fmt::format("the program shows only what its #show directives name; add '#show {}.' if it is output",
                          key.display()));

@@ -47,11 +47,14 @@ inline bool isGroundAtom(std::string_view text) {
   for (std::size_t i = open + 1; i + 1 <= text.size() - 1; ++i) {
     char c = text[i];
     if (in_string) {
-      if (c == '\\') ++i;
-      else if (c == '"') in_string = false;
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
       continue;
     }
-    if (c == '"') in_string = true;
+    if (c == '"')
+      in_string = true;
     else if (c == ',' || i == text.size() - 1) {
       if (!isArgument(text.substr(start, i - start))) return false;
       start = i + 1;

@@ -40,7 +40,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (std::size_t begin = 0; begin < all.size();) {
     std::size_t end = all.find('\n', begin);
     std::string_view statement = all.substr(begin, end - begin);
-    humanav::fuzz::require(statement.starts_with("#external hv_in(") || statement.find(":- hv_in(") != std::string_view::npos);
+    humanav::fuzz::require(statement.starts_with("#external hv_in(") ||
+                           statement.find(":- hv_in(") != std::string_view::npos);
     begin = end + 1;
   }
   diagnostics.finish();

@@ -71,7 +71,8 @@ int main(int argc, char** argv) {
   std::size_t cut = 0;
   for (std::uint32_t line = 1; line < cut_line; ++line) {
     cut = emitted.text.find('\n', cut);
-    if (cut == std::string::npos) return fail(sources, diagnostics, collected, "the emitted text is shorter than its map");
+    if (cut == std::string::npos)
+      return fail(sources, diagnostics, collected, "the emitted text is shorter than its map");
     ++cut;
   }
   std::string_view clingo = std::string_view(emitted.text).substr(0, cut);

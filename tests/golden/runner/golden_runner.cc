@@ -377,11 +377,13 @@ int main(int argc, char** argv) {
       compareSidecar(fixed, r.out, update, failures);
     }
     if (!spec.expect.empty()) {
-      Run v = run({humanav.string(), "verify", "--constraints", fixed.filename().string(), "--expect", spec.expect}, directory);
+      Run v = run({humanav.string(), "verify", "--constraints", fixed.filename().string(), "--expect", spec.expect},
+                  directory);
       if (v.status != 0) {
         ++failures;
         std::cout << "FAIL: verify does not call " << fixed.filename().string() << " correct for " << spec.expect
-                  << " (exit " << v.status << "):\n" << v.out << v.err;
+                  << " (exit " << v.status << "):\n"
+                  << v.out << v.err;
       }
     }
   } else if (!spec.expect.empty()) {

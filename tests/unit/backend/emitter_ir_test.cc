@@ -243,7 +243,8 @@ TEST_F(EmitterIr, TimesAggregateBecomesARecursiveProductForClingo) {
   Program p = Prog({Rl({Pos(A("big"))}, {times})});
   Emitted e = run(p, Dialect::Clingo);
   EXPECT_TRUE(e.result.ok);
-  EXPECT_NE(e.result.text.find("hv_times_acc(U1,P1*W1) :- hv_times_acc(T1,P1), hv_times_next(T1,U1)"), std::string::npos)
+  EXPECT_NE(e.result.text.find("hv_times_acc(U1,P1*W1) :- hv_times_acc(T1,P1), hv_times_next(T1,U1)"),
+            std::string::npos)
       << e.result.text;
   EXPECT_NE(e.result.text.find("big :- hv_times(Prod1), Prod1 > 6."), std::string::npos) << e.result.text;
   EXPECT_NE(e.result.text.find("#show big/0."), std::string::npos) << e.result.text;  // the product stays hidden

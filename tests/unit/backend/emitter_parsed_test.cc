@@ -151,8 +151,8 @@ TEST_F(Emitters, RefusalsNameTheConstructAndTheLine) {
   EXPECT_TRUE(sum_plus.refused("#sum+")) << sum_plus.errors();
   Result times = convert("p(2). big :- not #times{X : p(X)} > 1.", Dialect::Dlv, Dialect::Clingo);
   EXPECT_TRUE(times.refused("negated #times")) << times.errors();
-  for (const char* clingo_only : {"#program step(t).", "#external e.", "#heuristic a. [1,sign]",
-                                  "a :- b : c.", "#project a/0."}) {
+  for (const char* clingo_only :
+       {"#program step(t).", "#external e.", "#heuristic a. [1,sign]", "a :- b : c.", "#project a/0."}) {
     Result c = convert(clingo_only, Dialect::Clingo, Dialect::Dlv);
     EXPECT_FALSE(c.emitted.ok) << clingo_only;
     EXPECT_TRUE(c.refused("")) << clingo_only << "\n" << c.errors();

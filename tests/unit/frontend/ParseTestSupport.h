@@ -22,8 +22,8 @@ struct Parsed {
   FileId file = kInvalidFile;
 
   std::size_t count(DiagId id) const {
-    return static_cast<std::size_t>(std::count_if(diagnostics.begin(), diagnostics.end(),
-                                                  [&](const Diagnostic& d) { return d.diag == id; }));
+    return static_cast<std::size_t>(
+        std::count_if(diagnostics.begin(), diagnostics.end(), [&](const Diagnostic& d) { return d.diag == id; }));
   }
   const Diagnostic* first(DiagId id) const {
     for (const auto& d : diagnostics)

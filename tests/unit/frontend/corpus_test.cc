@@ -55,23 +55,28 @@ CorpusCounts runCorpus(const fs::path& dir, const std::string& extension, Dialec
     bool failed = false, refused = false;
     for (const auto& d : p.diagnostics) {
       if (d.severity < Severity::Error) continue;
-      if (namesTheConstruct(d.diag)) refused = true;
+      if (namesTheConstruct(d.diag))
+        refused = true;
       else {
         failed = true;
         counts.failures += file.filename().string() + ":" + p.where(d) + ": [" + std::string(diagInfo(d.diag).id) +
                            "] " + d.message + "\n";
       }
     }
-    if (failed) ++counts.failed;
-    else if (refused) ++counts.refused;
-    else ++counts.parsed;
+    if (failed)
+      ++counts.failed;
+    else if (refused)
+      ++counts.refused;
+    else
+      ++counts.parsed;
   }
   return counts;
 }
 
 TEST(Corpus, Dlv2ParserTestsParseOrAreRefusedByName) {
   fs::path dir = fs::path(HUMANAV_SOURCE_DIR) / ".." / "shared" / "corpora" / "dlv2-parser";
-  if (!fs::exists(dir)) GTEST_SKIP() << "corpus not found at " << dir << " (the shared corpora are not on this machine)";
+  if (!fs::exists(dir))
+    GTEST_SKIP() << "corpus not found at " << dir << " (the shared corpora are not on this machine)";
   CorpusCounts counts = runCorpus(dir, ".asp", Dialect::Dlv2);
   std::cout << "dlv2-parser: " << counts.parsed << " parsed, " << counts.refused << " refused by name, "
             << counts.failed << " failed\n";
@@ -82,13 +87,13 @@ TEST(Corpus, GringoExamplesParseAsClingo) {
   fs::path dir = "/usr/share/doc/gringo/examples";
   if (!fs::exists(dir)) GTEST_SKIP() << "gringo examples not installed at " << dir;
   CorpusCounts counts = runCorpus(dir, ".lp", Dialect::Clingo);
-  std::cout << "gringo examples (untrusted): " << counts.parsed << " parsed, " << counts.refused
-            << " refused by name, " << counts.failed << " failed\n";
+  std::cout << "gringo examples (untrusted): " << counts.parsed << " parsed, " << counts.refused << " refused by name, "
+            << counts.failed << " failed\n";
   EXPECT_EQ(counts.failed, 0u) << counts.failures;
   // With scripts and includes allowed only theory atoms may be refused.
   counts = runCorpus(dir, ".lp", Dialect::Clingo, true);
-  std::cout << "gringo examples (--allow-scripts, --include-path): " << counts.parsed << " parsed, " << counts.refused << " refused by name, "
-            << counts.failed << " failed\n";
+  std::cout << "gringo examples (--allow-scripts, --include-path): " << counts.parsed << " parsed, " << counts.refused
+            << " refused by name, " << counts.failed << " failed\n";
   EXPECT_EQ(counts.failed, 0u) << counts.failures;
 }
 

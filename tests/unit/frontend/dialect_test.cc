@@ -41,9 +41,7 @@ const FeatureErrorCase kFeatureCases[] = {
 
 INSTANTIATE_TEST_SUITE_P(Dialects, DialectFeatures, ::testing::ValuesIn(kFeatureCases));
 
-TEST(Dialects, VInClingoIsRefusedButPVIsAConstant) {
-  parseOk("p(v). v :- p(v).", Dialect::Clingo);
-}
+TEST(Dialects, VInClingoIsRefusedButPVIsAConstant) { parseOk("p(v). v :- p(v).", Dialect::Clingo); }
 
 TEST(Dialects, Dlv2PercentStarIsALineComment) {
   const char* text = "a. %*(X,Y,Z), #int(Y).\nb.\n";

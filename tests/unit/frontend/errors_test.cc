@@ -8,9 +8,9 @@ namespace {
 struct ErrorCase {
   const char* text;
   DiagId id;
-  const char* where;        // line:col of the diagnostic
-  const char* fix;          // expected replacement of the first fix-it, or nullptr for none
-  const char* fixed_text;   // the text that the fix-it replaces, or nullptr
+  const char* where;       // line:col of the diagnostic
+  const char* fix;         // expected replacement of the first fix-it, or nullptr for none
+  const char* fixed_text;  // the text that the fix-it replaces, or nullptr
 };
 
 class ErrorAlternatives : public ::testing::TestWithParam<ErrorCase> {};
@@ -98,13 +98,14 @@ TEST(ErrorAlternatives, MechanicalFixesStillBuildTheMeantIr) {
 }
 
 TEST(Recovery, EveryErrorInTheFileIsReported) {
-  Parsed p = parse("a :- b, !.\n"
-                   "good(1).\n"
-                   "p(X) :- q(X.\n"
-                   "#hide.\n"
-                   "also_good :- good(X), X =< 2.\n"
-                   "r :- s(\n"
-                   "last(1).\n");
+  Parsed p = parse(
+      "a :- b, !.\n"
+      "good(1).\n"
+      "p(X) :- q(X.\n"
+      "#hide.\n"
+      "also_good :- good(X), X =< 2.\n"
+      "r :- s(\n"
+      "last(1).\n");
   EXPECT_EQ(p.count(DiagId::PrologSyntax), 2u) << p.describe();
   EXPECT_EQ(p.count(DiagId::Gringo3Syntax), 1u) << p.describe();
   EXPECT_GE(p.count(DiagId::SyntaxError), 2u) << p.describe();
@@ -120,7 +121,9 @@ TEST(Recovery, MissingPeriodKeepsBothStatements) {
   Parsed p = parse("% facts\nedge(1,2)\nedge(2,3).\npath(X,Y) :- edge(X,Y)\npath(X,Z) :- path(X,Y), edge(Y,Z).\n");
   EXPECT_EQ(p.count(DiagId::MissingPeriod), 2u) << p.describe();
   EXPECT_EQ(p.count(DiagId::SyntaxError), 0u) << p.describe();
-  EXPECT_EQ(p.dump(), "rule edge(1,2).\nrule edge(2,3).\nrule path(X,Y) :- edge(X,Y).\nrule path(X,Z) :- path(X,Y), edge(Y,Z).\n");
+  EXPECT_EQ(
+      p.dump(),
+      "rule edge(1,2).\nrule edge(2,3).\nrule path(X,Y) :- edge(X,Y).\nrule path(X,Z) :- path(X,Y), edge(Y,Z).\n");
   const Diagnostic* d = p.first(DiagId::MissingPeriod);
   ASSERT_NE(d, nullptr);
   EXPECT_EQ(p.where(*d), "2:9");  // the last character of "edge(1,2)", not the next line

@@ -66,7 +66,8 @@ TEST(FastPath, SameIrAsTheGrammarOnGeneratedFacts) {
   StatementParser antlr;
   std::mt19937 random(12345);
   const std::vector<std::string> names = {"edge", "p", "v", "is", "a_b", "node2", "cross_left", "xY_z9"};
-  const std::vector<std::string> strings = {"\"n1\"", "\"\"", "\"a b\"", "\"Straße\"", "\"x,y)\"", "\"%not a comment\""};
+  const std::vector<std::string> strings = {"\"n1\"",     "\"\"",     "\"a b\"",
+                                            "\"Straße\"", "\"x,y)\"", "\"%not a comment\""};
   const std::vector<std::string> spaces = {"", " ", "  ", "\t", "\n"};
   auto pick = [&](const std::vector<std::string>& from) { return from[random() % from.size()]; };
   for (int round = 0; round < 600; ++round) {
@@ -97,9 +98,9 @@ TEST(FastPath, SameIrAsTheGrammarOnGeneratedFacts) {
 TEST(FastPath, LeavesEverythingElseToTheGrammar) {
   SourceManager sources;
   FileId file = sources.addBuffer("x.lp", "");
-  for (const char* text : {"p(X).", "p(-1).", "p(0x1F).", "p(1..3).", "p(f(a)).", "not.", "p(not).", "p(\"a\\\"b\").",
-                           "p(a'). ", "_p(a).", "p(a) :- q.", "p(a); q.", "p(a) q.", "p(a)", "p(1;2).", "p(a,).",
-                           "p(99999999999999999999)."})
+  for (const char* text :
+       {"p(X).", "p(-1).", "p(0x1F).", "p(1..3).", "p(f(a)).", "not.", "p(not).", "p(\"a\\\"b\").", "p(a'). ", "_p(a).",
+        "p(a) :- q.", "p(a); q.", "p(a) q.", "p(a)", "p(1;2).", "p(a,).", "p(99999999999999999999)."})
     EXPECT_FALSE(parseSimpleFact(text, file, 0).has_value()) << text;
 }
 

@@ -1,8 +1,8 @@
 // The instruction compiler's errors: the words it does not understand are underlined at their
 // columns with what it expected; impossible and ambiguous instructions are refused with the reason.
-#include <gtest/gtest.h>
-
 #include "frontend/Instruction.h"
+
+#include <gtest/gtest.h>
 
 namespace humanav::frontend {
 namespace {
@@ -33,7 +33,8 @@ Result compile(const std::string& text, const InstructionLimits& limits = {}) {
 
 std::string maneuvers(const std::string& text) {
   auto r = compile(text);
-  return r.sequence ? ir::formatManeuverSequence(*r.sequence) : "error: " + (r.diagnostics.empty() ? "" : r.diagnostics[0].message);
+  return r.sequence ? ir::formatManeuverSequence(*r.sequence)
+                    : "error: " + (r.diagnostics.empty() ? "" : r.diagnostics[0].message);
 }
 
 struct Refusal {
@@ -108,8 +109,7 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{"turn left at the next jnuction", kSyntax, "did you mean 'junction'?", "jnuction"},
         Refusal{"drive to the moon", kSyntax, "expected 'straight', 'left' or 'right' after 'drive'", "to"},
         Refusal{"turn left at the next junction and fly", kSyntax, "expected a maneuver", "fly"},
-        Refusal{"turn left at the next junction turn right", kSyntax, "expected ',', 'then', 'and' or the end",
-                "turn"},
+        Refusal{"turn left at the next junction turn right", kSyntax, "expected ',', 'then', 'and' or the end", "turn"},
         Refusal{"", kSyntax, "the instruction is empty", ""},
         Refusal{"   ,, then ;", kSyntax, "the instruction is empty", ""},
         Refusal{"turn left @ the junction", kSyntax, "unexpected character '@'", "@"},
@@ -132,7 +132,8 @@ TEST(InstructionErrors, UnderlineAtTheColumnsOfTheWords) {
 TEST(Instruction, IsCaseInsensitiveAndReadsSeveralLines) {
   EXPECT_EQ(maneuvers("TuRn LeFt At ThE nExT jUnCtIoN"), "left");
   EXPECT_EQ(maneuvers("turn left\nthen go straight\nfinally turn right"), "left,straight,right");
-  EXPECT_EQ(compile("% a comment line\nturn left\n% another\nturn right").diagnostics.at(0).diag, DiagId::InstructionSyntax);
+  EXPECT_EQ(compile("% a comment line\nturn left\n% another\nturn right").diagnostics.at(0).diag,
+            DiagId::InstructionSyntax);
   EXPECT_EQ(maneuvers("% a comment line\nturn left,\n% another\nturn right"), "left,right");
 }
 

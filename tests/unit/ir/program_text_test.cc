@@ -1,6 +1,4 @@
 // ir/ProgramText: the only functions that turn user values into ASP text.
-#include "ir/ProgramText.h"
-
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -8,6 +6,7 @@
 
 #include "ir/Diagnostic.h"
 #include "ir/InputFile.h"
+#include "ir/ProgramText.h"
 #include "ir/Source.h"
 
 namespace humanav::ir::programtext {
@@ -40,8 +39,9 @@ TEST(LandmarkName, AcceptsLowercaseNamesOnly) {
   EXPECT_FALSE(landmarkProblem("gas_station"));
   EXPECT_FALSE(landmarkProblem("bus_stop_2"));
   EXPECT_FALSE(landmarkProblem(std::string(64, 'a')));
-  for (const std::string& bad : std::vector<std::string>{"", "Gas", "_x", "2nd", "a).cross_left(1", "a\").sensed(1,roundabout).x(\"", "gas station",
-                          "not", "x%y", "x.y", "caf\xc3\xa9", std::string(65, 'a'), std::string("a\0b", 3)})
+  for (const std::string& bad : std::vector<std::string>{
+           "", "Gas", "_x", "2nd", "a).cross_left(1", "a\").sensed(1,roundabout).x(\"", "gas station", "not", "x%y",
+           "x.y", "caf\xc3\xa9", std::string(65, 'a'), std::string("a\0b", 3)})
     EXPECT_TRUE(landmarkProblem(bad)) << bad;
 }
 
@@ -77,7 +77,9 @@ TEST(GroundAtom, WritesValidatedTermsOnly) {
 
 TEST(DisplayValue, EscapesControlsAndCuts) {
   EXPECT_EQ(displayValue("a\x1b]0;owned\x07"), "a\\x1b]0;owned\\x07");
-  EXPECT_EQ(displayValue("x\xc2\x9b" "2J"), "x\\x9b2J");
+  EXPECT_EQ(displayValue("x\xc2\x9b"
+                         "2J"),
+            "x\\x9b2J");
   EXPECT_EQ(displayValue(std::string(100, 'a'), 10), std::string(10, 'a') + "...");
 }
 
@@ -93,7 +95,9 @@ TEST(Columns, CountCodePointsSkipBomAndBreakAtLoneCr) {
   SourceManager sources;
   FileId utf8 = sources.addBuffer("e.lp", "p(\"\xc3\xa9\"). x y.\n");
   EXPECT_EQ(sources.presumed(utf8, 11).column, 11u);  // 'y' after one two-byte character
-  FileId bom = sources.addBuffer("b.lp", "\xef\xbb\xbf" "a. x y.\n");
+  FileId bom = sources.addBuffer("b.lp",
+                                 "\xef\xbb\xbf"
+                                 "a. x y.\n");
   EXPECT_EQ(sources.presumed(bom, 3).column, 1u);
   EXPECT_EQ(sources.lineText(bom, 1), "a. x y.");
   FileId cr = sources.addBuffer("c.lp", "a.\rb.\r\nc.\n");
@@ -111,7 +115,8 @@ TEST(ByteSize, ParsesSuffixes) {
   EXPECT_EQ(bytes, std::size_t{1} << 30);
   EXPECT_TRUE(parseByteSize("4096", bytes));
   EXPECT_EQ(bytes, 4096u);
-  for (const char* bad : {"", "0", "-1", "12X", "M", "99999999999999999999999G"}) EXPECT_FALSE(parseByteSize(bad, bytes)) << bad;
+  for (const char* bad : {"", "0", "-1", "12X", "M", "99999999999999999999999G"})
+    EXPECT_FALSE(parseByteSize(bad, bytes)) << bad;
   EXPECT_EQ(formatBytes(std::size_t{64} << 20), "64 MiB");
 }
 

@@ -1,9 +1,10 @@
+#include "ir/Source.h"
+
 #include <gtest/gtest.h>
 
 #include <sstream>
 
 #include "ir/Diagnostic.h"
-#include "ir/Source.h"
 #include "ir/Symbol.h"
 
 using namespace humanav;
@@ -103,8 +104,8 @@ TEST(DiagnosticEngine, JsonHasDocumentedFields) {
   engine.report(DiagId::MissingPeriod, {f, 6, 6}, "expected '.'").fix({f, 6, 6}, ".");
   engine.finish();
   std::string s = out.str();
-  for (const char* field : {"\"id\"", "\"severity\"", "\"file\"", "\"line\"", "\"column\"", "\"end_line\"",
-                            "\"end_column\"", "\"message\"", "\"notes\"", "\"fixits\"", "\"replacement\"",
-                            "\"errors\": 1", "\"warnings\": 0"})
+  for (const char* field :
+       {"\"id\"", "\"severity\"", "\"file\"", "\"line\"", "\"column\"", "\"end_line\"", "\"end_column\"", "\"message\"",
+        "\"notes\"", "\"fixits\"", "\"replacement\"", "\"errors\": 1", "\"warnings\": 0"})
     EXPECT_NE(s.find(field), std::string::npos) << field << " in " << s;
 }

@@ -12,13 +12,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "kb/KnowledgeBase.h"
 
@@ -95,7 +94,8 @@ inline Solution solveDlv(const std::string& dlv_text, Toolchain toolchain = Tool
       out = runCommand(humanavBinary() + " solve --from dlv -n 0 --format json '" + dl.string() + "'" + to_err);
       break;
     case Toolchain::EmitThenClingo:
-      runCommand(humanavBinary() + " emit --from dlv --to clingo '" + dl.string() + "' > '" + lp.string() + "'" + to_err);
+      runCommand(humanavBinary() + " emit --from dlv --to clingo '" + dl.string() + "' > '" + lp.string() + "'" +
+                 to_err);
       out = runCommand(std::string(kClingo) + " --outf=2 -n 0 '" + lp.string() + "' 2>>'" + err.string() + "'");
       break;
     default: {

@@ -248,7 +248,8 @@ std::vector<std::string> check(const Solution& solution, const std::string& expe
     std::size_t with = 0;
     for (const AnswerSet& answer : solution.answer_sets) with += answer.count(arg);
     if (verb == "all" && with != solution.answer_sets.size())
-      failures.push_back(arg + " is missing from " + std::to_string(solution.answer_sets.size() - with) + " answer sets");
+      failures.push_back(arg + " is missing from " + std::to_string(solution.answer_sets.size() - with) +
+                         " answer sets");
     else if (verb == "none" && with != 0)
       failures.push_back(arg + " is in " + std::to_string(with) + " answer sets");
     else if (verb == "some" && with == 0)
@@ -275,9 +276,7 @@ TEST_P(HandbookRule, StaysQuietWhereItMust) {
     ADD_FAILURE() << c.rule << "\n  with: " << c.quiet.extra << "\n  " << failure;
 }
 
-std::string caseName(const ::testing::TestParamInfo<RuleCase>& info) {
-  return "rule" + std::to_string(info.index + 1);
-}
+std::string caseName(const ::testing::TestParamInfo<RuleCase>& info) { return "rule" + std::to_string(info.index + 1); }
 
 INSTANTIATE_TEST_SUITE_P(Handbook, HandbookRule, ::testing::ValuesIn(ruleCases()), caseName);
 

@@ -167,8 +167,8 @@ TEST(KnowledgeBase, GoingStraightPastABlockIsADetourThatRejoinsTheRoad) {
     EXPECT_TRUE(answer.count("arrival_x(2,5)") && answer.count("arrival_y(2,8)") && answer.count("heading(1,n)"));
   }
   // Blocked on every side: going straight is impossible.
-  EXPECT_FALSE(solveKb(1, "blocked(1,straight). blocked(1,left). blocked(1,right). :- not cross_straight(1).")
-                   .satisfiable);
+  EXPECT_FALSE(
+      solveKb(1, "blocked(1,straight). blocked(1,left). blocked(1,right). :- not cross_straight(1).").satisfiable);
 }
 
 }  // namespace

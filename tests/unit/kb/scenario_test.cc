@@ -1,12 +1,13 @@
 // Scenarios: JSON lines and ASP facts become knowledge-base input facts; bad input is diagnosed
 // at its line:column; events can be fed one at a time.
+#include "kb/Scenario.h"
+
 #include <gtest/gtest.h>
 
 #include <memory>
 
 #include "KbTestSupport.h"
 #include "ir/Verifier.h"
-#include "kb/Scenario.h"
 
 namespace humanav::kb {
 namespace {
@@ -56,9 +57,9 @@ TEST(ScenarioJson, EveryFieldBecomesItsFact) {
                 "{\"step\": 3, \"landmark\": \"Bus stop\"}\n");
   EXPECT_TRUE(s->diagnostics->pending().empty());
   EXPECT_TRUE(s->scenario.ok);
-  EXPECT_EQ(s->facts(), (Facts{"sensed(2,roundabout)", "blocked(1,straight)", "landmark(3,gas_station)",
-                               "no_turn(2,left)", "one_way_against(1,right)", "closed_exit(2,3)", "traffic(left)",
-                               "landmark(3,bus_stop)"}));
+  EXPECT_EQ(s->facts(),
+            (Facts{"sensed(2,roundabout)", "blocked(1,straight)", "landmark(3,gas_station)", "no_turn(2,left)",
+                   "one_way_against(1,right)", "closed_exit(2,3)", "traffic(left)", "landmark(3,bus_stop)"}));
   // Ranges: the report is its line, the value is the quoted word (for --explain carets).
   EXPECT_EQ(s->where(s->scenario.facts[2].statement.range), "events.jsonl:4:1");
   EXPECT_EQ(s->spelled(s->scenario.facts[2].value_range), "\"gas_station\"");
@@ -146,7 +147,8 @@ TEST(ScenarioJson, BadValuesNameTheSortAndSuggest) {
 }
 
 TEST(ScenarioJson, ContradictoryReportsAboutOneJunction) {
-  auto s = load("e.jsonl", "{\"step\": 2, \"junction\": \"intersection\"}\n{\"step\": 2, \"junction\": \"roundabout\"}\n");
+  auto s =
+      load("e.jsonl", "{\"step\": 2, \"junction\": \"intersection\"}\n{\"step\": 2, \"junction\": \"roundabout\"}\n");
   const Diagnostic& d = s->only();
   EXPECT_EQ(d.diag, DiagId::ScenarioContradiction);
   EXPECT_EQ(s->where(d.range), "e.jsonl:2:1");
@@ -155,13 +157,15 @@ TEST(ScenarioJson, ContradictoryReportsAboutOneJunction) {
   EXPECT_EQ(s->facts(), (Facts{"sensed(2,intersection)"}));  // the contradicting report is left out
   // A closed exit says "roundabout" too.
   EXPECT_EQ(load("e.jsonl", "{\"step\": 1, \"closed_exit\": 2}\n{\"step\": 1, \"junction\": \"intersection\"}\n")
-                ->only().diag,
+                ->only()
+                .diag,
             DiagId::ScenarioContradiction);
   EXPECT_EQ(load("e.jsonl", "{\"traffic\": \"left\"}\n{\"traffic\": \"right\"}\n")->only().diag,
             DiagId::ScenarioContradiction);
   // Different junctions, or the same report twice, are no contradiction.
-  auto fine = load("e.jsonl", "{\"step\": 1, \"junction\": \"intersection\"}\n{\"step\": 2, \"junction\": \"roundabout\"}\n"
-                              "{\"step\": 1, \"junction\": \"intersection\"}\n");
+  auto fine = load("e.jsonl",
+                   "{\"step\": 1, \"junction\": \"intersection\"}\n{\"step\": 2, \"junction\": \"roundabout\"}\n"
+                   "{\"step\": 1, \"junction\": \"intersection\"}\n");
   EXPECT_TRUE(fine->diagnostics->pending().empty());
   EXPECT_EQ(fine->facts(), (Facts{"sensed(1,intersection)", "sensed(2,roundabout)"}));
 }
@@ -195,7 +199,8 @@ TEST(ScenarioJson, DuplicateKeysAndDeepNestingAreErrors) {
 }
 
 TEST(ScenarioAsp, FactsInDlvOrClingoSyntax) {
-  auto s = load("scene.dl", "% what the camera saw\nsensed(2,roundabout).\nblocked(1, straight).\nlandmark(3,gas_station).\n");
+  auto s = load("scene.dl",
+                "% what the camera saw\nsensed(2,roundabout).\nblocked(1, straight).\nlandmark(3,gas_station).\n");
   // Only the note that the file name chose DLV for text that every dialect reads (issue 7).
   for (const Diagnostic& d : s->diagnostics->pending()) EXPECT_EQ(d.diag, DiagId::DialectInferred) << d.message;
   EXPECT_EQ(s->facts(), (Facts{"sensed(2,roundabout)", "blocked(1,straight)", "landmark(3,gas_station)"}));

@@ -1,6 +1,8 @@
 // The schema (kb/schema.def) and the handbook agree: every predicate the handbook uses is declared
 // with its arity, every declared predicate is used, and every constant in the handbook fits the
 // sort the schema gives its argument.
+#include "kb/Schema.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -12,7 +14,6 @@
 #include "ir/Sort.h"
 #include "ir/Verifier.h"
 #include "kb/KnowledgeBase.h"
-#include "kb/Schema.h"
 
 namespace humanav::kb {
 namespace {
@@ -60,7 +61,8 @@ TEST(Schema, EveryHandbookPredicateIsDeclaredAndViceVersa) {
     });
   const Schema& schema = Schema::builtin();
   for (const auto& [name, arity] : used)
-    EXPECT_NE(schema.lookup(name, arity), nullptr) << name << "/" << arity << " is used in the handbook but not in kb/schema.def";
+    EXPECT_NE(schema.lookup(name, arity), nullptr)
+        << name << "/" << arity << " is used in the handbook but not in kb/schema.def";
   for (const ir::PredicateSignature& signature : schema.signatures())
     EXPECT_TRUE(used.count({std::string(signature.name.str()), signature.arity()}))
         << signature.display() << " is declared in kb/schema.def but the handbook never uses it";
@@ -122,7 +124,8 @@ TEST(Schema, DocumentedInTheInterfacePage) {
   std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   for (const ir::PredicateSignature& signature : Schema::builtin().signatures()) {
     std::string name(signature.name.str());
-    bool mentioned = page.find("`" + name + "(") != std::string::npos || page.find("`" + name + "/") != std::string::npos;
+    bool mentioned =
+        page.find("`" + name + "(") != std::string::npos || page.find("`" + name + "/") != std::string::npos;
     EXPECT_TRUE(mentioned) << signature.display() << " is not mentioned in docs/kb-interface.md";
   }
 }

@@ -19,7 +19,8 @@ const Program kPrograms[] = {
     {1, "traffic(left). sensed(1,roundabout). :- not cross_left(1)."},
     {2, "blocked(1,straight). one_way_against(1,right). :- not cross_straight(1)."},
     {3, "landmark(2,gas_station). closed_exit(3,2). no_turn(1,left)."},
-    {3, ":-#count{T : cross_left(T)}=0.\n:-#count{T : cross_left(T)}>1.\n:-cross_left(T1), cross_straight(T2), T1>=T2.\n"},
+    {3,
+     ":-#count{T : cross_left(T)}=0.\n:-#count{T : cross_left(T)}>1.\n:-cross_left(T1), cross_straight(T2), T1>=T2.\n"},
 };
 
 std::vector<AnswerSet> sorted(std::vector<AnswerSet> answers) {

@@ -44,7 +44,8 @@ TEST(Visitor, OccurrencesSayWhereEachAtomIs) {
   Parsed p("a(X) :- b(X), not c(X), #count{ Y : d(Y) } > 1, e(Z) : f(Z).\n#show g/1.\n{ h(X) : i(X) }.");
   std::vector<std::string> seen;
   ir::visit(p.program, [&](const ir::Atom& a, const ir::Occurrence& o) {
-    seen.push_back(std::string(a.predicate.str()) + (o.head ? "H" : "") + (o.positive ? "" : "N") + (o.local ? "L" : ""));
+    seen.push_back(std::string(a.predicate.str()) + (o.head ? "H" : "") + (o.positive ? "" : "N") +
+                   (o.local ? "L" : ""));
   });
   EXPECT_EQ(seen, (std::vector<std::string>{"aH", "b", "cN", "dL", "eL", "fL", "hHL", "iL"}));
 }

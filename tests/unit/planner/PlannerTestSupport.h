@@ -1,6 +1,8 @@
 // Loading the paper's example files into a planning problem, for the planner tests.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -9,8 +11,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "ir/Diagnostic.h"
 #include "kb/Scenario.h"
@@ -60,8 +60,8 @@ inline std::unique_ptr<Loaded> load(const std::vector<std::string>& constraint_f
   kb::ScenarioOptions scenario_options;
   scenario_options.horizon = horizon;
   for (const auto& name : scenario_files) {
-    auto scenario = kb::loadScenarioFile((paperDir() / name).string(), loaded->sources, loaded->diagnostics,
-                                         scenario_options);
+    auto scenario =
+        kb::loadScenarioFile((paperDir() / name).string(), loaded->sources, loaded->diagnostics, scenario_options);
     if (!scenario) return loaded;
     for (const auto& fact : scenario->facts) options.scenario.push_back({fact.text(), fact.statement.range});
   }

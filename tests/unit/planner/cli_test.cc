@@ -1,10 +1,9 @@
 // The plan / verify / drive subcommands as a user runs them (skipped when the humanav binary has not
 // been built in this build tree).
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <filesystem>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "PlannerTestSupport.h"
@@ -90,7 +89,8 @@ TEST_F(Cli, DrivePrintsOneLinePerEvent) {
   // Standard input, one event per line.
   CliRun piped = run("drive --constraints ID0.dl --horizon 2 --events - < drive-roundabout.jsonl");
   EXPECT_EQ(piped.code, 0);
-  EXPECT_NE(piped.out.find(R"("junction": "roundabout", "maneuver": "right", "exit": 1)"), std::string::npos) << piped.out;
+  EXPECT_NE(piped.out.find(R"("junction": "roundabout", "maneuver": "right", "exit": 1)"), std::string::npos)
+      << piped.out;
 }
 
 }  // namespace

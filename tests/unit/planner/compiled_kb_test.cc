@@ -66,7 +66,8 @@ TEST(CompiledKb, ByteIdenticalToTheRuntimePath) {
 }
 
 TEST(CompiledKb, SamePlansAndVerdicts) {
-  for (auto [file, horizon] : std::vector<std::pair<std::string, int>>{{"ID0.dl", 2}, {"ID1.dl", 3}, {"landmark.dl", 4}}) {
+  for (auto [file, horizon] :
+       std::vector<std::pair<std::string, int>>{{"ID0.dl", 2}, {"ID1.dl", 3}, {"landmark.dl", 4}}) {
     SCOPED_TRACE(file);
     std::string text = readText(paperDir() / file);
     auto runtime = build(false, horizon, Traffic::Right, text);

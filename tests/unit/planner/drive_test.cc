@@ -1,8 +1,9 @@
 // `drive`: event streams that change the plan, solved on one grounding.
+#include "planner/Drive.h"
+
 #include <gtest/gtest.h>
 
 #include "PlannerTestSupport.h"
-#include "planner/Drive.h"
 
 namespace humanav::planner {
 namespace {
@@ -29,7 +30,8 @@ std::vector<DriveUpdate> driveThrough(testing::Loaded& loaded, const std::string
     auto end = static_cast<std::uint32_t>(newline == std::string_view::npos ? text.size() : newline);
     if (end > begin) {
       std::vector<SensorFact> facts;
-      for (const auto& fact : reader.feedJsonLine(file, begin, end)) facts.push_back({fact.text(), fact.statement.range});
+      for (const auto& fact : reader.feedJsonLine(file, begin, end))
+        facts.push_back({fact.text(), fact.statement.range});
       updates.push_back(session.apply(facts));
     }
     begin = end + 1;

@@ -1,8 +1,9 @@
 // `plan --explain`: supporting KB rules, sensor facts and the constraints that rule out alternatives.
+#include "planner/Explain.h"
+
 #include <gtest/gtest.h>
 
 #include "PlannerTestSupport.h"
-#include "planner/Explain.h"
 
 namespace humanav::planner {
 namespace {

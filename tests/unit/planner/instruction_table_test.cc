@@ -1,13 +1,14 @@
 // The built-in instruction compiler's table (tests/data/instructions.tsv): every phrasing compiles to
 // its expected sequence, its constraints (emitted for DLV and for clingo, parsed back as such) are
 // verified correct for that sequence through the solver, and `describe` reads them back to it.
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 
-#include <gtest/gtest.h>
-
+#include "PlannerTestSupport.h"
 #include "backend/ManeuverLowering.h"
 #include "frontend/Instruction.h"
 #include "kb/Scenario.h"
@@ -15,7 +16,6 @@
 #include "planner/Plan.h"
 #include "planner/Planner.h"
 #include "planner/Verify.h"
-#include "PlannerTestSupport.h"
 
 namespace humanav::planner {
 namespace {
@@ -163,8 +163,8 @@ TEST(InstructionTable, DescribeDropsTheFreeJunctionsAfterTheInstruction) {
   FileId file = setup.sources.addBuffer("<instruction>", "turn left at the next junction, then go straight");
   auto compiled = frontend::compileInstruction(file, setup.sources, setup.diagnostics);
   ASSERT_TRUE(compiled);
-  auto problem = problemFor(setup, backend::emitManeuvers(*compiled, Dialect::Clingo, setup.diagnostics).text,
-                            Dialect::Clingo, 4);
+  auto problem =
+      problemFor(setup, backend::emitManeuvers(*compiled, Dialect::Clingo, setup.diagnostics).text, Dialect::Clingo, 4);
   ASSERT_TRUE(problem);
   auto described = describe(*problem, setup.sources, setup.diagnostics);
   ASSERT_TRUE(described && described->maneuvers);
@@ -196,8 +196,7 @@ TEST(Describe, ThePapersWrongConstraintsAreReportedAsTheyAre) {
     ASSERT_TRUE(loaded->problem);
     auto d = describe(*loaded->problem, loaded->sources, loaded->diagnostics);
     ASSERT_TRUE(d && d->maneuvers);
-    EXPECT_EQ(ir::formatManeuverSequence(*d->maneuvers),
-              "intersection:left,intersection:straight,intersection:right");
+    EXPECT_EQ(ir::formatManeuverSequence(*d->maneuvers), "intersection:left,intersection:straight,intersection:right");
   }
   {
     auto loaded = testing::load({"ID0-contradiction.dl"}, 2);
@@ -212,7 +211,12 @@ TEST(Describe, ThePapersWrongConstraintsAreReportedAsTheyAre) {
 // The compiled constraints count the same answer sets as the paper's own constraints, and the
 // clingo binary agrees on the text the embedded solver gets.
 TEST(InstructionTable, ThePapersInstructionsMatchThePapersConstraints) {
-  struct Case { const char* text; const char* file; int horizon; std::size_t answer_sets; };
+  struct Case {
+    const char* text;
+    const char* file;
+    int horizon;
+    std::size_t answer_sets;
+  };
   const Case cases[] = {{"Go straight at the first junction, then turn right.", "ID0.dl", 2, 4},
                         {"Turn left at the next junction, then go straight, then turn right.", "ID1.dl", 3, 8},
                         {"Turn right after the first junction", "ID2.dl", 2, 4}};

@@ -3,10 +3,10 @@
 // (which grounds H^3 rules per landmark in drive): the same plans, counts, landmark places and drive
 // updates on every paper example and drive event file.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <set>
-#include <unistd.h>
 
 #include "PlannerTestSupport.h"
 #include "planner/Drive.h"
@@ -67,8 +67,7 @@ std::set<std::vector<std::string>> answerSets(const Problem& problem) {
 std::vector<Case> cases() {
   std::vector<Case> out;
   for (const auto& file : {"ID0.dl", "ID1.dl", "ID2.dl", "ID1-no-exactly-once.dl", "landmark.dl"})
-    for (int horizon : {2, 3})
-      out.push_back({file, horizon, {}});
+    for (int horizon : {2, 3}) out.push_back({file, horizon, {}});
   out.push_back({"landmark.dl", 3, {"landmark(2,gas_station)"}});
   out.push_back({"landmark.dl", 4, {"landmark(3,gas_station)", "sensed(1,roundabout)", "landmark(1,bus_stop)"}});
   out.push_back({"ID1.dl", 3, {"landmark(3,bakery)", "sensed(2,intersection)"}});
@@ -112,7 +111,8 @@ std::vector<nlohmann::ordered_json> drive(Loaded& loaded, const std::string& eve
     auto end = static_cast<std::uint32_t>(newline == std::string_view::npos ? text.size() : newline);
     if (end > begin) {
       std::vector<SensorFact> facts;
-      for (const auto& fact : reader.feedJsonLine(file, begin, end)) facts.push_back({fact.text(), fact.statement.range});
+      for (const auto& fact : reader.feedJsonLine(file, begin, end))
+        facts.push_back({fact.text(), fact.statement.range});
       updates.push_back(driveUpdateToJson(session.apply(facts)));
     }
     begin = end + 1;
@@ -122,7 +122,8 @@ std::vector<nlohmann::ordered_json> drive(Loaded& loaded, const std::string& eve
 
 TEST(LandmarkModel, SameDriveUpdatesAsTheOldRule) {
   std::string old_kb = oldHandbookFile();
-  for (const char* events : {"drive-roundabout.jsonl", "drive-detour.jsonl", "drive-impossible.jsonl", "drive-landmark.jsonl"})
+  for (const char* events :
+       {"drive-roundabout.jsonl", "drive-detour.jsonl", "drive-impossible.jsonl", "drive-landmark.jsonl"})
     for (Case c : {Case{"ID0.dl", 2, {}}, Case{"landmark.dl", 3, {}}}) {
       SCOPED_TRACE(std::string(events) + " " + c.constraints);
       auto now = loadWith(c, "");

@@ -1,7 +1,8 @@
 // The Maneuver IR's --expect notation and reading plans out of answer-set atoms.
+#include "ir/Maneuver.h"
+
 #include <gtest/gtest.h>
 
-#include "ir/Maneuver.h"
 #include "planner/Plan.h"
 
 namespace humanav {
@@ -9,7 +10,8 @@ namespace {
 
 TEST(ManeuverList, ParsesEveryStepForm) {
   std::string error;
-  auto sequence = ir::parseManeuverList("left, straight,RIGHT,u-turn,exit 2,roundabout:right,any,left@bus_stop", &error);
+  auto sequence =
+      ir::parseManeuverList("left, straight,RIGHT,u-turn,exit 2,roundabout:right,any,left@bus_stop", &error);
   ASSERT_TRUE(sequence) << error;
   ASSERT_EQ(sequence->steps.size(), 8u);
   EXPECT_EQ(sequence->steps[0].action, ir::Action::Left);
@@ -50,10 +52,10 @@ TEST(SplitAtom, SplitsTopLevelArgumentsOnly) {
 }
 
 TEST(ReadPlan, ReadsKindsManeuversExitsDetoursAndLandmarks) {
-  planner::Plan plan = planner::readPlan({"junction(1,intersection)", "cross_left(1)", "junction(2,roundabout)",
-                                          "cross_straight(2)", "take_exit(2,2)", "detour(2)",
-                                          "landmark(2,gas_station)", "cross_right(7)", "pose(1,3,3,w)"},
-                                         2);
+  planner::Plan plan =
+      planner::readPlan({"junction(1,intersection)", "cross_left(1)", "junction(2,roundabout)", "cross_straight(2)",
+                         "take_exit(2,2)", "detour(2)", "landmark(2,gas_station)", "cross_right(7)", "pose(1,3,3,w)"},
+                        2);
   ASSERT_EQ(plan.steps.size(), 2u);
   EXPECT_EQ(plan.steps[0].junction, ir::JunctionKind::Intersection);
   EXPECT_EQ(plan.steps[0].maneuver, ir::Action::Left);
@@ -62,12 +64,12 @@ TEST(ReadPlan, ReadsKindsManeuversExitsDetoursAndLandmarks) {
   EXPECT_TRUE(plan.steps[1].detour);
   EXPECT_TRUE(plan.detour);
   EXPECT_EQ(plan.steps[1].landmarks, std::vector<std::string>{"gas_station"});
-  EXPECT_EQ(planner::planToJson(plan).dump(),
-            R"({"steps":[{"step":1,"junction":"intersection","maneuver":"left"},)"
-            R"({"step":2,"junction":"roundabout","maneuver":"straight","exit":2,"detour":true,"landmarks":["gas_station"]}],)"
-            R"("detour":true})");
-  EXPECT_EQ(planner::planToText(plan),
-            "1 intersection: left, 2 roundabout: straight (exit 2) [detour] @gas_station");
+  EXPECT_EQ(
+      planner::planToJson(plan).dump(),
+      R"({"steps":[{"step":1,"junction":"intersection","maneuver":"left"},)"
+      R"({"step":2,"junction":"roundabout","maneuver":"straight","exit":2,"detour":true,"landmarks":["gas_station"]}],)"
+      R"("detour":true})");
+  EXPECT_EQ(planner::planToText(plan), "1 intersection: left, 2 roundabout: straight (exit 2) [detour] @gas_station");
 }
 
 TEST(PlanFollows, ChecksActionsExitsAndKinds) {

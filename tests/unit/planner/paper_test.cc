@@ -1,10 +1,10 @@
 // The paper's experiments (examples/paper/expected.json): plan counts, verdicts and counterexamples,
 // with the clingo binary as an independent oracle for the counts.
-#include <filesystem>
-#include <set>
-
 #include <gtest/gtest.h>
+
+#include <filesystem>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "PlannerTestSupport.h"
 #include "planner/Planner.h"
@@ -80,8 +80,7 @@ TEST(PaperExperiments, Listing1GivesTheEightCasesOfThePaper) {
   }
   EXPECT_EQ(kinds.size(), 8u);  // every intersection/roundabout combination once
   // Sorted: intersections before roundabouts, step by step.
-  EXPECT_EQ(planToText(result->plans.front()),
-            "1 intersection: left, 2 intersection: straight, 3 intersection: right");
+  EXPECT_EQ(planToText(result->plans.front()), "1 intersection: left, 2 intersection: straight, 3 intersection: right");
   EXPECT_EQ(planToText(result->plans.back()),
             "1 roundabout: left (exit 3), 2 roundabout: straight (exit 2), 3 roundabout: right (exit 1)");
 }
@@ -172,8 +171,8 @@ TEST(Verify, CounterexamplesShowWhatIsWrong) {
   {
     auto loaded = load({"ID0-contradiction.dl"}, 2);
     ASSERT_TRUE(loaded->problem);
-    auto result = verify(*loaded->problem, *ir::parseManeuverList("straight,right"), loaded->sources,
-                         loaded->diagnostics);
+    auto result =
+        verify(*loaded->problem, *ir::parseManeuverList("straight,right"), loaded->sources, loaded->diagnostics);
     ASSERT_TRUE(result);
     EXPECT_EQ(result->verdict, Verdict::Inconsistent);
     ASSERT_EQ(result->conflict.size(), 2u);
@@ -192,8 +191,8 @@ TEST(Verify, ReportsConflictingSensorFactsWhenTheScenarioItselfIsImpossible) {
   ProblemOptions options;
   options.horizon = 1;
   options.constraint_files.push_back(loaded->sources.addBuffer("uturn.lp", ":- not u_turn(1).\n"));
-  FileId scenario = loaded->sources.addBuffer("s.jsonl", "{\"step\": 1, \"junction\": \"intersection\"}\n",
-                                              Origin::Scenario);
+  FileId scenario =
+      loaded->sources.addBuffer("s.jsonl", "{\"step\": 1, \"junction\": \"intersection\"}\n", Origin::Scenario);
   for (const auto& fact : kb::loadScenario(scenario, loaded->sources, loaded->diagnostics).facts)
     options.scenario.push_back({fact.text(), fact.statement.range});
   loaded->problem = Problem::load(options, loaded->sources, loaded->diagnostics);
@@ -212,8 +211,8 @@ TEST(Verify, AnLlmReplyIsVerifiedThroughItsCode) {
       ":- not cross_straight(1).\n:- not cross_right(2).\n```\n\nThey make the car go straight, then right.\n";
   auto loaded = load({}, 2, {}, reply);
   ASSERT_TRUE(loaded->problem) << loaded->messages();
-  auto result = verify(*loaded->problem, *ir::parseManeuverList("straight,right"), loaded->sources,
-                       loaded->diagnostics);
+  auto result =
+      verify(*loaded->problem, *ir::parseManeuverList("straight,right"), loaded->sources, loaded->diagnostics);
   ASSERT_TRUE(result);
   EXPECT_EQ(result->verdict, Verdict::Correct) << result->summary;
   EXPECT_EQ(result->answer_sets, 4u);

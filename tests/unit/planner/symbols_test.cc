@@ -31,8 +31,8 @@ TEST(SymbolPlans, EqualTextPlansOnThePaperExamples) {
   for (auto [file, horizon] : std::vector<std::pair<std::string, int>>{
            {"ID0.dl", 2}, {"ID1.dl", 3}, {"ID1-no-exactly-once.dl", 3}, {"ID3.dl", 1}, {"landmark.dl", 4}}) {
     SCOPED_TRACE(file);
-    auto loaded = load({file}, horizon, file == "ID3.dl" ? std::vector<std::string>{"ID3.scenario.jsonl"}
-                                                            : std::vector<std::string>{});
+    auto loaded = load({file}, horizon,
+                       file == "ID3.dl" ? std::vector<std::string>{"ID3.scenario.jsonl"} : std::vector<std::string>{});
     ASSERT_TRUE(loaded->problem) << loaded->messages();
     std::string shows;
     for (const auto& signature : planSignatures()) shows += "#show " + signature + ".\n";

@@ -160,10 +160,11 @@ TEST_P(DlvSemanticsTest, ParsedEmittedAndSolvedAsExpected) {
     SolveResult result = solveText(emitted.text, &emitted.map, diagnostics, options);
     EXPECT_FALSE(diagnostics.hasErrors()) << messages();
     ASSERT_NE(result.status, SolveStatus::Unknown);
-    EXPECT_EQ(originalNames(testing::modelLines(result), emitted.renamed_predicates), expected) << "emitted for clingo:\n"
-                                                     << emitted.text << "\nsolved:\n"
-                                                     << show(testing::modelLines(result)) << "expected:\n"
-                                                     << show(expected) << messages();
+    EXPECT_EQ(originalNames(testing::modelLines(result), emitted.renamed_predicates), expected)
+        << "emitted for clingo:\n"
+        << emitted.text << "\nsolved:\n"
+        << show(testing::modelLines(result)) << "expected:\n"
+        << show(expected) << messages();
   }
 
   // The expected answer sets, confirmed by the clingo binary on the hand translation.
@@ -173,7 +174,7 @@ TEST_P(DlvSemanticsTest, ParsedEmittedAndSolvedAsExpected) {
   if (!oracle.available) GTEST_SKIP() << "/usr/bin/clingo is not installed; the hand translation was not checked";
   // The hand translation spells renamed predicates as the emitter does (upper_predicates.hand.lp).
   EXPECT_EQ(originalNames(oracle.lines, emitted.renamed_predicates), expected) << "clingo on " << hand << ":\n"
-                                                                                << show(oracle.lines);
+                                                                               << show(oracle.lines);
 }
 
 INSTANTIATE_TEST_SUITE_P(Dlv, DlvSemanticsTest, ::testing::ValuesIn(caseNames()),
