@@ -5,6 +5,11 @@ set(HUMANAV_FRONTEND_SOURCES
   FastPath.cc
   Arithmetic.cc
   StatementParser.cc
+  SyntaxErrors.cc
+  TreeBuilder.cc
+  TreeBuilderBodies.cc
+  TreeBuilderTerms.cc
+  TreeBuilderDirectives.cc
   DialectAdvice.cc
   Parser.cc
   InstructionLexer.cc
@@ -19,5 +24,6 @@ humanav_library(humanav_frontend
 # ANTLR stays private: nothing above frontend sees its types or headers.
 target_link_libraries(humanav_frontend PRIVATE humanav_grammar)
 # The ANTLR headers come in as system headers (see grammar/); the runtime is built without char8_t.
-set_source_files_properties(StatementParser.cc PROPERTIES COMPILE_OPTIONS "-fno-char8_t")
+set_source_files_properties(StatementParser.cc SyntaxErrors.cc TreeBuilder.cc TreeBuilderBodies.cc TreeBuilderTerms.cc
+  TreeBuilderDirectives.cc PROPERTIES COMPILE_OPTIONS "-fno-char8_t")
 

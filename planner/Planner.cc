@@ -21,7 +21,7 @@ std::string inputDefinitions() {
 }
 
 GroundProblem::GroundProblem(const Problem& problem, DiagnosticEngine& diagnostics, solver::SolveOptions options)
-    : problem_(problem), diagnostics_(diagnostics), solver_(std::make_unique<solver::Solver>(diagnostics, options)) {
+    : problem_(problem), solver_(std::make_unique<solver::Solver>(diagnostics, options)) {
   solver_->setStats(problem.stats());
 }
 

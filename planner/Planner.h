@@ -49,7 +49,6 @@ class GroundProblem {
 
  private:
   const Problem& problem_;
-  DiagnosticEngine& diagnostics_;
   std::unique_ptr<solver::Solver> solver_;
   std::vector<std::string> extra_;
   bool include_scenario_ = true;
