@@ -65,7 +65,7 @@ function(humanav_library name)
 endfunction()
 
 # Layers, lowest first: a folder uses only the folders added before it.
-foreach(layer ir grammar frontend kb backend solver planner passes cli)
+foreach(layer ir grammar frontend kb backend solver planner passes llm cli)
   if(EXISTS "${PROJECT_SOURCE_DIR}/${layer}/CMakeLists.txt")
     add_subdirectory(${layer})
   endif()

@@ -25,6 +25,10 @@ endif()
 if(TARGET humanav_planner)
   target_compile_definitions(humanav_cli_lib PUBLIC HUMANAV_HAVE_PLANNER=1)
 endif()
+# The LLM layer (llm/: reply assessment, the client and the repair loop) sits below the CLI.
+if(TARGET humanav_llm)
+  target_link_libraries(humanav_cli_lib PUBLIC humanav_llm)
+endif()
 
 add_executable(humanav main.cc)
 target_compile_options(humanav PRIVATE ${HUMANAV_WARNINGS})

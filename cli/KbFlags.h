@@ -12,6 +12,7 @@
 
 #include "cli/Session.h"
 #include "kb/Scenario.h"
+#include "passes/KbSetup.h"
 #include "passes/Knowledge.h"
 #include "passes/SolverAnalysis.h"
 #include "planner/Problem.h"
@@ -21,38 +22,17 @@ namespace humanav::cli {
 // --kb, --horizon, --scenario, --traffic (fix and gate). `kb_default` is shown in --help.
 void addKbFlags(ArgParser& args, const std::string& kb_default);
 
-// The horizon: `given` when > 0, else the largest junction number in a KB step argument of the
-// program (`cross_left(3)` names junction 3), at least `at_least` (the length of --expect, 0 when
-// none); a program that names no junction gets `at_least`, or plan's default of 3.
-int horizonOf(int given, const ir::Program& program, int at_least = 0);
+// The horizon, the KB file, the request and the problems live in the library (passes/KbSetup.h).
+using passes::horizonOf;
+using passes::kbFileOf;
+using passes::KbRequest;
+using passes::KbSetup;
+
 // --horizon as a number: 0 when not given, nullopt when malformed.
 std::optional<int> kbHorizonFlag(const ArgParser& args);
 
-// The KB file of --kb: "" for the built-in handbook ("builtin" or not given).
-std::string kbFileOf(const std::string& kb);
-
-struct KbRequest {
-  std::string kb;  // "builtin" or a file
-  int horizon = 1;
-  planner::Traffic traffic = planner::Traffic::Right;
-  std::vector<std::pair<std::string, std::vector<planner::SensorFact>>> scenarios;  // name, facts
-};
-
 // The facts of a loaded scenario, for a KbRequest.
 std::vector<planner::SensorFact> sensorFacts(const kb::Scenario& scenario);
-
-struct KbSetup {
-  std::deque<planner::Problem> problems;  // stable addresses for the context
-  std::vector<std::string> scenario_names;
-  std::vector<bool> longer_route;  // the problem is the same scenario on the horizon + 2
-  int horizon = 1;
-  // The context of the solver-backed checks over these problems (built on first use, after the
-  // setup has reached its final place).
-  passes::SolverContext& solverContext();
-
- private:
-  std::optional<passes::SolverContext> context_;
-};
 
 // Builds the problems; errors go to the session; nullopt when the KB or a problem does not load.
 std::optional<KbSetup> loadKbSetup(Session& session, const ir::Program& program, const KbRequest& request);

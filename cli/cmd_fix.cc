@@ -1,167 +1,22 @@
-// `humanav fix`: applies the repairs that keep the meaning and writes the repaired program.
-//
-//  1. Text repairs, on the source buffer (they need re-parsing): the fix-its of the syntactic
-//     diagnostics (missing '.', Prolog's is/\=/\+/=<, gringo 3 syntax, constructs of another dialect).
-//     Applied, re-parsed, repeated until nothing changes (at most kMaxRounds).
-//  2. IR repairs: a predicate the program never defines renamed to the one KB predicate that fits
-//     it by name and arity (with --kb); duplicate statements removed (always equal); unused rules
-//     and subsumed constraints removed only when the solver proves, under the KB and every
-//     scenario, that the answer sets stay the same (with --kb; otherwise they stay suggestions).
-//  3. The program is emitted in the target dialect (--to, else the dialect it was read as): that
-//     is the dialect rewrite, and it cuts the code out of an LLM reply (prose and fences go).
-//  4. The result is checked again; exit 0 when no error is left, 1 when some are (it is still
-//     written), 2 for usage and I/O errors.
+// `humanav fix`: applies the repairs that keep the meaning and writes the repaired program. The
+// engine is the library's (passes/Repair.h: text repairs to a fixpoint, IR repairs, the dialect
+// rewrite, the re-check); this file is its flags and its printing. Exit 0 when no error is left, 1
+// when some are (the program is still written), 2 for usage and I/O errors.
 #ifdef HUMANAV_HAVE_PLANNER
 #include <filesystem>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <ostream>
-#include <set>
 #include <sstream>
 
 #include "cli/KbFlags.h"
 #include "cli/OutputFile.h"
 #include "cli/UnifiedDiff.h"
-#include "frontend/Reply.h"
-#include "ir/Printer.h"
 #include "kb/KnowledgeBase.h"
-#include "kb/Schema.h"
-#include "passes/PassManager.h"
+#include "passes/Repair.h"
 
 namespace humanav::cli {
 namespace {
-
 using Json = nlohmann::ordered_json;
-constexpr int kMaxRounds = 8;
-
-struct Change {
-  std::string file;
-  std::uint32_t line = 0, column = 0;
-  std::string id;  // the diagnostic id the change answers (may be empty)
-  std::string what;
-};
-
-std::string changeText(const Change& c) {
-  std::string where = c.file;
-  if (c.line) where += ":" + std::to_string(c.line) + ":" + std::to_string(c.column);
-  return where + ": fixed: " + c.what + (c.id.empty() ? "" : " [" + c.id + "]");
-}
-
-Json changeJson(const Change& c) {
-  Json j;
-  j["file"] = c.file;
-  j["line"] = c.line ? Json(c.line) : Json(nullptr);
-  j["column"] = c.line ? Json(c.column) : Json(nullptr);
-  j["id"] = c.id.empty() ? Json(nullptr) : Json(c.id);
-  j["change"] = c.what;
-  return j;
-}
-
-Change changeAt(const SourceManager& sources, const SourceRange& range, std::string id, std::string what) {
-  PresumedLocation at = sources.presumedBegin(range);
-  return Change{std::string(at.file), at.line, at.column, std::move(id), std::move(what)};
-}
-
-// Ids whose fix-its restate what the parser already understood (applying them keeps the meaning),
-// and, with --kb, undefined-predicate's rename to the one KB predicate that fits (which changes the
-// answer sets on purpose: an undefined predicate is never true; the change line says so).
-bool textRepair(DiagId id, bool with_kb) {
-  static const std::set<std::string_view> ids = {"missing-period", "prolog-syntax", "gringo3-syntax", "dialect-feature",
-                                                 "dialect-mixing"};
-  std::string_view name = diagInfo(id).id;
-  return ids.count(name) > 0 || (with_kb && name == "undefined-predicate");
-}
-
-struct Round {
-  ir::Program program;
-  bool parse_ok = true;
-  std::vector<Diagnostic> diagnostics;
-};
-
-// Parses the buffer and, when it parses, runs the static checks (with the knowledge base when given)
-// into a private engine: their fix-its are what the round may apply.
-Round parseRound(FileId code, SourceManager& sources, const frontend::ParseOptions& options,
-                 const passes::Knowledge* knowledge, std::optional<Dialect> target) {
-  Round round;
-  DiagnosticEngine engine(sources);
-  CollectingDiagnosticConsumer collect;
-  engine.addConsumer(&collect);
-  frontend::ParseSummary summary;
-  round.program = frontend::parseProgram(code, sources, engine, options, &summary);
-  round.parse_ok = summary.ok;
-  if (summary.ok) {
-    auto manager = passes::PassManager::create({});
-    passes::AnalysisManager analyses;
-    passes::PassContext context{sources,      engine,  analyses, Dialect::Auto, Dialect::Auto,
-                                std::nullopt, nullptr, 0,        false,         nullptr};
-    context.dialect = round.program.dialect;
-    context.requested = options.dialect;
-    context.target = target;
-    context.knowledge = knowledge;
-    context.allow_scripts = options.allow_scripts;
-    if (manager) manager->run(round.program, context);
-  }
-  engine.flush();
-  round.diagnostics = std::move(collect.diagnostics);
-  return round;
-}
-
-// Applies the non-overlapping text fix-its of `round` inside `code`; returns the new text, or
-// nullopt when there is nothing to apply.
-std::optional<std::string> applyTextFixes(const Round& round, FileId code, const SourceManager& sources, bool with_kb,
-                                          std::vector<Change>& changes) {
-  struct Edit {
-    std::uint32_t begin, end;
-    std::string text;
-  };
-  // The fix-its of one diagnostic go together or not at all; one that overlaps an edit already
-  // taken waits for the next round.
-  std::vector<Edit> taken;
-  auto overlaps = [&](const FixIt& f) {
-    return std::any_of(taken.begin(), taken.end(), [&](const Edit& e) {
-      return (f.range.begin < e.end && e.begin < f.range.end) ||
-             (f.range.begin == f.range.end && e.begin == e.end && f.range.begin == e.begin);
-    });
-  };
-  std::string_view text = sources.text(code);
-  for (const Diagnostic& d : round.diagnostics) {
-    if (!textRepair(d.diag, with_kb) || d.fixits.empty()) continue;
-    bool usable = std::all_of(d.fixits.begin(), d.fixits.end(), [&](const FixIt& f) {
-      return f.range.file == code && f.range.end <= text.size() && !overlaps(f);
-    });
-    if (!usable) continue;
-    const FixIt& first = d.fixits.front();
-    std::string old(text.substr(first.range.begin, first.range.end - first.range.begin));
-    std::string what = first.range.begin == first.range.end ? "inserted '" + first.replacement + "'"
-                       : first.replacement.empty()          ? "removed '" + old + "'"
-                                                            : "replaced '" + old + "' with '" + first.replacement + "'";
-    if (d.fixits.size() > 1) what += " (and " + std::to_string(d.fixits.size() - 1) + " more of the same)";
-    if (d.diag == DiagId::UndefinedPredicate)
-      what +=
-          ": the one knowledge-base predicate that fits; this changes the answer sets (an undefined predicate is "
-          "never true)";
-    changes.push_back(changeAt(sources, first.range, std::string(diagInfo(d.diag).id), what));
-    for (const FixIt& f : d.fixits) taken.push_back({f.range.begin, f.range.end, f.replacement});
-  }
-  if (taken.empty()) return std::nullopt;
-  std::sort(taken.begin(), taken.end(),
-            [](const Edit& a, const Edit& b) { return std::tie(a.begin, a.end) < std::tie(b.begin, b.end); });
-  std::string out;
-  std::uint32_t at = 0;
-  for (const Edit& e : taken) {
-    out.append(text.substr(at, e.begin - at));
-    out += e.text;
-    at = e.end;
-  }
-  out.append(text.substr(at));
-  return out;
-}
-
-struct Options {
-  std::optional<Dialect> target;
-  bool with_kb = false;
-};
-
 }  // namespace
 
 int runFix(const std::vector<std::string>& argv, CommandContext& context) {
@@ -195,9 +50,15 @@ int runFix(const std::vector<std::string>& argv, CommandContext& context) {
         context.err, "--horizon needs a number of junctions from 1 to 10000, got '" + args.value("--horizon") + "'");
   auto input = readInputFlags(args, context.err);
   if (!input) return kExitUsage;
-  Options options;
+  passes::RepairOptions options;
   if (args.has("--to")) options.target = parseDialect(args.value("--to"));
-  options.with_kb = args.has("--kb") && !args.value("--kb").empty();
+  const bool with_kb = args.has("--kb") && !args.value("--kb").empty();
+  options.parse = input->parse;
+  options.reply = input->reply == ReplyMode::Always  ? passes::ReplyDetection::Always
+                  : input->reply == ReplyMode::Never ? passes::ReplyDetection::Never
+                                                     : passes::ReplyDetection::Detect;
+  options.horizon = *given_horizon;
+  options.diagnostic_options = &input->diagnostics;
 
   bool json = input->diagnostics_format == DiagnosticFormat::Json;
   std::ostringstream captured;
@@ -206,10 +67,10 @@ int runFix(const std::vector<std::string>& argv, CommandContext& context) {
     session.useJsonOutput(captured);
   else if (input->diagnostics_format == DiagnosticFormat::Sarif)
     session.useSarifOutput(context.err);
-  std::vector<Change> changes;
+  std::vector<passes::RepairChange> changes;
   auto finish = [&](int code) {
     if (!json) {
-      for (const auto& c : changes) context.err << changeText(c) << "\n";
+      for (const auto& c : changes) context.err << passes::repairChangeText(c) << "\n";
       session.finish();
       return code;
     }
@@ -217,7 +78,7 @@ int runFix(const std::vector<std::string>& argv, CommandContext& context) {
     Json doc = Json::parse(captured.str(), nullptr, false);
     Json out;
     out["changes"] = Json::array();
-    for (const auto& c : changes) out["changes"].push_back(changeJson(c));
+    for (const auto& c : changes) out["changes"].push_back(passes::repairChangeJson(c));
     out["diagnostics"] = doc.is_discarded() ? Json::array() : doc["diagnostics"];
     out["errors"] = doc.is_discarded() ? Json(0) : doc["errors"];
     out["warnings"] = doc.is_discarded() ? Json(0) : doc["warnings"];
@@ -232,160 +93,27 @@ int runFix(const std::vector<std::string>& argv, CommandContext& context) {
   }
   auto file = session.read(path);
   if (!file) return finish(kExitUsage);
-  SourceManager& sources = session.sources();
-  const std::string original(sources.text(*file));
-  FileId code = *file;
-  const Buffer& buffer = sources.buffer(*file);
-  bool reply = input->reply == ReplyMode::Always ||
-               (input->reply == ReplyMode::Detect && buffer.text.find('\0') == std::string::npos &&
-                (hasMarkdownExtension(buffer.name) || frontend::looksLikeReply(buffer.text)));
-  if (reply) {
-    auto extracted = frontend::extractReplyCode(*file, sources, session.diagnostics());
-    if (!extracted) return finish(kExitErrors);
-    code = *extracted;
-    changes.push_back(
-        Change{buffer.name, 0, 0, "", "cut the ASP code out of the LLM reply (prose and fences removed)"});
-  }
-
+  const std::string original(session.sources().text(*file));
   // The knowledge the static checks use for names and sorts (--kb).
   std::optional<passes::Knowledge> knowledge;
-  if (options.with_kb) {
+  if (with_kb) {
     if (args.value("--kb") == "builtin") {
       knowledge = passes::Knowledge::builtin();
     } else {
-      auto kb_program = kb::loadHandbook(sources, session.diagnostics(), args.value("--kb"), Dialect::Auto);
+      auto kb_program = kb::loadHandbook(session.sources(), session.diagnostics(), args.value("--kb"), Dialect::Auto);
       if (!kb_program) return finish(kExitUsage);
       knowledge = passes::Knowledge::fromProgram(*kb_program, args.value("--kb"));
     }
   }
-  const passes::Knowledge* known = knowledge ? &*knowledge : nullptr;
+  options.knowledge = knowledge ? &*knowledge : nullptr;
+  options.kb_request = [&](int horizon) { return kbRequestFromFlags(args, session, horizon); };
 
-  // 1. Text repairs until stable.
-  frontend::ParseOptions parse_options = input->parse;
-  Round round = parseRound(code, sources, parse_options, known, options.target);
-  for (int i = 0; i < kMaxRounds; ++i) {
-    auto repaired = applyTextFixes(round, code, sources, options.with_kb, changes);
-    if (!repaired) break;
-    code = sources.addBuffer(std::string(buffer.name) + " (after fixes)", std::move(*repaired), Origin::Synthesised);
-    round = parseRound(code, sources, parse_options, known, options.target);
-  }
-
-  std::string output;
-  ir::Program& program = round.program;
-  Dialect target = options.target                     ? *options.target
-                   : program.dialect != Dialect::Auto ? program.dialect
-                                                      : frontend::inferDialect(program.features).dialect;
-  if (!round.parse_ok) {
-    output = std::string(sources.text(code));  // what could not be repaired stays as written
-  } else {
-    // 2. IR repairs. Duplicates (duplicate-rule: equal up to variable names and literal order) go
-    // with their comments; that never changes the answer sets.
-    std::set<std::size_t> removed;
-    for (const Diagnostic& d : round.diagnostics) {
-      if (d.diag != DiagId::DuplicateRule) continue;
-      for (std::size_t i = 0; i < program.statements.size(); ++i) {
-        const SourceRange& r = program.statements[i].range;
-        if (r.file != d.range.file || r.begin != d.range.begin || r.end != d.range.end || removed.count(i)) continue;
-        removed.insert(i);
-        changes.push_back(
-            changeAt(sources, r, "duplicate-rule",
-                     "removed '" + std::string(sources.text(r)) + "', a duplicate of an earlier statement"));
-      }
-    }
-    ir::Program kept;
-    kept.dialect = program.dialect;
-    kept.features = program.features;
-    for (std::size_t i = 0; i < program.statements.size(); ++i)
-      if (!removed.count(i)) kept.statements.push_back(program.statements[i]);
-
-    if (options.with_kb) {
-      // Removals the solver must prove harmless: subsumed constraints and rules nothing uses.
-      auto request = kbRequestFromFlags(args, session, horizonOf(*given_horizon, kept));
-      if (!request) return finish(kExitUsage);
-      std::optional<KbSetup> setup;
-      if (!session.diagnostics().hasErrors()) setup = loadKbSetup(session, kept, *request);
-      if (setup) {
-        auto& solver = setup->solverContext();
-        DiagnosticEngine probe_engine(sources);
-        const auto& findings = solver.findings(kept.dialect, probe_engine);
-        std::vector<std::size_t> candidates;
-        std::map<std::size_t, std::string> why;
-        const auto& constraints = setup->problems.front().constraints();
-        for (const auto& f : findings.subsumed) {
-          candidates.push_back(f.index);
-          why[f.index] = "subsumed-constraint";
-        }
-        // Rules whose head predicates nothing reads (no body, #show or KB predicate).
-        std::set<std::pair<std::string, std::size_t>> used;
-        for (const auto& statement : kept.statements) {
-          if (statement.kind == ir::StatementKind::Show) {
-            const auto& show = statement.as<ir::Show>();
-            used.emplace(std::string(show.predicate.str()), show.arity);
-          }
-          ir::forEachAtom(statement, [&](const ir::Atom& atom, bool in_head, bool) {
-            if (!in_head) used.emplace(std::string(atom.predicate.str()), atom.arity());
-          });
-        }
-        for (std::size_t i = 0; i < constraints.size(); ++i) {
-          const auto& statement = constraints[i].statement;
-          if (statement.kind != ir::StatementKind::Rule || statement.as<ir::Rule>().head.kind == ir::HeadKind::None)
-            continue;
-          bool unused = true;
-          ir::forEachAtom(statement, [&](const ir::Atom& atom, bool in_head, bool) {
-            if (!in_head) return;
-            std::string name(atom.predicate.str());
-            if (used.count({name, atom.arity()}) || (known && known->knows(atom.predicate, atom.arity())))
-              unused = false;
-          });
-          if (unused && !why.count(i)) {
-            candidates.push_back(i);
-            why[i] = "unused-rule";
-          }
-        }
-        std::vector<std::size_t> proven;
-        if (!candidates.empty()) {
-          auto all_same = passes::sameAnswerSetsWithout(solver.scenarios, candidates, probe_engine);
-          if (all_same && *all_same) {
-            proven = candidates;
-          } else {
-            for (std::size_t c : candidates) {
-              std::vector<std::size_t> trial = proven;
-              trial.push_back(c);
-              auto same = passes::sameAnswerSetsWithout(solver.scenarios, trial, probe_engine);
-              if (same && *same) proven = trial;
-            }
-          }
-        }
-        std::set<std::size_t> gone(proven.begin(), proven.end());
-        for (std::size_t i : proven)
-          changes.push_back(changeAt(sources, constraints[i].range, why[i],
-                                     "removed '" + std::string(sources.text(constraints[i].range)) +
-                                         "' (the solver proves the answer sets unchanged under the knowledge base)"));
-        if (!gone.empty()) {
-          ir::Program smaller;
-          smaller.dialect = kept.dialect;
-          smaller.features = kept.features;
-          std::size_t index = 0;
-          for (auto& statement : kept.statements) {
-            bool is_maxint = statement.kind == ir::StatementKind::MaxInt;
-            if (is_maxint || !gone.count(index)) smaller.statements.push_back(statement);
-            if (!is_maxint) ++index;
-          }
-          kept = std::move(smaller);
-        }
-      }
-    }
-    // 3. Emit in the target dialect.
-    backend::EmitOptions emit_options;
-    emit_options.target = target;
-    emit_options.keep_comments = true;
-    DiagnosticEngine emit_engine(sources);
-    CollectingDiagnosticConsumer emit_collect;
-    emit_engine.addConsumer(&emit_collect);
-    backend::EmitResult emitted = backend::emit(kept, emit_options, emit_engine);
-    emit_engine.flush();
-    output = emitted.ok ? emitted.text : std::string(sources.text(code));
-  }
+  // 1-3. Text repairs to a fixpoint, IR repairs, the program in the target dialect.
+  passes::RepairResult repaired = passes::repair(*file, session.sources(), session.diagnostics(), options);
+  changes = repaired.changes;
+  if (repaired.failure == passes::RepairResult::Failure::NoCode) return finish(kExitErrors);
+  if (repaired.failure == passes::RepairResult::Failure::KbRequest) return finish(kExitUsage);
+  const std::string& output = repaired.text;
 
   // 4. Write (or diff), then check the result again.
   std::string out_name = args.has("-o") ? args.value("-o") : args.has("--in-place") ? path : std::string("<repaired>");
@@ -406,23 +134,8 @@ int runFix(const std::vector<std::string>& argv, CommandContext& context) {
   } else {
     context.out << output;
   }
-  FileId result = sources.addBuffer(out_name, output, Origin::User);
-  frontend::ParseOptions final_options = input->parse;
-  final_options.dialect = target;
-  ir::Program final_program;
-  std::size_t errors_before = session.diagnostics().errorCount();
-  frontend::ParseSummary summary;
-  final_program = frontend::parseProgram(result, sources, session.diagnostics(), final_options, &summary);
-  if (summary.ok) {
-    std::optional<KbSetup> setup;
-    if (options.with_kb) {
-      auto request = kbRequestFromFlags(args, session, horizonOf(*given_horizon, final_program));
-      if (request && !session.diagnostics().hasErrors()) setup = loadKbSetup(session, final_program, *request);
-    }
-    runAllChecks(final_program, session, known, setup ? &setup->solverContext() : nullptr, options.target,
-                 *given_horizon);
-  }
-  bool errors_left = session.diagnostics().errorCount() > errors_before;
+  FileId result = session.sources().addBuffer(out_name, output, Origin::User);
+  bool errors_left = passes::checkRepaired(repaired, result, session.sources(), session.diagnostics(), options) > 0;
   return finish(errors_left ? kExitErrors : kExitOk);
 }
 

@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # One test binary per layer: tests/unit/<layer>/*_test.cc -> humanav_<layer>_tests.
 # A layer's tests link that layer (and what it builds on) only.
-set(HUMANAV_TEST_LAYERS ir frontend kb backend solver planner passes cli)
+set(HUMANAV_TEST_LAYERS ir frontend kb backend solver planner passes llm cli)
 set(HUMANAV_TEST_DEPS_ir humanav_ir)
 set(HUMANAV_TEST_DEPS_frontend humanav_frontend)
 set(HUMANAV_TEST_DEPS_kb humanav_kb)
@@ -11,6 +11,7 @@ set(HUMANAV_TEST_DEPS_backend humanav_backend humanav_frontend)
 set(HUMANAV_TEST_DEPS_solver humanav_solver humanav_backend humanav_frontend)
 set(HUMANAV_TEST_DEPS_planner humanav_planner)
 set(HUMANAV_TEST_DEPS_passes humanav_passes humanav_frontend)
+set(HUMANAV_TEST_DEPS_llm humanav_llm)
 set(HUMANAV_TEST_DEPS_cli humanav_cli_lib)
 foreach(layer IN LISTS HUMANAV_TEST_LAYERS)
   file(GLOB tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/${layer}/*_test.cc")
