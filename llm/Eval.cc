@@ -1,0 +1,269 @@
+#include "llm/Eval.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <set>
+
+#include "ir/InputFile.h"
+#include "ir/Maneuver.h"
+
+namespace humanav::llm {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::vector<std::string> splitTabs(std::string_view line) {
+  std::vector<std::string> fields;
+  std::size_t at = 0;
+  while (true) {
+    std::size_t tab = line.find('\t', at);
+    fields.emplace_back(line.substr(at, tab == std::string_view::npos ? std::string_view::npos : tab - at));
+    if (tab == std::string_view::npos) break;
+    at = tab + 1;
+  }
+  return fields;
+}
+
+std::string trimmed(std::string_view s) {
+  std::size_t b = s.find_first_not_of(" \r");
+  if (b == std::string_view::npos) return {};
+  std::size_t e = s.find_last_not_of(" \r");
+  return std::string(s.substr(b, e - b + 1));
+}
+
+bool isSequence(const std::string& text) { return !text.empty() && ir::parseManeuverList(text).has_value(); }
+
+bool plainId(const std::string& text) {
+  return !text.empty() && text.size() <= 64 &&
+         std::all_of(
+             text.begin(), text.end(),
+             [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'; }) &&
+         text != "." && text != "..";
+}
+
+// ' | ' separates the JSON lines of a scenario in one suite cell.
+std::string scenarioLines(const std::string& cell) {
+  std::string out;
+  std::size_t at = 0;
+  while (at <= cell.size()) {
+    std::size_t bar = cell.find(" | ", at);
+    out += trimmed(std::string_view(cell).substr(at, bar == std::string::npos ? std::string::npos : bar - at));
+    out += '\n';
+    if (bar == std::string::npos) break;
+    at = bar + 3;
+  }
+  return out;
+}
+
+Json stageSummary(const Stage& s) {
+  Json j;
+  j["syntax_valid"] = s.syntax_valid;
+  j["semantic_correct"] = s.semantic_correct;
+  j["verdict"] = s.verify ? Json(std::string(planner::verdictName(s.verify->verdict))) : Json(nullptr);
+  j["lines"] = s.has_code ? Json(s.lines) : Json(nullptr);
+  j["errors"] = s.errors;
+  j["warnings"] = s.warnings;
+  std::set<std::string> ids;
+  for (const auto& f : s.diagnostics)
+    if (f.severity != "note") ids.insert(f.id);
+  j["diagnostics"] = ids;
+  return j;
+}
+
+}  // namespace
+
+Suite parseSuite(std::string_view text) {
+  Suite suite;
+  std::set<std::string> ids;
+  std::size_t number = 0, at = 0;
+  if (text.find('\0') != std::string_view::npos) {
+    suite.errors.push_back({0, "the suite is binary (it holds NUL bytes), not a tab-separated text file"});
+    return suite;
+  }
+  while (at < text.size()) {
+    std::size_t end = std::min(text.find('\n', at), text.size());
+    std::string_view line = text.substr(at, end - at);
+    at = end + 1;
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (trimmed(line).empty() || trimmed(line)[0] == '#') continue;
+    std::vector<std::string> fields = splitTabs(line);
+    for (auto& f : fields) f = trimmed(f);
+    SuiteEntry entry;
+    entry.line = number;
+    std::size_t first = 0;
+    if ((fields.size() == 3 || fields.size() == 4) && plainId(fields[0]) &&
+        (isSequence(fields[2]) || !isSequence(fields[1]))) {
+      entry.id = fields[0];
+      first = 1;
+    }
+    std::size_t rest = fields.size() - first;
+    if (rest < 2 || rest > 3) {
+      suite.errors.push_back({number,
+                              "expected 'instruction<TAB>expected' with an optional id before and a scenario "
+                              "after, found " +
+                                  std::to_string(fields.size()) + " tab-separated field" +
+                                  (fields.size() == 1 ? "" : "s")});
+      continue;
+    }
+    entry.instruction = fields[first];
+    entry.expected = fields[first + 1];
+    if (rest == 3) entry.scenario = scenarioLines(fields[first + 2]);
+    std::string error;
+    if (entry.instruction.empty()) {
+      suite.errors.push_back({number, "the instruction is empty"});
+      continue;
+    }
+    if (!ir::parseManeuverList(entry.expected, &error)) {
+      suite.errors.push_back({number, "the expected sequence '" + entry.expected + "' is not valid: " + error});
+      continue;
+    }
+    if (entry.id.empty()) entry.id = "L" + std::to_string(number);
+    if (!ids.insert(entry.id).second) {
+      suite.errors.push_back({number, "the id '" + entry.id + "' is used twice"});
+      continue;
+    }
+    suite.entries.push_back(std::move(entry));
+  }
+  if (suite.entries.empty() && suite.errors.empty()) suite.errors.push_back({0, "the suite has no instruction"});
+  return suite;
+}
+
+std::string_view replyStatusName(ReplyText::Status status) {
+  switch (status) {
+    case ReplyText::Status::Ok: return "ok";
+    case ReplyText::Status::Missing: return "missing";
+    case ReplyText::Status::Unreadable: return "unreadable";
+    case ReplyText::Status::TooLarge: return "too-large";
+    case ReplyText::Status::Ambiguous: return "ambiguous";
+  }
+  return "missing";
+}
+
+std::optional<RecordedReplies> RecordedReplies::open(const std::string& dir, std::size_t max_bytes,
+                                                     std::string* error) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::file_status status = fs::status(dir, ec);
+  if (ec || !fs::exists(status)) {
+    *error = "'" + dir + "' does not exist";
+    return std::nullopt;
+  }
+  if (!fs::is_directory(status)) {
+    *error = "'" + dir + "' is not a directory (--responses takes DIR/<model>/<id>.md)";
+    return std::nullopt;
+  }
+  RecordedReplies replies;
+  replies.dir_ = dir;
+  replies.max_bytes_ = max_bytes;
+  fs::directory_iterator it(dir, ec), end;
+  if (ec) {
+    *error = "cannot list '" + dir + "': " + ec.message();
+    return std::nullopt;
+  }
+  for (; it != end; it.increment(ec)) {
+    if (ec) break;
+    std::string name = it->path().filename().string();
+    std::error_code kind_error;
+    if (name.empty() || name[0] == '.' || !it->is_directory(kind_error)) continue;
+    replies.models_.push_back(name);
+  }
+  if (ec) {
+    *error = "cannot list '" + dir + "': " + ec.message();
+    return std::nullopt;
+  }
+  std::sort(replies.models_.begin(), replies.models_.end());
+  return replies;
+}
+
+std::string RecordedReplies::locate(const std::string& model, const SuiteEntry& entry) const {
+  namespace fs = std::filesystem;
+  fs::path base = fs::path(dir_) / model;
+  for (std::string_view ext : kReplyExtensions) {
+    fs::path candidate = base / (entry.id + std::string(ext));
+    std::error_code ec;
+    if (fs::exists(fs::symlink_status(candidate, ec))) return candidate.string();
+  }
+  return (base / (entry.id + ".md")).string();
+}
+
+ReplyText RecordedReplies::reply(const std::string& model, const SuiteEntry& entry) const {
+  namespace fs = std::filesystem;
+  ReplyText reply;
+  fs::path base = fs::path(dir_) / model;
+  std::vector<std::string> found;
+  for (std::string_view ext : kReplyExtensions) {
+    fs::path candidate = base / (entry.id + std::string(ext));
+    std::error_code ec;
+    if (fs::exists(fs::symlink_status(candidate, ec))) found.push_back(candidate.string());
+  }
+  reply.file = found.empty() ? (base / (entry.id + ".md")).string() : found.front();
+  if (found.empty()) {
+    reply.status = ReplyText::Status::Missing;
+    reply.message = "no reply file " + reply.file;
+    return reply;
+  }
+  if (found.size() > 1) {
+    reply.status = ReplyText::Status::Ambiguous;
+    reply.message = "more than one reply for " + entry.id + ": " + found[0] + " and " + found[1];
+    return reply;
+  }
+  ReadResult read = readInputFile(reply.file, "the reply", max_bytes_);
+  if (!read.ok()) {
+    reply.status = read.status == ReadStatus::TooLarge ? ReplyText::Status::TooLarge : ReplyText::Status::Unreadable;
+    reply.message = read.message;
+    return reply;
+  }
+  reply.status = ReplyText::Status::Ok;
+  reply.text = std::move(read.text);
+  return reply;
+}
+
+EvalRow evaluate(const SuiteEntry& entry, const std::string& model, const ReplySource& source,
+                 const AssessOptions& options) {
+  EvalRow row;
+  row.id = entry.id;
+  row.model = model;
+  row.instruction = entry.instruction;
+  row.expected = entry.expected;
+  ReplyText reply = source.reply(model, entry);
+  row.file = reply.file;
+  if (reply.status != ReplyText::Status::Ok) {
+    row.status = std::string(replyStatusName(reply.status));
+    row.message = reply.message;
+    return row;
+  }
+  std::string error;
+  auto expected = ir::parseManeuverList(entry.expected, &error);
+  if (!expected) {
+    row.status = "bad-suite-row";
+    row.message = error;
+    return row;
+  }
+  AssessOptions assess = options;
+  assess.scenario = entry.scenario;
+  row.assessment = assessReply(reply.text, reply.file, *expected, assess);
+  return row;
+}
+
+nlohmann::ordered_json evalRowToJson(const EvalRow& row) {
+  Json j;
+  j["id"] = row.id;
+  j["model"] = row.model;
+  j["instruction"] = row.instruction;
+  j["expected"] = row.expected;
+  j["file"] = row.file;
+  j["status"] = row.status;
+  j["message"] = row.message.empty() ? Json(nullptr) : Json(row.message);
+  j["rounds"] = row.rounds;
+  j["before"] = row.assessment ? stageSummary(row.assessment->reply) : Json(nullptr);
+  j["after"] = row.assessment ? stageSummary(row.assessment->repaired) : Json(nullptr);
+  j["changes"] = Json::array();
+  if (row.assessment)
+    for (const auto& c : row.assessment->changes) j["changes"].push_back(passes::repairChangeJson(c));
+  j["assessment"] = row.assessment ? assessmentToJson(*row.assessment) : Json(nullptr);
+  return j;
+}
+
+}  // namespace humanav::llm
