@@ -424,9 +424,11 @@ std::string renderMarkdown(const llm::Suite& suite, const std::vector<Json>& row
                            const std::string& dir) {
   std::ostringstream out;
   out << "# humanav eval: " << cell(suite_path) << ", replies from " << cell(dir) << "\n\n";
-  out << "Syntax: the reply parses without errors. Semantic: `verify` (the solver) finds that the plans of "
-         "the knowledge base and the reply's constraints are exactly the expected ones. Lines: lines of ASP code "
-         "of a correct reply (as the paper counts them). Repaired: the same after `humanav fix --kb builtin`.\n";
+  out << "Syntax: the reply's code parses without errors in the dialect it claims (--from, else its code "
+         "fences). Semantic: `verify` (the solver) finds that the plans of the knowledge base, the scenario and "
+         "the reply's constraints are exactly the realisations of the expected sequence. Lines: lines of ASP code "
+         "of a correct reply, as the paper counts them. Repaired: the same after humanav's repairs (`fix --kb "
+         "builtin`). Rounds: 0 for recorded replies.\n";
   for (const auto& entry : suite.entries) {
     out << "\n## " << cell(entry.id) << ": " << cell(entry.instruction) << "\n\nexpected: `" << cell(entry.expected)
         << "`\n\n";
