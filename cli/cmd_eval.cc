@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -90,6 +91,10 @@ std::string evaluateToLine(const Task& task, const llm::ReplySource& source, con
 [[noreturn]] void workerMain(int tasks, int results, const std::vector<Task>& all, const llm::ReplySource& source,
                              const llm::AssessOptions& options, const ResourceLimits& limits) {
   ::signal(SIGPIPE, SIG_IGN);
+  // A worker never outlives the parent (killed, or stopped by a signal the worker did not get): a
+  // grounding that does not end would otherwise go on with nobody to kill it.
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() == 1) ::_exit(0);
   if (limits.memory_mib > 0 && memoryLimitAvailable()) {
     rlimit limit{};
     limit.rlim_cur = limit.rlim_max = static_cast<rlim_t>(limits.memory_mib) << 20;
