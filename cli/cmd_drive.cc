@@ -1,4 +1,4 @@
-// `humanav drive`: replans after every sensor event, incrementally (one grounding, externals).
+// `humanav drive`: replans after every sensor event, incrementally (a grounding with externals).
 #ifdef HUMANAV_HAVE_PLANNER
 #include <istream>
 #include <ostream>
@@ -80,8 +80,9 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
   ArgParser args("drive", "humanav drive --constraints FILE --events FILE|- [options]",
                  "Reads sensor events one at a time (JSON lines such as {\"step\": 2, \"junction\": \"roundabout\"},\n"
                  "or ASP facts) and after each prints one JSON line with the current plans, their count and the\n"
-                 "next maneuver. The problem is grounded once, every possible sensor fact an external; events\n"
-                 "assign them and the solver solves again (multi-shot), never from scratch. A report that makes\n"
+                 "next maneuver. The junction kinds and the facts reported are externals of one grounding: events\n"
+                 "assign them and the solver solves again (multi-shot); a report of another kind (a blocked\n"
+                 "road, a landmark) grounds once more to declare it. A report that makes\n"
                  "the instruction impossible is said plainly, with the conflicting facts and constraints.\n"
                  "--time-limit holds for the first grounding and for each event.\n"
                  "Exit status: 0 the drive ended with a plan, 1 it ended impossible or with errors (also a limit\n"

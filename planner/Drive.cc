@@ -59,37 +59,72 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 
 std::string sensorAtom(const std::string& fact) { return "hv_in(" + fact + ")"; }
 
-SensorExternals sensorExternals(int horizon, const std::set<std::string>& landmarks) {
-  SensorExternals out;
+namespace {
+
+// The sensor inputs of the schema whose facts drive can take as externals: every input but the
+// horizon facts (fixed for the drive), with an enumerable sort for each argument.
+struct SensorPredicate {
+  std::string name;
+  std::vector<std::vector<std::string>> columns;  // the values of each argument
+};
+
+std::vector<SensorPredicate> sensorPredicates(int horizon, const std::set<std::string>& landmarks) {
+  std::vector<SensorPredicate> out;
   for (const auto& signature : kb::Schema::builtin().signatures()) {
     if (signature.role != ir::PredicateRole::Input) continue;
     std::string name(signature.name.str());
     // The horizon facts are fixed for the drive; only perception changes.
     if (name == "step" || name == "start" || name == "traffic") continue;
-    std::vector<std::vector<std::string>> columns;
+    SensorPredicate predicate{name, {}};
     bool enumerable = !signature.arguments.empty();
     for (ir::Sort sort : signature.arguments) {
-      columns.push_back(sortValues(sort, horizon, landmarks));
-      if (columns.back().empty()) enumerable = false;
+      predicate.columns.push_back(sortValues(sort, horizon, landmarks));
+      if (predicate.columns.back().empty()) enumerable = false;
     }
-    if (!enumerable) continue;
-    // The fact holds while its external does. A bridge rule rather than the fact itself as the
-    // external: the handbook may also derive the predicate (blocked/2 from closed_exit/2), and an
-    // atom with rules is no external.
-    std::string variables;
-    for (std::size_t i = 0; i < columns.size(); ++i) variables += (i ? ",V" : "V") + std::to_string(i);
-    out.text += name + "(" + variables + ") :- " + sensorAtom(name + "(" + variables + ")") + ".\n";
-    std::vector<std::size_t> index(columns.size(), 0);
-    while (true) {
-      std::string fact = name + "(";
-      for (std::size_t i = 0; i < columns.size(); ++i) fact += (i ? "," : "") + columns[i][index[i]];
-      fact += ")";
+    if (enumerable) out.push_back(std::move(predicate));
+  }
+  return out;
+}
+
+// The bridge rule of a sensor predicate: the fact holds while its external does. A bridge rule
+// rather than the fact itself as the external: the handbook may also derive the predicate
+// (blocked/2 from closed_exit/2), and an atom with rules is no external.
+std::string bridgeRule(const SensorPredicate& predicate) {
+  std::string variables;
+  for (std::size_t i = 0; i < predicate.columns.size(); ++i) variables += (i ? ",V" : "V") + std::to_string(i);
+  return predicate.name + "(" + variables + ") :- " + sensorAtom(predicate.name + "(" + variables + ")") + ".\n";
+}
+
+}  // namespace
+
+namespace {
+
+// Calls `visit` with every fact of `predicate` (the product of its columns).
+template <typename Visit>
+void forEachFact(const SensorPredicate& predicate, Visit&& visit) {
+  const auto& columns = predicate.columns;
+  std::vector<std::size_t> index(columns.size(), 0);
+  while (true) {
+    std::string fact = predicate.name + "(";
+    for (std::size_t i = 0; i < columns.size(); ++i) fact += (i ? "," : "") + columns[i][index[i]];
+    fact += ")";
+    visit(std::move(fact));
+    std::size_t i = columns.size();
+    while (i > 0 && ++index[i - 1] == columns[i - 1].size()) index[--i] = 0;
+    if (i == 0) break;
+  }
+}
+
+}  // namespace
+
+SensorExternals sensorExternals(int horizon, const std::set<std::string>& landmarks) {
+  SensorExternals out;
+  for (const SensorPredicate& predicate : sensorPredicates(horizon, landmarks)) {
+    out.text += bridgeRule(predicate);
+    forEachFact(predicate, [&](std::string fact) {
       out.text += "#external " + sensorAtom(fact) + ".\n";
-      out.facts.insert(fact);
-      std::size_t i = columns.size();
-      while (i > 0 && ++index[i - 1] == columns[i - 1].size()) index[--i] = 0;
-      if (i == 0) break;
-    }
+      out.facts.insert(std::move(fact));
+    });
   }
   return out;
 }
@@ -100,7 +135,15 @@ struct DriveSession::Impl {
   DiagnosticEngine& diagnostics;
   DriveOptions options;
   std::set<std::string> landmarks;
-  std::set<std::string> declared;            // every external atom of the current grounding
+  // Every sensor fact that can be an external (the schema's sensor inputs over the horizon, the
+  // landmarks known): a report of one is assigned, or declared by a new grounding.
+  std::set<std::string> coverable;
+  // The externals of the current grounding: the junction kinds of every junction (the report that
+  // nearly every event makes) and the reported facts. The other possible reports are not declared:
+  // as externals over the whole horizon they grounded the detours and landmark places of every
+  // junction (five times the program of `plan`, and as much more time per solve), while a
+  // reported fact holds from then on, so the one that is not declared yet costs one grounding.
+  std::set<std::string> declared;
   std::map<std::string, SensorFact> active;  // reported facts, by atom
   std::map<int, std::string> fixed;          // passed junctions: their maneuver atom
   std::unique_ptr<GroundProblem> ground;
@@ -109,13 +152,25 @@ struct DriveSession::Impl {
   Impl(const Problem& p, SourceManager& s, DiagnosticEngine& d, DriveOptions o)
       : problem(p), sources(s), diagnostics(d), options(std::move(o)) {}
 
-  // A fresh grounding with every known sensor fact as an external, the active ones set true.
+  // A fresh grounding with the junction kinds and every reported sensor fact as externals, the
+  // reported ones set true.
   bool reground() {
     ground = std::make_unique<GroundProblem>(problem, diagnostics);
     ground->omitScenario();
-    SensorExternals externals = sensorExternals(problem.horizon(), landmarks);
-    std::string text = std::move(externals.text);
-    declared = std::move(externals.facts);
+    std::string text = "#defined hv_in/1.\n";  // no report of some predicates yet
+    coverable.clear();
+    declared.clear();
+    for (const SensorPredicate& predicate : sensorPredicates(problem.horizon(), landmarks)) {
+      text += bridgeRule(predicate);
+      const bool every = predicate.name == "sensed";
+      forEachFact(predicate, [&](std::string fact) {
+        if (every || active.count(fact)) {
+          text += "#external " + sensorAtom(fact) + ".\n";
+          declared.insert(fact);
+        }
+        coverable.insert(std::move(fact));
+      });
+    }
     // A reported fact that no external covers (a predicate outside the schema's sensor inputs) is
     // added as a plain fact: it holds for the rest of the drive.
     for (const auto& [atom, fact] : active)
@@ -252,6 +307,7 @@ DriveUpdate DriveSession::apply(const std::vector<SensorFact>& facts) {
   ++s.events;
   std::string message;
   bool needs_ground = !s.options.incremental;
+  bool new_constant = false;  // a fact that no external of the schema covers (today's landmarks)
   for (const auto& fact : facts) {
     auto atom = splitAtom(fact.atom);
     // A new report on a junction's kind replaces the earlier one (perception corrects itself).
@@ -273,13 +329,17 @@ DriveUpdate DriveSession::apply(const std::vector<SensorFact>& facts) {
     if (atom && atom->predicate == "landmark" && atom->args.size() == 2 && !s.landmarks.count(atom->args[1])) {
       s.landmarks.insert(atom->args[1]);
       needs_ground = true;
+      new_constant = true;
     }
     s.active[fact.atom] = fact;
+    // A fact that no external can cover (a predicate outside the schema's sensor inputs) becomes
+    // a fact of a new grounding, and the update says so.
+    if (!s.coverable.count(fact.atom)) new_constant = true;
     if (!needs_ground) {
-      if (!s.declared.count(fact.atom))
-        needs_ground = true;
-      else
+      if (s.declared.count(fact.atom))
         s.ground->solver().assignExternal(sensorAtom(fact.atom), true);
+      else
+        needs_ground = true;  // not declared yet: a new grounding declares it
     }
   }
   bool regrounded = false;
@@ -292,7 +352,9 @@ DriveUpdate DriveSession::apply(const std::vector<SensorFact>& facts) {
       failed.message = "the solver could not ground the problem";
       return failed;
     }
-    regrounded = s.options.incremental;  // the from-scratch baseline always grounds: not news
+    // The from-scratch baseline always grounds: not news; nor is declaring a fact that could
+    // always be reported.
+    regrounded = s.options.incremental && new_constant;
     if (regrounded) message += (message.empty() ? "" : "; ") + std::string("new constant: re-grounded");
   }
   return s.replan(facts, regrounded, std::move(message), started);

@@ -1,8 +1,9 @@
-// `drive`: replanning as sensor events arrive, incrementally. The problem is grounded once with
-// every possible sensor fact declared #external (false until reported); each event assigns the
-// externals it reports and solves again on the same grounding (multi-shot), never from scratch —
-// except when an event names a constant that was not known in advance (a new landmark), where the
-// session re-grounds and says so.
+// `drive`: replanning as sensor events arrive, incrementally. The problem is grounded with the
+// junction kinds of every junction and each reported fact as #external atoms (false until
+// reported); each event assigns the externals it reports and solves again on the same grounding
+// (multi-shot). A report that is not declared yet (a blocked road, a landmark, ...) is declared by
+// a new grounding, silently; one with a constant not known in advance (a new landmark) or outside
+// the schema's sensor inputs re-grounds and says so.
 #pragma once
 
 #include <memory>
