@@ -101,7 +101,11 @@ std::string argText(const solver::ModelArg& arg) {
 
 }  // namespace
 
-Plan readPlanSymbols(const std::vector<solver::ModelAtom>& atoms, int horizon) {
+namespace {
+
+// `each(visit)` calls `visit` with every atom of the model.
+template <typename ForEach>
+Plan readSymbols(ForEach&& each, int horizon) {
   Plan plan = emptyPlan(horizon);
   horizon = static_cast<int>(plan.steps.size());
   // The text path reads the atoms sorted, so when a (malformed) knowledge base gives one step two
@@ -125,10 +129,10 @@ Plan readPlanSymbols(const std::vector<solver::ModelAtom>& atoms, int horizon) {
     return true;
   };
   using Kind = solver::ModelArg::Kind;
-  for (const solver::ModelAtom& atom : atoms) {
-    if (atom.negative || atom.args.empty() || atom.args[0].kind != Kind::Number) continue;
+  each([&](const solver::ModelAtom& atom) {
+    if (atom.negative || atom.args.empty() || atom.args[0].kind != Kind::Number) return;
     std::int64_t t = atom.args[0].number;
-    if (t < 1 || t > horizon) continue;
+    if (t < 1 || t > horizon) return;
     PlanStep& step = plan.steps[static_cast<std::size_t>(t - 1)];
     Seen& slot = seen[static_cast<std::size_t>(t - 1)];
     std::string_view p = atom.name;
@@ -159,9 +163,29 @@ Plan readPlanSymbols(const std::vector<solver::ModelAtom>& atoms, int horizon) {
       step.landmarks.push_back(argText(atom.args[1]));
     }
     if (action && later(slot.maneuver, atom)) step.maneuver = action;
-  }
+  });
   finishPlan(plan);
   return plan;
+}
+
+}  // namespace
+
+Plan readPlanSymbols(const std::vector<solver::ModelAtom>& atoms, int horizon) {
+  return readSymbols(
+      [&](auto&& visit) {
+        for (const solver::ModelAtom& atom : atoms) visit(atom);
+      },
+      horizon);
+}
+
+Plan readPlanSymbols(const std::vector<solver::ModelAtom>& table, const std::vector<std::uint32_t>& atoms,
+                     int horizon) {
+  return readSymbols(
+      [&](auto&& visit) {
+        for (std::uint32_t index : atoms)
+          if (index < table.size()) visit(table[index]);
+      },
+      horizon);
 }
 
 Plan readPlan(const std::vector<std::string>& atoms, int horizon) {

@@ -43,6 +43,9 @@ void sortPlans(std::vector<Plan>& plans);  // sorts and removes duplicates
 Plan readPlan(const std::vector<std::string>& atoms, int horizon);
 // The same from the model's symbols (no text): equal to readPlan on the atoms' text.
 Plan readPlanSymbols(const std::vector<solver::ModelAtom>& atoms, int horizon);
+// The same from the true atoms of the watched signatures (indices into `table`: the
+// SolveResult's watched_atoms and a Model's watched).
+Plan readPlanSymbols(const std::vector<solver::ModelAtom>& table, const std::vector<std::uint32_t>& atoms, int horizon);
 
 // The step's maneuver in the words of the JSON output: "left", "straight", "right", "u_turn".
 std::string maneuverWord(const PlanStep& step);

@@ -13,6 +13,23 @@ const std::vector<std::string>& planSignatures() {
   return signatures;
 }
 
+namespace {
+
+// planSignatures() as (name, arity), what the solver watches by literal.
+const std::vector<std::pair<std::string, int>>& planSignatureList() {
+  static const std::vector<std::pair<std::string, int>> list = [] {
+    std::vector<std::pair<std::string, int>> out;
+    for (const std::string& signature : planSignatures()) {
+      std::size_t slash = signature.rfind('/');
+      out.emplace_back(signature.substr(0, slash), std::stoi(signature.substr(slash + 1)));
+    }
+    return out;
+  }();
+  return list;
+}
+
+}  // namespace
+
 std::string inputDefinitions() {
   std::string text;
   for (const auto& signature : kb::Schema::builtin().signatures())
@@ -64,6 +81,7 @@ PlanResult collectPlans(GroundProblem& ground, const std::vector<std::string>& a
   options.model_limit = model_limit;
   options.text_atoms = ground.keepsAtomText();
   options.symbol_atoms = !options.text_atoms;
+  if (options.symbol_atoms) options.watched_signatures = planSignatureList();
   solver::SolveResult solved = ground.solve(options, constraints_on, assumptions);
   PlanResult result;
   result.status = solved.status;
@@ -72,7 +90,8 @@ PlanResult collectPlans(GroundProblem& ground, const std::vector<std::string>& a
   int horizon = ground.problem().horizon();
   std::vector<std::pair<Plan, std::vector<std::string>>> found;
   for (auto& model : solved.models)
-    found.emplace_back(options.text_atoms ? readPlan(model.atoms, horizon) : readPlanSymbols(model.symbols, horizon),
+    found.emplace_back(options.text_atoms ? readPlan(model.atoms, horizon)
+                                          : readPlanSymbols(solved.watched_atoms, model.watched, horizon),
                        std::move(model.atoms));
   std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return planLess(a.first, b.first); });
   for (auto& [plan, atoms] : found) {

@@ -284,6 +284,7 @@ struct Solver::Impl {
   struct ModelCollector {
     const SolveOptions& options;
     SolveResult& result;
+    const std::vector<Clingo::literal_t>& watched;  // the literals of result.watched_atoms
     std::size_t reported = 0;
 
     static ModelArg readArg(const Clingo::Symbol& symbol) {
@@ -314,9 +315,16 @@ struct Solver::Impl {
 
     Model convert(const Clingo::Model& model, bool optimal) const {
       Model converted;
-      for (const Clingo::Symbol& symbol : model.symbols(Clingo::ShowType::Shown)) {
-        if (options.text_atoms) converted.atoms.push_back(symbol.to_string());
-        if (options.symbol_atoms) converted.symbols.push_back(atomOf(symbol));
+      const bool by_literal = options.symbol_atoms && !options.watched_signatures.empty();
+      if (by_literal) {
+        for (std::size_t i = 0; i < watched.size(); ++i)
+          if (model.is_true(watched[i])) converted.watched.push_back(static_cast<std::uint32_t>(i));
+      }
+      if (options.text_atoms || (options.symbol_atoms && !by_literal)) {
+        for (const Clingo::Symbol& symbol : model.symbols(Clingo::ShowType::Shown)) {
+          if (options.text_atoms) converted.atoms.push_back(symbol.to_string());
+          if (options.symbol_atoms && !by_literal) converted.symbols.push_back(atomOf(symbol));
+        }
       }
       std::sort(converted.atoms.begin(), converted.atoms.end());
       converted.costs = model.cost();
@@ -368,7 +376,24 @@ struct Solver::Impl {
       return result;
     }
 
-    ModelCollector collector{options, result};
+    // The watched signatures' atoms and literals, once for this solve.
+    std::vector<Clingo::literal_t> watched;
+    if (options.symbol_atoms && !options.watched_signatures.empty()) {
+      try {
+        auto atoms = control.symbolic_atoms();
+        for (const auto& [name, arity] : options.watched_signatures) {
+          Clingo::Signature signature(name.c_str(), static_cast<std::uint32_t>(arity), true);
+          for (auto it = atoms.begin(signature); it != atoms.end(); ++it) {
+            result.watched_atoms.push_back(ModelCollector::atomOf(it->symbol()));
+            watched.push_back(it->literal());
+          }
+        }
+      } catch (const std::exception& error) {
+        reportFailure(error, drainMessages());
+        return result;
+      }
+    }
+    ModelCollector collector{options, result, watched};
     bool timed_out = false;
     Clingo::SolveResult summary;
     try {

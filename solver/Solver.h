@@ -26,6 +26,10 @@ struct SolveOptions {
   // (Model::symbols, no formatting: what the planner reads plans from).
   bool text_atoms = true;
   bool symbol_atoms = false;
+  // With symbol_atoms: read only the atoms of these signatures (name, arity), by their solver
+  // literals, looked up once per solve, instead of the shown atoms that clingo collects for every
+  // model. Model::symbols then stays empty; Model::watched indexes SolveResult::watched_atoms.
+  std::vector<std::pair<std::string, int>> watched_signatures{};
 };
 
 // One argument of a shown atom, read from clingo's symbol without formatting it.
@@ -51,6 +55,7 @@ struct Model {
   std::vector<ModelAtom>
       symbols{};  // the shown atoms in clingo's order (when symbol_atoms); last, so
                   // that {atoms, costs, optimal} still initialises a Model (no -Wmissing-field-initializers)
+  std::vector<std::uint32_t> watched{};  // the true atoms of the watched signatures (SolveResult::watched_atoms)
 };
 
 enum class SolveStatus : std::uint8_t { Satisfiable, Unsatisfiable, Unknown, Error };
@@ -62,7 +67,8 @@ struct SolveResult {
   bool exhausted = false;       // the search space was fully explored
   std::optional<std::vector<std::int64_t>> optimum;
   double seconds = 0;
-  bool interrupted = false;  // interruptSearch() stopped the search (the models are those found so far)
+  bool interrupted = false;              // interruptSearch() stopped the search (the models are those found so far)
+  std::vector<ModelAtom> watched_atoms;  // every atom of SolveOptions::watched_signatures, in the grounding
 };
 
 // Asks every live Solver to stop its search as soon as it can; a search that starts later stops at

@@ -2,6 +2,8 @@
 // examples and on a knowledge base that gives a step clashing kinds, maneuvers and exits.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "PlannerTestSupport.h"
 #include "planner/Plan.h"
 #include "planner/Planner.h"
@@ -25,6 +27,23 @@ void expectSameReading(const std::string& program, int horizon) {
     EXPECT_EQ(readPlanSymbols(model.symbols, horizon), readPlan(model.atoms, horizon));
     EXPECT_EQ(planToJson(readPlanSymbols(model.symbols, horizon)), planToJson(readPlan(model.atoms, horizon)));
   }
+  // Read by the literals of the plan signatures (what collectPlans does): the same plans.
+  solver::SolveOptions by_literal;
+  by_literal.text_atoms = false;
+  by_literal.symbol_atoms = true;
+  for (const std::string& signature : planSignatures()) {
+    std::size_t slash = signature.rfind('/');
+    by_literal.watched_signatures.emplace_back(signature.substr(0, slash), std::stoi(signature.substr(slash + 1)));
+  }
+  solver::SolveResult watched = solver::solveText(program, nullptr, diagnostics, by_literal);
+  ASSERT_EQ(watched.models.size(), result.models.size());
+  std::multiset<std::string> expected, got;
+  for (const auto& model : result.models) expected.insert(planToJson(readPlan(model.atoms, horizon)).dump());
+  for (const auto& model : watched.models) {
+    EXPECT_TRUE(model.symbols.empty());
+    got.insert(planToJson(readPlanSymbols(watched.watched_atoms, model.watched, horizon)).dump());
+  }
+  EXPECT_EQ(got, expected);
 }
 
 TEST(SymbolPlans, EqualTextPlansOnThePaperExamples) {
