@@ -148,6 +148,7 @@ def main():
     parser.add_argument("--runs", type=int, default=20)
     parser.add_argument("--drive-runs", type=int, default=3)
     parser.add_argument("--plan-samples", type=int, default=10, help="events at which a whole plan is timed")
+    parser.add_argument("--base-label", default="368ea1d", help="what the base binary is (its commit), for the tables")
     parser.add_argument("--skip-base-100", action="store_true", help="do not run the base binary at horizon 100")
     parser.add_argument("--svg", default=os.path.join(ROOT, "docs", "planner-scaling.svg"))
     args = parser.parse_args()
@@ -158,7 +159,7 @@ def main():
 
     with tempfile.TemporaryDirectory() as tmp:
         print("### verify and plan against the clingo binary (whole process, interleaved, %d runs)\n" % args.runs)
-        print("| what | humanav (new) | base 368ea1d | clingo, same runs | new / clingo | base / clingo | load |")
+        print(f"| what | humanav (new) | base {args.base_label} | clingo, same runs | new / clingo | base / clingo | load |")
         print("|---|---|---|---|---|---|---|")
         rows = [("verify ID1", ["verify", "--constraints", id1, "--expect", "left,straight,right"],
                  ["--constraints", id1, "--horizon", "3"], ["0", "-q"])]

@@ -1,6 +1,8 @@
 // Flags and input loading shared by `plan`, `verify` and `drive` (defined in cmd_plan.cc).
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
@@ -17,6 +19,32 @@ namespace humanav::cli {
 void addPlannerFlags(ArgParser& args, const std::string& default_horizon);
 // Reads the limit flags and starts the supervised work (false: a usage error was written).
 bool startPlannerWork(const ArgParser& args, const InputOptions& input, std::ostream& err);
+
+// What plan and drive check alike before they load anything, in this order: --horizon (a number
+// of junctions), -n (a number of models), the input flags, `check` (the command's own checks: an
+// exit code when one fails, after writing why), the limit flags; then the supervised work starts.
+// nullopt: `exit` holds the exit code (the usage error was written to `err`).
+struct PlannerWork {
+  InputOptions input;
+  std::uint64_t models = 0;  // -n
+};
+std::optional<PlannerWork> startPlannerWork(const ArgParser& args, std::ostream& err, int& exit,
+                                            const std::function<std::optional<int>()>& check = {});
+
+// The session of a planner command, its --stats record and the loading of its problem.
+struct PlannerRun {
+  PlannerRun(const ArgParser& args, CommandContext& context, const InputOptions& input);
+  Session session;
+  solver::Stats stats;
+  solver::Stats* timing = nullptr;  // &stats with --stats
+  // loadPlannerProblem with this session and record; on failure the session is finished and
+  // `status` holds the exit code.
+  std::optional<planner::Problem> load(int& status, std::optional<int> horizon_override = std::nullopt,
+                                       bool kb_ir = false, const ir::Program* extra = nullptr);
+
+ private:
+  const ArgParser& args_;
+};
 // The --constraints files, comma-separated (for the supervisor's messages).
 std::string constraintFiles(const ArgParser& args);
 

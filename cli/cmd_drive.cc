@@ -96,15 +96,10 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
   if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok)
     return args.exitCode(status, context.out);
   if (!args.has("--events")) return args.usageError(context.err, "--events is required");
-  if (!horizonFlag(args))
-    return args.usageError(context.err, "--horizon needs a number of junctions, got '" + args.value("--horizon") + "'");
-  auto models = parseCount(args.value("-n"));
-  if (!models) return args.usageError(context.err, "-n needs a number of models, got '" + args.value("-n") + "'");
-  auto input = readInputFlags(args, context.err);
-  if (!input) return kExitUsage;
   std::string events_path = args.value("--events");
-  if (events_path == "-") {
-    // The event stream is read line by line as it arrives: standard input cannot also be a file.
+  // The event stream is read line by line as it arrives: standard input cannot also be a file.
+  auto stdin_once = [&]() -> std::optional<int> {
+    if (events_path != "-") return std::nullopt;
     std::vector<std::string> others = args.values("--constraints");
     for (const auto& path : args.values("--scenario")) others.push_back(path);
     if (args.has("--kb")) others.push_back(args.value("--kb"));
@@ -113,21 +108,24 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
         return args.usageError(context.err,
                                "standard input ('-') is the event stream of --events -; it cannot also "
                                "be read as --constraints, --scenario or --kb (give those as files)");
-  }
-  if (!startPlannerWork(args, *input, context.err)) return kExitUsage;
+    return std::nullopt;
+  };
+  int exit = kExitOk;
+  auto work = startPlannerWork(args, context.err, exit, stdin_once);
+  if (!work) return exit;
+  const InputOptions& input = work->input;
+  const std::uint64_t models = work->models;
 
-  Session session(context, *input);
+  PlannerRun run(args, context, work->input);
+  Session& session = run.session;
   int status = kExitOk;
-  solver::Stats stats;
-  solver::Stats* timing = args.has("--stats") ? &stats : nullptr;
-  auto problem = loadPlannerProblem(args, session, status, std::nullopt, timing);
-  if (!problem) {
-    session.finish();
-    return status;
-  }
+  solver::Stats& stats = run.stats;
+  solver::Stats* timing = run.timing;
+  auto problem = run.load(status);
+  if (!problem) return status;
   kb::ScenarioOptions scenario_options;
   scenario_options.horizon = problem->horizon();
-  scenario_options.dialect = input->parse.dialect;
+  scenario_options.dialect = input.parse.dialect;
 
   // An event file is read ahead only to learn the landmark names to declare as externals; the
   // events are still applied one at a time.
@@ -145,7 +143,7 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
   }
 
   planner::DriveOptions options;
-  options.model_limit = static_cast<std::size_t>(*models);
+  options.model_limit = static_cast<std::size_t>(models);
   options.incremental = !args.has("--from-scratch");
   reportPhase("grounding the drive problem of", constraintFiles(args));
   planner::DriveSession drive(*problem, session.sources(), session.diagnostics(), options, known);
@@ -160,12 +158,12 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
     OutputSection output;  // an interrupt ends the drive between two lines, never inside one
     session.flush();
     impossible = update.impossible;
-    nlohmann::ordered_json j = planner::driveUpdateToJson(update, args.has("--timing"));
+    std::optional<nlohmann::ordered_json> calls;
     if (timing) {
-      j["stats"] = statsToJson(stats, stats_from);
+      calls = statsToJson(stats, stats_from);
       stats_from = stats.calls().size();
     }
-    context.out << planner::dumpJson(j) << "\n";
+    context.out << planner::driveUpdateLine(update, args.has("--timing"), calls ? &*calls : nullptr) << "\n";
     context.out.flush();
   };
   auto report = [&](const std::vector<kb::ScenarioFact>& facts) {
@@ -210,7 +208,7 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
     // such as /dev/zero, ends the drive instead of filling memory).
     while (true) {
       reportIdle();  // waiting for the sensors is not limited
-      LineStatus got = readBoundedLine(context.in, line, input->max_input_bytes);
+      LineStatus got = readBoundedLine(context.in, line, input.max_input_bytes);
       if (got == LineStatus::End) break;
       ++number;
       if (got == LineStatus::TooLong) {
@@ -218,7 +216,7 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
                                      "event " + std::to_string(number) +
                                          " of standard input is longer than the "
                                          "input-size limit of " +
-                                         formatBytes(input->max_input_bytes) +
+                                         formatBytes(input.max_input_bytes) +
                                          " (raise it with --max-input-size); the drive stops here");
         session.finish();
         return kExitUsage;

@@ -35,6 +35,44 @@ bool startPlannerWork(const ArgParser& args, const InputOptions& input, std::ost
   return true;
 }
 
+std::optional<PlannerWork> startPlannerWork(const ArgParser& args, std::ostream& err, int& exit,
+                                            const std::function<std::optional<int>()>& check) {
+  if (!horizonFlag(args)) {
+    exit = args.usageError(err, "--horizon needs a number of junctions, got '" + args.value("--horizon") + "'");
+    return std::nullopt;
+  }
+  auto models = parseCount(args.value("-n"));
+  if (!models) {
+    exit = args.usageError(err, "-n needs a number of models, got '" + args.value("-n") + "'");
+    return std::nullopt;
+  }
+  auto input = readInputFlags(args, err);
+  if (!input) {
+    exit = kExitUsage;
+    return std::nullopt;
+  }
+  if (check)
+    if (auto failed = check()) {
+      exit = *failed;
+      return std::nullopt;
+    }
+  if (!startPlannerWork(args, *input, err)) {
+    exit = kExitUsage;
+    return std::nullopt;
+  }
+  return PlannerWork{std::move(*input), *models};
+}
+
+PlannerRun::PlannerRun(const ArgParser& args, CommandContext& context, const InputOptions& input)
+    : session(context, input), timing(args.has("--stats") ? &stats : nullptr), args_(args) {}
+
+std::optional<planner::Problem> PlannerRun::load(int& status, std::optional<int> horizon_override, bool kb_ir,
+                                                 const ir::Program* extra) {
+  auto problem = loadPlannerProblem(args_, session, status, horizon_override, timing, kb_ir, extra);
+  if (!problem) session.finish();
+  return problem;
+}
+
 std::string constraintFiles(const ArgParser& args) {
   std::string files;
   for (const auto& path : args.values("--constraints")) files += (files.empty() ? "" : ", ") + path;
@@ -170,18 +208,16 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
   args.flag("--emit-program", "print the clingo program (KB + horizon + scenario + constraints) instead of solving");
   if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok)
     return args.exitCode(status, context.out);
-  if (!horizonFlag(args))
-    return args.usageError(context.err, "--horizon needs a number of junctions, got '" + args.value("--horizon") + "'");
-  auto models = parseCount(args.value("-n"));
-  if (!models) return args.usageError(context.err, "-n needs a number of models, got '" + args.value("-n") + "'");
-  auto input = readInputFlags(args, context.err);
-  if (!input) return kExitUsage;
-  if (!startPlannerWork(args, *input, context.err)) return kExitUsage;
+  int exit = kExitOk;
+  auto work = startPlannerWork(args, context.err, exit);
+  if (!work) return exit;
+  const std::uint64_t models = work->models;
 
-  Session session(context, *input);
+  PlannerRun run(args, context, work->input);
+  Session& session = run.session;
   int status = kExitOk;
-  solver::Stats stats;
-  solver::Stats* timing = args.has("--stats") ? &stats : nullptr;
+  solver::Stats& stats = run.stats;
+  solver::Stats* timing = run.timing;
   std::optional<ir::Program> instruction;
   std::optional<int> horizon;
   if (args.has("--instruction")) {
@@ -195,12 +231,8 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
       horizon = frontend::sequenceJunctions(*sequence).value_or(
           std::max<int>(3, static_cast<int>(sequence->steps.size()) + 1));
   }
-  auto problem = loadPlannerProblem(args, session, status, horizon, timing, args.has("--explain"),
-                                    instruction ? &*instruction : nullptr);
-  if (!problem) {
-    session.finish();
-    return status;
-  }
+  auto problem = run.load(status, horizon, args.has("--explain"), instruction ? &*instruction : nullptr);
+  if (!problem) return status;
   bool json = args.value("--format") == "json";
   reportPhase("grounding and solving the plans of", constraintFiles(args));
   if (args.has("--emit-program")) {
@@ -210,7 +242,7 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
     return kExitOk;
   }
   if (args.has("--explain")) {
-    auto explanations = planner::explain(*problem, session.sources(), session.diagnostics(), *models);
+    auto explanations = planner::explain(*problem, session.sources(), session.diagnostics(), models);
     reportIdle();
     OutputSection output;
     session.finish();
@@ -229,7 +261,7 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
     }
     return explanations->empty() ? kExitErrors : kExitOk;
   }
-  auto result = planner::plan(*problem, session.diagnostics(), *models);
+  auto result = planner::plan(*problem, session.diagnostics(), models);
   reportIdle();
   OutputSection output;
   session.finish();

@@ -386,24 +386,29 @@ DriveUpdate DriveSession::pass(int step) {
   return s.replan({}, false, std::move(message), started);
 }
 
+namespace {
+
+nlohmann::ordered_json nextToJson(const std::optional<NextManeuver>& next) {
+  if (!next) return nullptr;
+  nlohmann::ordered_json j;
+  j["step"] = next->step;
+  if (next->maneuver)
+    j["maneuver"] = std::string(ir::actionName(*next->maneuver));
+  else
+    j["maneuver"] = nullptr;
+  if (next->exit) j["exit"] = *next->exit;
+  if (!next->options.empty()) j["options"] = next->options;
+  j["certain"] = next->certain;
+  return j;
+}
+
+}  // namespace
+
 nlohmann::ordered_json driveUpdateToJson(const DriveUpdate& update, bool timing) {
   nlohmann::ordered_json j;
   j["event"] = update.event;
   j["answer_sets"] = update.plans.answer_sets;
-  if (update.next) {
-    nlohmann::ordered_json next;
-    next["step"] = update.next->step;
-    if (update.next->maneuver)
-      next["maneuver"] = std::string(ir::actionName(*update.next->maneuver));
-    else
-      next["maneuver"] = nullptr;
-    if (update.next->exit) next["exit"] = *update.next->exit;
-    if (!update.next->options.empty()) next["options"] = update.next->options;
-    next["certain"] = update.next->certain;
-    j["next"] = next;
-  } else {
-    j["next"] = nullptr;
-  }
+  j["next"] = nextToJson(update.next);
   nlohmann::ordered_json plans = nlohmann::ordered_json::array();
   for (const auto& plan : update.plans.plans) plans.push_back(planToJson(plan));
   j["plans"] = plans;
@@ -416,6 +421,40 @@ nlohmann::ordered_json driveUpdateToJson(const DriveUpdate& update, bool timing)
   if (!update.message.empty()) j["message"] = update.message;
   if (timing) j["ms"] = update.seconds * 1000.0;
   return j;
+}
+
+std::string driveUpdateLine(const DriveUpdate& update, bool timing, const nlohmann::ordered_json* stats) {
+  // The members around the plans are few: as JSON values, cut where the plans go.
+  nlohmann::ordered_json head;
+  head["event"] = update.event;
+  head["answer_sets"] = update.plans.answer_sets;
+  head["next"] = nextToJson(update.next);
+  nlohmann::ordered_json tail = nlohmann::ordered_json::object();
+  if (!update.plans.exhausted) tail["complete"] = false;
+  if (update.impossible) {
+    tail["impossible"] = true;
+    tail["conflict"] = conflictToJson(update.conflict);
+  }
+  if (update.regrounded) tail["regrounded"] = true;
+  if (!update.message.empty()) tail["message"] = update.message;
+  if (timing) tail["ms"] = update.seconds * 1000.0;
+  if (stats) tail["stats"] = *stats;
+  std::string out = dumpJson(head);
+  out.pop_back();  // the closing brace
+  out += ", \"plans\": [";
+  for (std::size_t i = 0; i < update.plans.plans.size(); ++i) {
+    if (i) out += ", ";
+    appendPlanJson(out, update.plans.plans[i]);
+  }
+  out += "]";
+  if (!tail.empty()) {
+    std::string rest = dumpJson(tail);
+    out += ", ";
+    out.append(rest, 1, std::string::npos);  // without the opening brace
+  } else {
+    out += "}";
+  }
+  return out;
 }
 
 }  // namespace humanav::planner

@@ -73,6 +73,10 @@ class DriveSession {
 
 // `timing` adds "ms": the time the event took (for benchmarks; not deterministic).
 nlohmann::ordered_json driveUpdateToJson(const DriveUpdate& update, bool timing = false);
+// dumpJson(driveUpdateToJson(update, timing)) with `stats` (when given) as a last member "stats",
+// written without building the JSON value of every plan.
+std::string driveUpdateLine(const DriveUpdate& update, bool timing = false,
+                            const nlohmann::ordered_json* stats = nullptr);
 
 // Every sensor fact the schema allows over the horizon, each behind an external `hv_in(FACT)` with
 // a bridge rule `p(V0,..) :- hv_in(p(V0,..)).` per predicate.

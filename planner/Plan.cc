@@ -269,6 +269,39 @@ std::string dumpJson(const nlohmann::ordered_json& value) {
   return value.dump();
 }
 
+void appendPlanJson(std::string& out, const Plan& plan) {
+  out += "{\"steps\": [";
+  for (std::size_t i = 0; i < plan.steps.size(); ++i) {
+    const PlanStep& step = plan.steps[i];
+    if (i) out += ", ";
+    out += "{\"step\": ";
+    out += std::to_string(step.step);
+    out += ", \"junction\": \"";
+    out += ir::junctionKindName(step.junction);
+    out += "\", \"maneuver\": ";
+    if (step.maneuver) {
+      out += '"';
+      out += ir::actionName(*step.maneuver);
+      out += '"';
+    } else {
+      out += "null";
+    }
+    if (step.exit) {
+      out += ", \"exit\": ";
+      out += std::to_string(*step.exit);
+    }
+    if (step.detour) out += ", \"detour\": true";
+    if (!step.landmarks.empty()) {
+      out += ", \"landmarks\": [";
+      for (std::size_t l = 0; l < step.landmarks.size(); ++l)
+        out += (l ? ", " : "") + nlohmann::ordered_json(step.landmarks[l]).dump();  // quoted names escaped
+      out += "]";
+    }
+    out += "}";
+  }
+  out += plan.detour ? "], \"detour\": true}" : "], \"detour\": false}";
+}
+
 std::string planToText(const Plan& plan) {
   std::string out;
   for (const auto& step : plan.steps) {

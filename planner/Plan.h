@@ -55,6 +55,8 @@ nlohmann::ordered_json stepToJson(const PlanStep& step);
 nlohmann::ordered_json planToJson(const Plan& plan);
 // One line of JSON spaced as in the examples: `{"step": 1, "junction": "intersection"}`.
 std::string dumpJson(const nlohmann::ordered_json& value);
+// Appends dumpJson(planToJson(plan)), written directly (drive prints a hundred plans per event).
+void appendPlanJson(std::string& out, const Plan& plan);
 
 // One readable line: "1 intersection: left, 2 roundabout: straight (exit 2), 3 intersection: right".
 std::string planToText(const Plan& plan);

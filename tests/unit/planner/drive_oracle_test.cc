@@ -162,6 +162,12 @@ TEST(DriveOracle, EveryEventAnswersAsAFreshPlanOnTheFactsKnownSoFar) {
       SCOPED_TRACE("event " + std::to_string(event + 1) + ": " + stream.events[event]);
       DriveUpdate update = session.apply(facts);
       remember(known, facts);
+      // The line drive prints is written directly; it is the JSON value's text.
+      EXPECT_EQ(driveUpdateLine(update), dumpJson(driveUpdateToJson(update)));
+      nlohmann::ordered_json stats = {{"calls", nlohmann::ordered_json::array()}};
+      nlohmann::ordered_json with_stats = driveUpdateToJson(update, true);
+      with_stats["stats"] = stats;
+      EXPECT_EQ(driveUpdateLine(update, true, &stats), dumpJson(with_stats));
 
       auto oracle = fresh(stream, known);
       ASSERT_TRUE(oracle->problem) << oracle->messages();
