@@ -1,6 +1,7 @@
 // The instruction parser: clauses separated by ',', ';', '.', "then", "and", "after that",
 // "finally"; each clause a maneuver with anchors before or after it. The Builder (InstructionBuilder.h)
-// places the steps on junctions and refuses what cannot be driven.
+// places the steps on junctions and refuses what cannot be driven. Over 600 lines because it is
+// one recursive-descent parser whose rules call each other; the lexer and the builder are apart.
 #include "frontend/Instruction.h"
 
 #include <fmt/format.h>

@@ -214,7 +214,8 @@ class Unpooler {
   // One item per alternative of the term in each of its two guards (either may be absent).
   template <class T, class Left, class Right>
   std::vector<T> withGuards(std::vector<T> items, Left left, Right right) {
-    for (auto get : {std::function<std::optional<Guard>&(T&)>(left), std::function<std::optional<Guard>&(T&)>(right)}) {
+    for (const auto& get :
+         {std::function<std::optional<Guard>&(T&)>(left), std::function<std::optional<Guard>&(T&)>(right)}) {
       std::vector<T> next;
       for (T& item : items) {
         std::optional<Guard>& g = get(item);

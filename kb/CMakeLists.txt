@@ -11,6 +11,6 @@ add_custom_command(
 # kb/ parses through the frontend; until the frontend library exists the layer is not built.
 if(TARGET humanav_frontend)
   humanav_library(humanav_kb
-    SOURCES Handbook.cc KnowledgeBase.cc Schema.cc Scenario.cc "${HUMANAV_HANDBOOK_CC}"
+    SOURCES Handbook.cc KnowledgeBase.cc Schema.cc Scenario.cc ScenarioJson.cc "${HUMANAV_HANDBOOK_CC}"
     DEPS humanav_frontend nlohmann_json::nlohmann_json)
 endif()

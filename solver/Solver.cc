@@ -1,3 +1,7 @@
+// The clingo session: one libclingo Control per Solver, its configuration, grounding, solving and
+// the translation of clingo's messages into our diagnostics. Over 600 lines because these share
+// the Control's state; what does not (the input guard, the guard rewrite, the minimal conflict)
+// lives in InputGuard.cc, GuardRewrite.cc and MinimalConflict.cc.
 #include "solver/Solver.h"
 
 #include <fmt/format.h>
