@@ -57,7 +57,7 @@ Finding toFinding(const Diagnostic& d, const SourceManager& sources) {
   return f;
 }
 
-// Reads, checks and verifies one buffer. `reply`: cut the code out of it first.
+// What both stages are assessed against.
 struct Context {
   const ir::ManeuverSequence& expected;
   int horizon;
@@ -67,6 +67,8 @@ struct Context {
   const std::vector<Finding>& scenario_errors;
 };
 
+// Reads, checks (with the built-in KB's names and sorts) and verifies one buffer, read in `dialect`.
+// `reply`: cut the code out of it first.
 Stage assessBuffer(FileId file, bool reply, Dialect dialect, const Context& context) {
   SourceManager& sources = context.sources;
   const int horizon = context.horizon;
