@@ -105,13 +105,17 @@ def answer_sets(program_text, dialect, horizon, scenario, keep=None):
     return sorted({tuple(sorted(a for a in w["Value"] if keep is None or name(a) in keep))
                    for c in calls for w in c.get("Witnesses", [])})
 checked = 0
+wanted = {}
 for r in doc["rows"]:
     if r["status"] != "assessed": continue
     a = r["assessment"]
     for stage in ("reply", "repaired"):
         s = a[stage]
         if not s["syntax_valid"]: continue
-        want = answer_sets(oracle(r["expected"]), "clingo", a["horizon"], scenarios[r["id"]])
+        key = (r["expected"], a["horizon"], r["id"])
+        if key not in wanted:
+            wanted[key] = answer_sets(oracle(r["expected"]), "clingo", a["horizon"], scenarios[r["id"]])
+        want = wanted[key]
         assert want, r["id"]
         kb = {atom.split("(")[0] for model in want for atom in model}
         got = answer_sets(s["code"], s["dialect"], a["horizon"], scenarios[r["id"]], kb)
@@ -160,15 +164,18 @@ expect_exit 0 "$HUMANAV" eval "$WORK/suite.tsv" --responses "$WORK/r" --format c
 expect_contains "$WORK/out" "ID1,m1,assessed,0,0,"
 # A reply that crashes libclingo (SIGFPE on INT_MIN / -1) and one whose grounding does not end:
 # rows "crashed" and "timed-out"; the other rows of the same worker pool are still assessed.
-mkdir -p "$WORK/h/m3"
+# (The endless one runs alone under a short limit, so that no other row depends on the machine's load.)
+mkdir -p "$WORK/h/m3" "$WORK/t/m4"
 printf 'p(-2147483648). q(-1).\nr(Z) :- p(X), q(Y), Z = X / Y.\n:- not cross_straight(1).\n' >"$WORK/h/m3/ID0.lp"
-printf 'd(1..5000).\nr(X,Y,Z) :- d(X), d(Y), d(Z).\n:- not cross_left(1).\n' >"$WORK/h/m3/ID1.lp"
 printf ':- not cross_right(1).\n' >"$WORK/h/m3/ID2.lp"
-expect_exit 0 "$HUMANAV" eval "$WORK/suite.tsv" --responses "$WORK/h" --format csv --time-limit 3 --jobs 2
+expect_exit 0 "$HUMANAV" eval "$WORK/suite.tsv" --responses "$WORK/h" --format csv --jobs 2
 expect_contains "$WORK/out" "ID0,m3,crashed,"
 expect_contains "$WORK/out" "SIGFPE"
-expect_contains "$WORK/out" "ID1,m3,timed-out,"
+expect_contains "$WORK/out" "ID1,m3,missing,"
 expect_contains "$WORK/out" "ID2,m3,assessed,1,1,correct,1,1,1,correct,1,0,"
+printf 'd(1..5000).\nr(X,Y,Z) :- d(X), d(Y), d(Z).\n:- not cross_left(1).\n' >"$WORK/t/m4/ID1.lp"
+expect_exit 0 "$HUMANAV" eval "$WORK/suite.tsv" --responses "$WORK/t" --format csv --time-limit 2
+expect_contains "$WORK/out" "ID1,m4,timed-out,"
 # --responses that is a file, or absent: exit 2 with the reason.
 expect_exit 2 "$HUMANAV" eval "$SUITE" --responses "$SUITE"
 expect_contains "$WORK/err" "is not a directory"
