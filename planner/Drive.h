@@ -1,8 +1,9 @@
-// `drive`: replanning as sensor events arrive, incrementally. The problem is grounded once with
-// every possible sensor fact declared #external (false until reported); each event assigns the
-// externals it reports and solves again on the same grounding (multi-shot), never from scratch —
-// except when an event names a constant that was not known in advance (a new landmark), where the
-// session re-grounds and says so.
+// `drive`: replanning as sensor events arrive, incrementally. The problem is grounded with the
+// junction kinds of every junction and each reported fact as #external atoms (false until
+// reported); each event assigns the externals it reports and solves again on the same grounding
+// (multi-shot). A report that is not declared yet (a blocked road, a landmark, ...) is declared by
+// a new grounding, silently; one with a constant not known in advance (a new landmark) or outside
+// the schema's sensor inputs re-grounds and says so.
 #pragma once
 
 #include <memory>
@@ -72,6 +73,10 @@ class DriveSession {
 
 // `timing` adds "ms": the time the event took (for benchmarks; not deterministic).
 nlohmann::ordered_json driveUpdateToJson(const DriveUpdate& update, bool timing = false);
+// dumpJson(driveUpdateToJson(update, timing)) with `stats` (when given) as a last member "stats",
+// written without building the JSON value of every plan.
+std::string driveUpdateLine(const DriveUpdate& update, bool timing = false,
+                            const nlohmann::ordered_json* stats = nullptr);
 
 // Every sensor fact the schema allows over the horizon, each behind an external `hv_in(FACT)` with
 // a bridge rule `p(V0,..) :- hv_in(p(V0,..)).` per predicate.

@@ -43,6 +43,9 @@ void sortPlans(std::vector<Plan>& plans);  // sorts and removes duplicates
 Plan readPlan(const std::vector<std::string>& atoms, int horizon);
 // The same from the model's symbols (no text): equal to readPlan on the atoms' text.
 Plan readPlanSymbols(const std::vector<solver::ModelAtom>& atoms, int horizon);
+// The same from the true atoms of the watched signatures (indices into `table`: the
+// SolveResult's watched_atoms and a Model's watched).
+Plan readPlanSymbols(const std::vector<solver::ModelAtom>& table, const std::vector<std::uint32_t>& atoms, int horizon);
 
 // The step's maneuver in the words of the JSON output: "left", "straight", "right", "u_turn".
 std::string maneuverWord(const PlanStep& step);
@@ -52,6 +55,8 @@ nlohmann::ordered_json stepToJson(const PlanStep& step);
 nlohmann::ordered_json planToJson(const Plan& plan);
 // One line of JSON spaced as in the examples: `{"step": 1, "junction": "intersection"}`.
 std::string dumpJson(const nlohmann::ordered_json& value);
+// Appends dumpJson(planToJson(plan)), written directly (drive prints a hundred plans per event).
+void appendPlanJson(std::string& out, const Plan& plan);
 
 // One readable line: "1 intersection: left, 2 roundabout: straight (exit 2), 3 intersection: right".
 std::string planToText(const Plan& plan);
