@@ -159,8 +159,9 @@ assert rows[("m2", "ID1")]["status"] == "unreadable", rows[("m2", "ID1")]   # a 
 assert rows[("m2", "ID2")]["status"] == "ambiguous"
 PY
 fi
-# The 50 MB reply is read when the limit allows it; it is a syntax error, not a crash.
-expect_exit 0 "$HUMANAV" eval "$WORK/suite.tsv" --responses "$WORK/r" --format csv --max-reply-size 64M
+# The 50 MB reply is read when the limit allows it; it is a syntax error, not a crash (no time
+# limit: on a loaded machine its parse and repair can take longer than the default 60 s).
+expect_exit 0 "$HUMANAV" eval "$WORK/suite.tsv" --responses "$WORK/r" --format csv --max-reply-size 64M --time-limit 0
 expect_contains "$WORK/out" "ID1,m1,assessed,0,0,"
 # A reply that crashes libclingo (SIGFPE on INT_MIN / -1) and one whose grounding does not end:
 # rows "crashed" and "timed-out"; the other rows of the same worker pool are still assessed.
