@@ -55,16 +55,21 @@ std::optional<int> toInt(std::string_view text) {
 
 int maneuverRank(const std::optional<ir::Action>& action) { return action ? static_cast<int>(*action) : -1; }
 
-auto stepKey(const PlanStep& s) {
-  return std::make_tuple(s.step, static_cast<int>(s.junction), maneuverRank(s.maneuver), s.exit.value_or(0), s.detour,
-                         s.landmarks);
+// By step, junction kind, maneuver, exit, detour, landmarks (without copying the landmarks).
+bool stepLess(const PlanStep& x, const PlanStep& y) {
+  auto key = [](const PlanStep& s) {
+    return std::make_tuple(s.step, static_cast<int>(s.junction), maneuverRank(s.maneuver), s.exit.value_or(0),
+                           s.detour);
+  };
+  auto a = key(x), b = key(y);
+  if (a != b) return a < b;
+  return x.landmarks < y.landmarks;
 }
 
 }  // namespace
 
 bool planLess(const Plan& a, const Plan& b) {
-  return std::lexicographical_compare(a.steps.begin(), a.steps.end(), b.steps.begin(), b.steps.end(),
-                                      [](const PlanStep& x, const PlanStep& y) { return stepKey(x) < stepKey(y); });
+  return std::lexicographical_compare(a.steps.begin(), a.steps.end(), b.steps.begin(), b.steps.end(), stepLess);
 }
 
 void sortPlans(std::vector<Plan>& plans) {
@@ -306,11 +311,21 @@ std::string planToText(const Plan& plan) {
   std::string out;
   for (const auto& step : plan.steps) {
     if (!out.empty()) out += ", ";
-    out +=
-        std::to_string(step.step) + " " + std::string(ir::junctionKindName(step.junction)) + ": " + maneuverWord(step);
-    if (step.exit) out += " (exit " + std::to_string(*step.exit) + ")";
+    out += std::to_string(step.step);
+    out += ' ';
+    out += ir::junctionKindName(step.junction);
+    out += ": ";
+    out += step.maneuver ? ir::actionName(*step.maneuver) : std::string_view("none");
+    if (step.exit) {
+      out += " (exit ";
+      out += std::to_string(*step.exit);
+      out += ')';
+    }
     if (step.detour) out += " [detour]";
-    for (const auto& landmark : step.landmarks) out += " @" + landmark;
+    for (const auto& landmark : step.landmarks) {
+      out += " @";
+      out += landmark;
+    }
   }
   if (out.empty()) out = "(no junctions)";
   return out;
