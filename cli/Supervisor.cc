@@ -180,6 +180,11 @@ void handleMessage(Watch& watch, const std::string& line) {
     watch.where.clear();
     watch.idle = false;
     watch.unit_start = Clock::now();
+  } else if (tag == "U" && parts.size() == 3) {
+    watch.phrase = parts[1];
+    watch.where = parts[2];
+    watch.idle = false;
+    watch.unit_start = Clock::now();
   } else if (tag == "I") {
     watch.idle = true;
   } else if (tag == "M") {
@@ -423,6 +428,11 @@ void reportEvent(std::string_view file, std::uint32_t line, std::string_view tex
 }
 
 void reportIdle() { send("I\n"); }
+
+void restartTimeLimit(std::string_view phrase, std::string_view where) {
+  g_work.unit_start = Clock::now();
+  send("U\t" + field(phrase) + "\t" + field(where) + "\n");
+}
 
 double remainingSeconds() {
   if (g_work.time_limit <= 0) return 0;

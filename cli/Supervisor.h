@@ -66,8 +66,11 @@ void startSupervisedWork(const ResourceLimits& limits, bool json_diagnostics);
 void reportPhase(std::string_view phrase, std::string_view where = {});
 // `drive`: a new event starts (the time limit starts again); `file`/`line`/`text` locate it.
 void reportEvent(std::string_view file, std::uint32_t line, std::string_view text);
-// `drive`: waiting for the next event on standard input (no time limit while idle).
+// `drive`: waiting for the next event on standard input (no time limit while idle). Also
+// `translate --llm` while it waits for the model (the client has its own timeouts).
 void reportIdle();
+// A new unit of work starts (the time limit starts again), e.g. checking the reply of a round.
+void restartTimeLimit(std::string_view phrase, std::string_view where = {});
 // Seconds left of the time limit for the current unit of work (for the in-process search limit),
 // never below a millisecond; 0 when there is no limit.
 double remainingSeconds();

@@ -7,6 +7,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "cli/InstructionInput.h"
 #include "cli/KbFlags.h"
 #include "planner/Planner.h"
 #include "planner/Verify.h"
@@ -172,15 +173,19 @@ Json stagesJson(const std::vector<Stage>& stages) {
 }
 
 int runGate(const std::vector<std::string>& argv, CommandContext& context) {
-  ArgParser args("gate", "humanav gate --constraints FILE [--expect SEQ] [--scenario FILE]... [options]",
+  ArgParser args("gate",
+                 "humanav gate --constraints FILE [--expect SEQ | --instruction TEXT] [--scenario FILE]... [options]",
                  "The deployment gate: passes only when the constraints parse in the target dialect with no\n"
                  "error (warnings too with -Werror), pass every check with the knowledge base, leave a plan\n"
                  "in every scenario given (or with no scenario), and, with --expect, mean the intended sequence\n"
                  "(the verdict of 'verify' is 'correct' in every scenario). Stages: parse, lint, consistent,\n"
                  "meaning. The horizon defaults to the length of --expect or the largest junction the\n"
-                 "constraints name. Exit status: 0 passed, 1 failed, 2 usage or I/O error.");
+                 "constraints name. --instruction gives the intended sequence as a driving instruction in\n"
+                 "English (the built-in compiler, as for translate). Exit status: 0 passed, 1 failed (also an\n"
+                 "instruction it cannot read), 2 usage or I/O error.");
   args.repeated("--constraints", "FILE", "constraints (any dialect, or a raw LLM reply); '-' reads standard input");
   args.option("--expect", "STEPS", "the intended maneuvers, comma-separated (as for verify)");
+  args.option("--instruction", "TEXT", "the intended maneuvers as a driving instruction (the built-in compiler)");
   args.option("--to", "DIALECT", "the target dialect the constraints must parse in")
       .choices({"clingo", "dlv", "dlv2", "core2"});
   args.option("--format", "FORMAT", "report format", "text").choices({"text", "json", "sarif"});
@@ -189,6 +194,8 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
   if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok)
     return args.exitCode(status, context.out);
   if (!args.has("--constraints")) return args.usageError(context.err, "--constraints is required");
+  if (args.has("--expect") && args.has("--instruction"))
+    return args.usageError(context.err, "give the intended maneuvers with --expect or --instruction, not both");
   std::optional<ir::ManeuverSequence> expected;
   if (args.has("--expect")) {
     std::string error;
@@ -213,6 +220,28 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
     session.useSarifOutput(diagnostics_text);
   else
     session.useTextOutput(diagnostics_text);
+
+  if (args.has("--instruction")) {
+    auto compiled = compileInstructionArgument(session, args.value("--instruction"));
+    std::string error;
+    if (compiled) expected = placeInstruction(*compiled, args.values("--scenario"), &error);
+    if (!expected) {
+      session.finish();
+      if (compiled) return args.usageError(context.err, "--instruction: " + error);
+      // The instruction's own diagnostics are the report: the gate did not start.
+      if (format == "json") {
+        Json doc = Json::parse(diagnostics_text.str(), nullptr, false);
+        Json out;
+        out["passed"] = false;
+        out["stages"] = Json::array();
+        out["diagnostics"] = doc.is_discarded() ? Json::array() : doc["diagnostics"];
+        context.out << out.dump(2) << "\n";
+      } else {
+        context.out << diagnostics_text.str();
+      }
+      return kExitErrors;
+    }
+  }
 
   std::vector<Stage> stages;
   ir::Program program;

@@ -10,6 +10,7 @@
 #include "cli/InstructionInput.h"
 #include "cli/PlannerFlags.h"
 #include "cli/Supervisor.h"
+#include "cli/TranslateLlm.h"
 #include "frontend/Instruction.h"
 #include "kb/Scenario.h"
 #include "planner/Verify.h"
@@ -17,42 +18,36 @@
 namespace humanav::cli {
 namespace {
 
-nlohmann::ordered_json stepsToJson(const ir::ManeuverSequence& sequence) {
-  nlohmann::ordered_json steps = nlohmann::ordered_json::array();
-  for (std::size_t i = 0; i < sequence.steps.size(); ++i) {
-    const ir::ManeuverStep& step = sequence.steps[i];
-    nlohmann::ordered_json j;
-    auto junction = frontend::stepJunction(sequence, i);
-    j["step"] = junction ? nlohmann::ordered_json(*junction) : nlohmann::ordered_json(nullptr);
-    j["maneuver"] = std::string(ir::actionName(step.action));
-    if (step.action == ir::Action::Exit && step.exit) j["exit"] = *step.exit;
-    if (step.junction != ir::JunctionKind::Unknown) j["junction"] = std::string(ir::junctionKindName(step.junction));
-    if (!step.landmark.empty()) j["landmark"] = step.landmark;
-    steps.push_back(std::move(j));
-  }
-  return steps;
-}
-
 int runTranslate(const std::vector<std::string>& argv, CommandContext& context) {
-  ArgParser args("translate", "humanav translate TEXT [--to dlv|clingo] [--format text|json] [-o OUT]",
-                 "Translates a driving instruction in English into constraints over the knowledge base, with\n"
-                 "the built-in compiler (docs/instructions.md: what it reads and what each phrase means).\n"
-                 "TEXT '-' reads standard input; --file reads a file (lines starting with '%' are comments).\n"
-                 "The constraints are verified through the solver against the instruction's own maneuver\n"
-                 "sequence (the verdict); an instruction placed at a landmark is verified when --scenario\n"
-                 "says where the landmark is. Words it does not understand are underlined with what it\n"
-                 "expected; impossible or ambiguous instructions are refused with the reason.\n"
-                 "The LLM path (--llm) is not implemented.\n"
-                 "Exit status: 0 translated (and correct), 1 not understood, refused or not verified correct,\n"
-                 "2 usage or I/O error.");
+  ArgParser args(
+      "translate",
+      "humanav translate TEXT [--to dlv|clingo] [--format text|json] [-o OUT]\n"
+      "       humanav translate TEXT --llm URL --model NAME [--rounds N] [--transcript FILE] [--replay FILE]\n"
+      "                         [--expect SEQ] [--to dlv|clingo] [--format text|json] [-o OUT]",
+      "Translates a driving instruction in English into constraints over the knowledge base, with\n"
+      "the built-in compiler (docs/instructions.md: what it reads and what each phrase means).\n"
+      "TEXT '-' reads standard input; --file reads a file (lines starting with '%' are comments).\n"
+      "The constraints are verified through the solver against the instruction's own maneuver\n"
+      "sequence (the verdict); an instruction placed at a landmark is verified when --scenario\n"
+      "says where the landmark is. Words it does not understand are underlined with what it\n"
+      "expected; impossible or ambiguous instructions are refused with the reason.\n"
+      "With --llm URL --model NAME a model at an OpenAI-compatible API writes the constraints\n"
+      "instead (key: the environment variable HUMANAV_LLM_API_KEY, never printed or recorded);\n"
+      "each reply is checked, repaired and verified against the built-in compiler's reading (or\n"
+      "--expect), and the diagnostics and a counterexample go back to the model for up to\n"
+      "--rounds rounds. --transcript FILE records every request and reply; --replay FILE answers\n"
+      "from such a file with no network. docs/cli.md describes it.\n"
+      "Exit status: 0 translated (and correct), 1 not understood, refused or not verified correct,\n"
+      "2 usage or I/O error.");
   args.option("--to", "DIALECT", "the dialect of the constraints", "dlv").choices({"dlv", "clingo"});
   args.option("--format", "FORMAT", "output format", "text").choices({"text", "json"});
   args.option("-o", "OUT", "write the output to OUT instead of standard output").alias("--output");
   args.option("--file", "FILE", "read the instruction from FILE");
   args.repeated("--scenario", "FILE", "sensor facts (where a landmark is) for the verification");
   args.option("--traffic", "SIDE", "traffic side for the verification", "right").choices({"right", "left"});
+  addLlmFlags(args);
   addInputFlags(args);
-  addLimitFlags(args, "stop the verification after SECONDS");
+  addLimitFlags(args, "stop the verification after SECONDS (with --llm: of each round's reply)");
   args.positionals("TEXT", "the instruction ('-' reads standard input)");
   if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok)
     return args.exitCode(status, context.out);
@@ -60,11 +55,13 @@ int runTranslate(const std::vector<std::string>& argv, CommandContext& context) 
     return args.usageError(context.err, "give the instruction as one argument (quote it)");
   if (args.positional().empty() == !args.has("--file"))
     return args.usageError(context.err, "give the instruction as TEXT or with --file FILE (one of them)");
+  if (std::string misuse = llmFlagsMisused(args); !misuse.empty()) return args.usageError(context.err, misuse);
   auto input = readInputFlags(args, context.err);
   if (!input) return kExitUsage;
   auto limits = readLimitFlags(args, context.err);
   if (!limits) return kExitUsage;
   startSupervisedWork(*limits, input->diagnostics_format == DiagnosticFormat::Json);
+  if (wantsLlm(args)) return runTranslateLlm(args, context);
 
   Session session(context, *input);
   std::string text = args.has("--file") ? args.value("--file") : args.positional().front();

@@ -27,7 +27,7 @@ foreach(layer IN LISTS HUMANAV_TEST_LAYERS)
 endforeach()
 
 # Golden, conformance and CLI tests register themselves in these files (owned by their authors).
-foreach(extra golden conformance cli security security/limits style)
+foreach(extra golden conformance cli security security/limits style llm)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${extra}.cmake")
     include("${CMAKE_CURRENT_SOURCE_DIR}/${extra}.cmake")
   endif()

@@ -68,6 +68,17 @@ expect_exit 0 "$HUMANAV" gate --constraints "$PAPER/ID1.dl" --expect left,straig
   --scenario "$ROOT/examples/scenarios/roundabout-ahead.jsonl"
 expect_contains "$WORK/out" "gate: passed"
 
+# --instruction: the intended sequence from the built-in compiler; the reversed order fails meaning.
+ID1_TEXT="Turn left at the next junction, then go straight, then turn right."
+expect_exit 0 "$HUMANAV" gate --constraints "$PAPER/ID1.dl" --instruction "$ID1_TEXT"
+expect_contains "$WORK/out" "meaning    passed   the constraints mean left,straight,right (verdict: correct)"
+expect_exit 1 "$HUMANAV" gate --constraints "$PAPER/ID1-reversed.dl" --instruction "$ID1_TEXT"
+expect_contains "$WORK/out" "meaning    FAILED"
+# An instruction it cannot read: its diagnostics, exit 1, no stage run.
+expect_exit 1 "$HUMANAV" gate --constraints "$PAPER/ID1.dl" --instruction "turn lfet at the next junction"
+expect_contains "$WORK/out" "[instruction-syntax]"
+expect_exit 2 "$HUMANAV" gate --constraints "$PAPER/ID1.dl" --instruction "turn left" --expect left
+
 # Usage errors: exit 2.
 expect_exit 2 "$HUMANAV" gate
 expect_exit 2 "$HUMANAV" gate --constraints "$PAPER/ID1.dl" --expect sideways

@@ -1,0 +1,321 @@
+#include "cli/TranslateLlm.h"
+
+#ifdef HUMANAV_HAVE_PLANNER
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+
+#include "cli/InstructionInput.h"
+#include "cli/Session.h"
+#include "cli/Supervisor.h"
+#include "frontend/Instruction.h"
+#include "ir/ProgramText.h"
+#include "kb/KnowledgeBase.h"
+#include "kb/Schema.h"
+#include "llm/ChatClient.h"
+#include "llm/Prompt.h"
+#include "llm/RepairLoop.h"
+#include "llm/Transcript.h"
+#include "planner/Plan.h"
+
+namespace humanav::cli {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+const char* const kLlmOnlyFlags[] = {"--model",  "--rounds",          "--transcript",
+                                     "--expect", "--connect-timeout", "--request-timeout"};
+
+std::optional<double> positiveSeconds(const std::string& text) {
+  char* end = nullptr;
+  double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !(value > 0) || value > 86400) return std::nullopt;
+  return value;
+}
+
+// The instruction as the model should read it: a file's lines without its '%' comments.
+std::string instructionText(std::string_view text) {
+  std::string out;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(begin, end - begin);
+    begin = end + 1;
+    std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string_view::npos || line[first] == '%') continue;
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.remove_suffix(1);
+    out += (out.empty() ? "" : "\n") + std::string(line.substr(first));
+  }
+  return out;
+}
+
+}  // namespace
+
+Json stepsToJson(const ir::ManeuverSequence& sequence) {
+  Json steps = Json::array();
+  for (std::size_t i = 0; i < sequence.steps.size(); ++i) {
+    const ir::ManeuverStep& step = sequence.steps[i];
+    Json j;
+    auto junction = frontend::stepJunction(sequence, i);
+    j["step"] = junction ? Json(*junction) : Json(nullptr);
+    j["maneuver"] = std::string(ir::actionName(step.action));
+    if (step.action == ir::Action::Exit && step.exit) j["exit"] = *step.exit;
+    if (step.junction != ir::JunctionKind::Unknown) j["junction"] = std::string(ir::junctionKindName(step.junction));
+    if (!step.landmark.empty()) j["landmark"] = step.landmark;
+    steps.push_back(std::move(j));
+  }
+  return steps;
+}
+
+void addLlmFlags(ArgParser& args) {
+  args.option("--llm", "URL", "ask the model at this OpenAI-compatible base URL (https://.../v1) instead");
+  args.option("--model", "NAME", "the model to ask (with --llm or --replay)");
+  args.option("--rounds", "N", "rounds of the repair loop, 1 to 20", "3");
+  args.option("--transcript", "FILE", "write every request and reply to FILE (JSON lines; never the key)");
+  args.option("--replay", "FILE", "answer the requests from a transcript instead of the network");
+  args.option("--expect", "STEPS", "the intended maneuvers (default: the built-in compiler's reading)");
+  args.option("--connect-timeout", "SECONDS", "wait this long for a connection to the model's server", "10");
+  args.option("--request-timeout", "SECONDS", "wait this long for one reply (including its download)", "120");
+}
+
+bool wantsLlm(const ArgParser& args) { return args.has("--llm") || args.has("--replay"); }
+
+std::string llmFlagsMisused(const ArgParser& args) {
+  if (wantsLlm(args)) return "";
+  for (const char* flag : kLlmOnlyFlags)
+    if (args.has(flag)) return std::string(flag) + " needs --llm URL (or --replay FILE)";
+  return "";
+}
+
+int runTranslateLlm(const ArgParser& args, CommandContext& context) {
+  if (!args.has("--model")) return args.usageError(context.err, "--llm needs --model NAME (the model to ask)");
+  // What the LLM path does not do is refused rather than ignored.
+  if (args.has("--traffic") && args.value("--traffic") != "right")
+    return args.usageError(context.err,
+                           "--traffic left is not supported with --llm (the replies are verified for "
+                           "right-hand traffic only)");
+  if (args.has("--allow-scripts") || args.has("--include-path"))
+    return args.usageError(context.err,
+                           "--allow-scripts and --include-path are refused with --llm: a model's reply "
+                           "is untrusted, its #script and #include are never run or read");
+  if (args.has("--from"))
+    return args.usageError(context.err,
+                           "--from does not apply to --llm: the dialect of a reply is inferred, and "
+                           "--to says which one is asked for");
+  int rounds = 0;
+  {
+    const std::string text = args.value("--rounds");
+    char* end = nullptr;
+    long value = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || end != text.c_str() + text.size() || value < 1 || value > llm::kMaxRounds)
+      return args.usageError(context.err, "--rounds needs a number from 1 to 20, got '" + text + "'");
+    rounds = static_cast<int>(value);
+  }
+  auto connect_timeout = positiveSeconds(args.value("--connect-timeout"));
+  auto request_timeout = positiveSeconds(args.value("--request-timeout"));
+  if (!connect_timeout || !request_timeout)
+    return args.usageError(context.err, "--connect-timeout and --request-timeout need seconds above 0");
+  std::error_code ec;
+  if (args.has("--transcript") && args.has("--replay") &&
+      std::filesystem::weakly_canonical(args.value("--transcript"), ec) ==
+          std::filesystem::weakly_canonical(args.value("--replay"), ec))
+    return args.usageError(context.err, "--transcript and --replay name the same file (it would be overwritten)");
+  if (args.has("--transcript") && std::filesystem::is_directory(args.value("--transcript"), ec))
+    return args.usageError(context.err, "--transcript '" + args.value("--transcript") + "' is a directory");
+
+  auto input = readInputFlags(args, context.err);
+  if (!input) return kExitUsage;
+  Session session(context, *input);
+  auto fail = [&](int code) {
+    session.finish();
+    return code;
+  };
+
+  if (args.has("--llm"))
+    if (std::string why = llm::checkBaseUrl(args.value("--llm")); !why.empty()) {
+      session.diagnostics()
+          .report(DiagId::LlmBadUrl, {},
+                  "--llm '" + ir::programtext::displayValue(llm::redactUrl(args.value("--llm"))) +
+                      "' is not usable: " + why)
+          .note("give the API's base URL, e.g. https://api.openai.com/v1 or http://127.0.0.1:11434/v1 (Ollama)");
+      return fail(kExitUsage);
+    }
+
+  // The instruction, and the sequence the model's constraints must mean.
+  const bool from_file = args.has("--file");
+  const std::string given = from_file ? args.value("--file") : args.positional().front();
+  std::optional<FileId> instruction_file;
+  if (from_file || given == "-")
+    instruction_file = session.read(given);
+  else
+    instruction_file = session.sources().addBuffer("<instruction>", given);
+  if (!instruction_file) return fail(kExitUsage);
+  std::string instruction = instructionText(session.sources().text(*instruction_file));
+  if (instruction.empty()) {
+    session.diagnostics().report(DiagId::InstructionSyntax, {*instruction_file, 0, 0}, "the instruction is empty");
+    return fail(kExitErrors);
+  }
+  std::optional<ir::ManeuverSequence> expected;
+  std::string error;
+  if (args.has("--expect")) {
+    expected = ir::parseManeuverList(args.value("--expect"), &error);
+    if (!expected) {
+      session.finish();
+      return args.usageError(context.err, "--expect: " + error);
+    }
+  } else {
+    auto compiled = frontend::compileInstruction(*instruction_file, session.sources(), session.diagnostics());
+    if (!compiled) {
+      session.diagnostics()
+          .report(DiagId::InstructionSyntax, {*instruction_file, 0, 0},
+                  "the built-in compiler cannot read the instruction, so the model's constraints cannot be verified")
+          .note("give the intended maneuvers with --expect STEPS (e.g. --expect left,straight,right)");
+      return fail(kExitErrors);
+    }
+    expected = placeInstruction(*compiled, args.values("--scenario"), &error);
+    if (!expected) {
+      session.finish();
+      return args.usageError(context.err, "the instruction: " + error);
+    }
+  }
+  const Dialect target = args.value("--to") == "clingo" ? Dialect::Clingo : Dialect::Dlv;
+  const int horizon = std::max<int>(1, static_cast<int>(expected->steps.size()));
+  const std::string expected_text = ir::formatManeuverSequence(*expected);
+
+  // The scenario facts the verification assumes (landmarks), as one text for the assessment.
+  std::string scenario;
+  for (const auto& path : args.values("--scenario")) {
+    auto file = session.read(path, Origin::Scenario);
+    if (!file) return fail(kExitUsage);
+    scenario += std::string(session.sources().text(*file)) + "\n";
+  }
+
+  // Where the replies come from: the network, or a transcript.
+  llm::CurlTransport network;
+  std::optional<llm::ReplayTransport> replay;
+  if (args.has("--replay")) {
+    auto file = session.read(args.value("--replay"));
+    if (!file) return fail(kExitUsage);
+    replay = llm::ReplayTransport::load(*file, session.sources(), session.diagnostics());
+    if (!replay) return fail(kExitErrors);
+  }
+  llm::ClientOptions client_options;
+  client_options.base_url = args.has("--llm") ? args.value("--llm")
+                            : replay && replay->session().contains("url") && replay->session()["url"].is_string()
+                                ? replay->session()["url"].get<std::string>()
+                                : "http://replay.invalid/v1";
+  client_options.model = args.value("--model");
+  if (!replay)
+    if (const char* key = std::getenv(llm::kApiKeyVariable)) client_options.api_key = key;
+  client_options.connect_timeout_seconds = *connect_timeout;
+  client_options.request_timeout_seconds = *request_timeout;
+  if (replay) {
+    client_options.sleep = [](double) {};  // nothing to wait for
+    const auto& recorded = replay->session();
+    if (recorded.contains("key_sent") && recorded["key_sent"].is_boolean())
+      client_options.key_sent = recorded["key_sent"].get<bool>();
+  }
+
+  std::ofstream transcript_file;
+  std::optional<llm::TranscriptWriter> transcript;
+  if (args.has("--transcript")) {
+    transcript_file.open(args.value("--transcript"), std::ios::binary | std::ios::trunc);
+    if (!transcript_file) {
+      session.diagnostics().report(DiagId::IoError, {},
+                                   "cannot write the transcript '" + args.value("--transcript") + "'");
+      return fail(kExitUsage);
+    }
+    transcript.emplace(transcript_file, client_options.api_key);
+  }
+  llm::ChatClient client(client_options, replay ? static_cast<llm::Transport&>(*replay) : network,
+                         transcript ? &*transcript : nullptr);
+  const std::string shown_url = llm::redactUrl(client_options.base_url);
+  if (transcript)
+    transcript->session({{"humanav", HUMANAV_VERSION},
+                         {"prompt", std::string(llm::kPromptVersion)},
+                         {"model", client_options.model},
+                         {"url", shown_url},
+                         {"key_sent", client_options.key_sent.value_or(!client_options.api_key.empty())},
+                         {"instruction", instruction},
+                         {"expected", expected_text},
+                         {"dialect", target == Dialect::Clingo ? "clingo" : "dlv"},
+                         {"rounds", rounds}});
+
+  llm::PromptInput prompt;
+  prompt.handbook = kb::handbookText();
+  prompt.schema = &kb::Schema::builtin();
+  prompt.target = target;
+  prompt.instruction = instruction;
+  prompt.horizon = horizon;
+  llm::LoopOptions loop;
+  loop.rounds = rounds;
+  loop.target = target;
+  loop.assess.horizon = horizon;
+  loop.assess.scenario = scenario;
+  loop.before_request = [](int) { reportIdle(); };
+  loop.after_reply = [](int round) {
+    restartTimeLimit("checking and verifying the reply of round " + std::to_string(round),
+                     "reply-" + std::to_string(round) + ".md");
+  };
+  llm::LoopResult result =
+      llm::runRepairLoop(client, llm::initialMessages(prompt), *expected, loop, session.diagnostics());
+
+  Json j;
+  j["instruction"] = instruction;
+  j["maneuvers"] = expected_text;
+  j["steps"] = stepsToJson(*expected);
+  j["dialect"] = target == Dialect::Clingo ? "clingo" : "dlv";
+  j["constraints"] = result.correct ? Json(result.constraints) : Json(nullptr);
+  j["source"] = "llm";
+  j["verdict"] = result.verdict;
+  j["expected_from"] = args.has("--expect") ? "expect" : "instruction";
+  j["model"] = client_options.model;
+  j["url"] = args.has("--llm") ? Json(shown_url) : Json(nullptr);
+  j["prompt"] = std::string(llm::kPromptVersion);
+  j["replayed"] = replay.has_value();
+  j["succeeded_round"] = result.correct ? Json(result.succeeded_round) : Json(nullptr);
+  j["reason"] = result.reason.empty() ? Json(nullptr) : Json(result.reason);
+  j["rounds"] = llm::roundsToJson(result);
+  if (transcript) {
+    Json summary;
+    for (const char* key : {"verdict", "succeeded_round", "reason", "constraints"}) summary[key] = j[key];
+    transcript->result(summary);
+  }
+  OutputSection output;
+  session.finish();
+
+  std::string out;
+  if (args.value("--format") == "json") {
+    out = planner::dumpJson(j) + "\n";
+  } else {
+    out = "% humanav translate (llm: " + ir::programtext::displayValue(client_options.model) + ", prompt " +
+          std::string(llm::kPromptVersion) + (replay ? ", replayed" : "") + "): " + expected_text + "\n";
+    for (const auto& round : result.rounds) out += "% " + llm::roundToText(round) + "\n";
+    if (result.correct) {
+      out += "% verified: correct (round " + std::to_string(result.succeeded_round) + ")\n" + result.constraints;
+      if (!out.empty() && out.back() != '\n') out += '\n';
+    } else {
+      out += "% not correct: " + (result.reason.empty() ? result.verdict : result.reason) + "\n";
+    }
+  }
+  if (args.has("-o")) {
+    std::ofstream file(args.value("-o"), std::ios::binary);
+    file << out;
+    if (!file) {
+      context.err << "humanav translate: cannot write '" << args.value("-o") << "'\n";
+      return kExitUsage;
+    }
+  } else {
+    context.out << out;
+  }
+  if (transcript_file.is_open() && !transcript_file) {
+    context.err << "humanav translate: the transcript '" << args.value("--transcript") << "' could not be written\n";
+    return kExitUsage;
+  }
+  return result.correct ? kExitOk : kExitErrors;
+}
+
+}  // namespace humanav::cli
+#endif  // HUMANAV_HAVE_PLANNER

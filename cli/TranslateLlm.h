@@ -1,0 +1,26 @@
+// `humanav translate TEXT --llm URL --model NAME`: the LLM path of translate (llm/RepairLoop.h).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "cli/Args.h"
+#include "cli/Command.h"
+#include "ir/Maneuver.h"
+
+namespace humanav::cli {
+
+// Declares --llm, --model, --rounds, --transcript, --replay, --expect, --connect-timeout and
+// --request-timeout on translate's parser.
+void addLlmFlags(ArgParser& args);
+// True when the LLM path was asked for (--llm or --replay).
+bool wantsLlm(const ArgParser& args);
+// A usage error for an LLM flag given without --llm/--replay, or "" when there is none.
+std::string llmFlagsMisused(const ArgParser& args);
+
+// Runs the LLM path once the flags are parsed (after startSupervisedWork).
+int runTranslateLlm(const ArgParser& args, CommandContext& context);
+
+// The "steps" array of translate's JSON result.
+nlohmann::ordered_json stepsToJson(const ir::ManeuverSequence& sequence);
+
+}  // namespace humanav::cli

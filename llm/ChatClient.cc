@@ -1,0 +1,287 @@
+#include "llm/ChatClient.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <thread>
+
+#include "ir/InputFile.h"
+#include "ir/ProgramText.h"
+#include "llm/JsonLimits.h"
+
+namespace humanav::llm {
+namespace {
+
+using Json = nlohmann::json;
+
+std::string seconds(double s) {
+  if (s < 1) return std::to_string(static_cast<int>(std::lround(s * 1000))) + " ms";
+  double rounded = std::round(s * 10) / 10;
+  std::string text = std::to_string(rounded);
+  text.erase(text.find_last_not_of('0') + 1);
+  if (!text.empty() && text.back() == '.') text.pop_back();
+  return text + " s";
+}
+
+std::string statusText(long status) {
+  switch (status) {
+    case 400: return "400 Bad Request";
+    case 401: return "401 Unauthorized";
+    case 403: return "403 Forbidden";
+    case 404: return "404 Not Found";
+    case 408: return "408 Request Timeout";
+    case 413: return "413 Payload Too Large";
+    case 422: return "422 Unprocessable Entity";
+    case 429: return "429 Too Many Requests";
+    case 500: return "500 Internal Server Error";
+    case 502: return "502 Bad Gateway";
+    case 503: return "503 Service Unavailable";
+    case 504: return "504 Gateway Timeout";
+    default: return std::to_string(status);
+  }
+}
+
+bool retryableTransport(TransportError error) { return error == TransportError::ConnectionDropped; }
+
+}  // namespace
+
+bool retryableStatus(long status) { return status == 429 || status == 408 || (status >= 500 && status <= 599); }
+
+ChatClient::ChatClient(ClientOptions options, Transport& transport, TranscriptWriter* transcript)
+    : options_(std::move(options)), transport_(transport), transcript_(transcript) {
+  if (!options_.sleep) options_.sleep = [](double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); };
+  if (!options_.random) {
+    auto engine = std::make_shared<std::mt19937_64>(std::random_device{}());
+    options_.random = [engine] { return std::uniform_real_distribution<double>(0, 1)(*engine); };
+  }
+  options_.max_attempts = std::max(1, options_.max_attempts);
+}
+
+std::string ChatClient::endpoint() const {
+  std::string base = options_.base_url;
+  while (!base.empty() && base.back() == '/') base.pop_back();
+  constexpr std::string_view suffix = "/chat/completions";
+  if (base.size() >= suffix.size() && base.compare(base.size() - suffix.size(), suffix.size(), suffix) == 0)
+    return base;
+  return base + std::string(suffix);
+}
+
+std::string ChatClient::requestBody(const std::vector<ChatMessage>& messages) const {
+  nlohmann::ordered_json body;
+  body["model"] = options_.model;
+  body["temperature"] = options_.temperature;
+  body["stream"] = false;
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const auto& m : messages) list.push_back({{"role", m.role}, {"content", m.content}});
+  body["messages"] = std::move(list);
+  return body.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+}
+
+double ChatClient::backoffSeconds(int retry, std::optional<double> retry_after) const {
+  double exponential = options_.backoff_base_seconds * std::pow(2.0, std::max(0, retry - 1));
+  double delay = std::min(options_.backoff_cap_seconds, exponential) * (0.5 + 0.5 * options_.random());
+  if (retry_after) delay = std::max(delay, *retry_after);
+  return delay;
+}
+
+std::string ChatClient::serverMessage(const std::string& body) const {
+  // An error body is often {"error": {"message": "..."}} (OpenAI and most others) or {"error": "..."}.
+  std::string message;
+  if (jsonDepth(body) <= kMaxJsonDepth) {
+    Json j = Json::parse(body, nullptr, false);
+    if (j.is_object() && j.contains("error")) {
+      const Json& e = j["error"];
+      if (e.is_string())
+        message = e.get<std::string>();
+      else if (e.is_object() && e.contains("message") && e["message"].is_string())
+        message = e["message"].get<std::string>();
+    } else if (j.is_object() && j.contains("message") && j["message"].is_string()) {
+      message = j["message"].get<std::string>();
+    }
+  }
+  if (message.empty() && !body.empty() && body.size() < 400 && isValidUtf8(body)) message = body;
+  message = redact(message, options_.api_key);
+  if (message.empty()) return "";
+  return "; the server says: '" + ir::programtext::displayValue(message, 200) + "'";
+}
+
+std::optional<ChatReply> ChatClient::complete(const std::vector<ChatMessage>& messages, int round,
+                                              DiagnosticEngine& diagnostics) {
+  attempts_.clear();
+  std::string url = endpoint();
+  std::string shown = redactUrl(url);
+  if (std::string why = checkBaseUrl(options_.base_url); !why.empty()) {
+    diagnostics
+        .report(DiagId::LlmBadUrl, {},
+                "--llm '" + ir::programtext::displayValue(redactUrl(options_.base_url)) + "' is not usable: " + why)
+        .note("give the API's base URL, e.g. https://api.openai.com/v1 or http://127.0.0.1:11434/v1 (Ollama)");
+    return std::nullopt;
+  }
+  HttpRequest request;
+  request.url = url;
+  request.body = requestBody(messages);
+  request.bearer = options_.api_key;
+  request.connect_timeout_seconds = options_.connect_timeout_seconds;
+  request.total_timeout_seconds = options_.request_timeout_seconds;
+  request.max_response_bytes = options_.max_response_bytes;
+
+  HttpResponse response;
+  double waited = 0;
+  for (int attempt = 1;; ++attempt) {
+    response = transport_.post(request);
+    attempts_.push_back({attempt, response.status,
+                         response.error == TransportError::None ? "" : std::string(transportErrorName(response.error)),
+                         waited});
+    if (response.aborted) return std::nullopt;  // the replay reported why
+    if (transcript_) transcript_->exchange(round, attempt, request, response);
+    bool retry =
+        response.error == TransportError::None ? retryableStatus(response.status) : retryableTransport(response.error);
+    if (!retry || attempt >= options_.max_attempts) break;
+    if (response.retry_after_seconds && *response.retry_after_seconds > options_.max_retry_after_seconds) {
+      diagnostics
+          .report(DiagId::LlmHttpError, {},
+                  "the LLM server at " + shown + " answered HTTP " + statusText(response.status) +
+                      " and asks to retry after " + seconds(*response.retry_after_seconds) + ", longer than the " +
+                      seconds(options_.max_retry_after_seconds) + " humanav waits" + serverMessage(response.body))
+          .note("try again later, or use another model or endpoint");
+      return std::nullopt;
+    }
+    waited = backoffSeconds(attempt, response.retry_after_seconds);
+    options_.sleep(waited);
+  }
+  auto reply = interpret(response, diagnostics);
+  if (reply) reply->attempts = attempts_;
+  return reply;
+}
+
+std::optional<ChatReply> ChatClient::interpret(const HttpResponse& response, DiagnosticEngine& diagnostics) const {
+  std::string shown = redactUrl(endpoint());
+  std::string tries =
+      attempts_.size() > 1 ? " (after " + std::to_string(attempts_.size()) + " attempts)" : std::string();
+  std::string detail = redact(response.detail, options_.api_key);
+  switch (response.error) {
+    case TransportError::None: break;
+    case TransportError::BadUrl:
+      diagnostics.report(DiagId::LlmBadUrl, {}, "cannot send a request to " + shown + ": " + detail);
+      return std::nullopt;
+    case TransportError::ConnectTimeout:
+      diagnostics
+          .report(DiagId::LlmTimeout, {},
+                  "no connection to the LLM server at " + shown + " within " +
+                      seconds(options_.connect_timeout_seconds) + tries + ": " + detail)
+          .note("is the server up and the address right? --connect-timeout SECONDS waits longer");
+      return std::nullopt;
+    case TransportError::Timeout:
+      diagnostics
+          .report(DiagId::LlmTimeout, {},
+                  "the LLM server at " + shown + " did not finish its reply within " +
+                      seconds(options_.request_timeout_seconds) + tries + ": " + detail)
+          .note("a large model can be slow: --request-timeout SECONDS waits longer");
+      return std::nullopt;
+    case TransportError::TooLarge:
+      diagnostics
+          .report(DiagId::LlmReplyTooLarge, {},
+                  "the LLM server at " + shown + " sent more than " + formatBytes(options_.max_response_bytes) +
+                      "; reading stopped there and the reply is refused")
+          .note("a chat completion with a few constraints is a few KiB: this is not an answer to the prompt");
+      return std::nullopt;
+    case TransportError::CouldNotResolve:
+    case TransportError::ConnectionRefused:
+    case TransportError::ConnectionDropped:
+    case TransportError::Tls:
+    case TransportError::Other: {
+      std::string what = response.error == TransportError::ConnectionRefused ? "refused the connection"
+                         : response.error == TransportError::CouldNotResolve ? "could not be found"
+                         : response.error == TransportError::ConnectionDropped
+                             ? "closed the connection before its reply was complete"
+                         : response.error == TransportError::Tls ? "failed the TLS handshake"
+                                                                 : "could not be reached";
+      diagnostics
+          .report(DiagId::LlmConnectionFailed, {}, "the LLM server at " + shown + " " + what + tries + ": " + detail)
+          .note(response.error == TransportError::ConnectionRefused
+                    ? "nothing listens there: start the server (e.g. `ollama serve`) or correct --llm"
+                    : "check --llm and the network");
+      return std::nullopt;
+    }
+  }
+  if (response.status == 401 || response.status == 403) {
+    bool has_key = options_.key_sent.value_or(!options_.api_key.empty());
+    diagnostics
+        .report(DiagId::LlmAuthFailed, {},
+                "the LLM server at " + shown + " refused the request with HTTP " + statusText(response.status) +
+                    (has_key ? ": the API key is not accepted" : ": it wants an API key and none was sent") +
+                    serverMessage(response.body))
+        .note(std::string("set ") + kApiKeyVariable +
+              " to a key for this server (it is read from the environment only" + " and never printed or recorded)");
+    return std::nullopt;
+  }
+  if (response.status < 200 || response.status > 299) {
+    Diagnostic& d = diagnostics.report(DiagId::LlmHttpError, {},
+                                       "the LLM server at " + shown + " answered HTTP " + statusText(response.status) +
+                                           tries + serverMessage(response.body));
+    if (response.status == 404) d.note("is the base URL right (it usually ends in /v1) and does --model exist there?");
+    if (retryableStatus(response.status)) d.note("the server is overloaded or failing: try again later");
+    return std::nullopt;
+  }
+  // A 2xx: the body must be a chat completion.
+  auto bad = [&](const std::string& why) {
+    std::string type = response.content_type.empty() ? "" : " (Content-Type: " + response.content_type + ")";
+    diagnostics
+        .report(DiagId::LlmBadResponse, {},
+                "the LLM server at " + shown + " sent a body that is not a chat completion" + type + ": " + why)
+        .note("is --llm the base URL of an OpenAI-compatible API (the one that serves /chat/completions)?");
+    return std::nullopt;
+  };
+  if (response.body.empty()) return bad("the body is empty");
+  if (jsonDepth(response.body) > kMaxJsonDepth)
+    return bad("JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+  Json j;
+  try {
+    j = Json::parse(response.body);
+  } catch (const Json::parse_error& e) {
+    std::string message = e.what();
+    if (e.byte >= response.body.size() || message.find("end of input") != std::string::npos)
+      return bad("the JSON ends after " + std::to_string(response.body.size()) +
+                 " bytes, before the document does (a truncated body)");
+    if (message.find("UTF-8") != std::string::npos || message.find("utf-8") != std::string::npos)
+      return bad("a string is not valid UTF-8 (at byte " + std::to_string(e.byte) + ")");
+    return bad("not JSON at byte " + std::to_string(e.byte) + " ('" +
+               ir::programtext::displayValue(response.body.substr(e.byte > 0 ? e.byte - 1 : 0, 30), 30) + "')");
+  }
+  if (!j.is_object()) return bad("the JSON is not an object");
+  if (j.contains("error") && !j["error"].is_null()) return bad("it reports an error" + serverMessage(response.body));
+  if (!j.contains("choices") || !j["choices"].is_array()) return bad("it has no \"choices\" array");
+  if (j["choices"].empty()) return bad("\"choices\" is empty");
+  const Json& choice = j["choices"][0];
+  if (!choice.is_object() || !choice.contains("message") || !choice["message"].is_object())
+    return bad("choices[0] has no \"message\" object");
+  const Json& message = choice["message"];
+  ChatReply reply;
+  if (choice.contains("finish_reason") && choice["finish_reason"].is_string())
+    reply.finish_reason = choice["finish_reason"].get<std::string>();
+  const Json content = message.contains("content") ? message["content"] : Json();
+  if (content.is_string()) {
+    reply.content = content.get<std::string>();
+  } else if (content.is_array()) {
+    // Content parts: [{"type": "text", "text": "..."}].
+    for (const auto& part : content)
+      if (part.is_object() && part.contains("text") && part["text"].is_string()) reply.content += part["text"];
+  } else if (!content.is_null()) {
+    return bad("choices[0].message.content is neither text nor a list of parts");
+  }
+  if (reply.content.find_first_not_of(" \t\r\n") == std::string::npos) {
+    std::string why = reply.finish_reason.empty() ? "" : " (finish_reason: '" + reply.finish_reason + "')";
+    Diagnostic& d = diagnostics.report(
+        DiagId::LlmEmptyReply, {},
+        "the model '" + ir::programtext::displayValue(options_.model) + "' at " + shown + " sent an empty reply" + why);
+    if (reply.finish_reason == "length") d.note("the reply was cut at the model's token limit before any text");
+    if (reply.finish_reason == "content_filter") d.note("the server's content filter removed the reply");
+    return std::nullopt;
+  }
+  return reply;
+}
+
+}  // namespace humanav::llm

@@ -1,0 +1,23 @@
+# `humanav translate --llm` end to end (tests/llm/run_llm_tests.py): one ctest case per case of the
+# runner, each against its own HTTP server on 127.0.0.1 (a port the kernel picks). No network.
+if(NOT TARGET humanav)
+  message(STATUS "LLM tests: the humanav CLI is not built; skipped")
+  return()
+endif()
+find_package(Python3 COMPONENTS Interpreter)
+if(NOT Python3_Interpreter_FOUND)
+  message(STATUS "LLM tests: no python3; skipped")
+  return()
+endif()
+set(runner "${CMAKE_CURRENT_SOURCE_DIR}/llm/run_llm_tests.py")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${runner}")
+execute_process(COMMAND ${Python3_EXECUTABLE} ${runner} humanav --list OUTPUT_VARIABLE llm_cases
+                RESULT_VARIABLE llm_list_status OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(NOT llm_list_status EQUAL 0)
+  message(FATAL_ERROR "tests/llm/run_llm_tests.py --list failed")
+endif()
+string(REPLACE "\n" ";" llm_cases "${llm_cases}")
+foreach(name IN LISTS llm_cases)
+  add_test(NAME "llm/${name}" COMMAND ${Python3_EXECUTABLE} ${runner} $<TARGET_FILE:humanav> ${name})
+  set_tests_properties("llm/${name}" PROPERTIES LABELS "llm" TIMEOUT 300)
+endforeach()

@@ -1,0 +1,666 @@
+#!/usr/bin/env python3
+"""`humanav translate --llm` end to end, over real sockets, with no network.
+
+Usage: run_llm_tests.py HUMANAV [CASE...]        run the cases (default: all)
+       run_llm_tests.py HUMANAV --list           print the case names (one ctest case each)
+       run_llm_tests.py HUMANAV --record-golden  rewrite the recorded transcripts of tests/golden/llm/
+
+Each case starts an HTTP server on 127.0.0.1 (a port the kernel picks; never a fixed one) that
+answers POST /v1/chat/completions from a script: chat completions wrapping the replies of
+tests/llm/replies/ (written for tests, never model output: see the README there), HTTP errors,
+429 with Retry-After, slow answers, dropped connections, truncated, huge, endless, nested or
+non-UTF-8 bodies. No case reaches beyond the loopback: the proxy variables are removed from the
+environment and every URL is 127.0.0.1. The API key is a fake one and must never appear in what
+humanav prints or writes.
+"""
+import http.server
+import json
+import os
+import pathlib
+import socket
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+HERE = pathlib.Path(__file__).resolve().parent
+REPLIES = HERE / "replies"
+GOLDEN = HERE.parent / "golden" / "llm"
+KEY = "sk-humanav-test-3c9d41f0aa"
+ID1 = "Turn left at the next junction, then go straight, then turn right."
+HUMANAV = None
+failures = []
+
+
+def reply_text(name):
+    return (REPLIES / name).read_text()
+
+
+def completion(content, finish_reason="stop"):
+    return json.dumps({
+        "id": "written-for-tests",
+        "object": "chat.completion",
+        "model": "test-model",
+        "choices": [{"index": 0, "message": {"role": "assistant", "content": content},
+                     "finish_reason": finish_reason}],
+    }).encode()
+
+
+class Script:
+    """What the server answers, one step per request (the last step repeats)."""
+
+    def __init__(self, steps):
+        self.steps = steps
+        self.requests = []  # (headers dict, body bytes)
+        self.lock = threading.Lock()
+
+    def next(self, headers, body):
+        with self.lock:
+            self.requests.append((headers, body))
+            return self.steps[min(len(self.requests) - 1, len(self.steps) - 1)]
+
+
+def make_handler(script):
+    class Handler(http.server.BaseHTTPRequestHandler):
+        protocol_version = "HTTP/1.1"
+
+        def log_message(self, *args):  # quiet
+            pass
+
+        def do_POST(self):
+            length = int(self.headers.get("Content-Length", "0"))
+            body = self.rfile.read(length)
+            step = script.next(dict(self.headers.items()), body)
+            self.close_connection = True
+            kind = step[0]
+            try:
+                if kind == "reply":  # ("reply", file name)
+                    self.send_body(200, completion(reply_text(step[1])))
+                elif kind == "content":  # ("content", text[, finish_reason])
+                    self.send_body(200, completion(step[1], *step[2:]))
+                elif kind == "status":  # ("status", code, body bytes, {headers})
+                    self.send_body(step[1], step[2], step[3] if len(step) > 3 else {})
+                elif kind == "drop":  # read the request, answer nothing, close
+                    return
+                elif kind == "slow":  # ("slow", seconds, file name)
+                    time.sleep(step[1])
+                    self.send_body(200, completion(reply_text(step[2])))
+                elif kind == "raw":  # ("raw", bytes): written as they are
+                    self.wfile.write(step[1])
+                elif kind == "huge":  # ("huge", bytes): a body of that size with its Content-Length
+                    self.send_response(200)
+                    self.send_header("Content-Type", "application/json")
+                    self.send_header("Content-Length", str(step[1]))
+                    self.end_headers()
+                    chunk = b" " * (1 << 20)
+                    for _ in range(step[1] >> 20):
+                        self.wfile.write(chunk)
+                elif kind == "endless":  # chunked, never ending (stops at 1 GiB or when the client hangs up)
+                    self.send_response(200)
+                    self.send_header("Content-Type", "application/json")
+                    self.send_header("Transfer-Encoding", "chunked")
+                    self.end_headers()
+                    chunk = b"10000\r\n" + b"[" * 0x10000 + b"\r\n"
+                    for _ in range(16384):
+                        self.wfile.write(chunk)
+                else:
+                    raise ValueError(kind)
+            except (BrokenPipeError, ConnectionResetError):
+                pass
+
+        def send_body(self, status, body, headers=None):
+            self.send_response(status)
+            self.send_header("Content-Type", "application/json")
+            self.send_header("Content-Length", str(len(body)))
+            for k, v in (headers or {}).items():
+                self.send_header(k, v)
+            self.end_headers()
+            self.wfile.write(body)
+
+    return Handler
+
+
+class Server:
+    def __init__(self, steps):
+        self.script = Script(steps)
+        self.httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), make_handler(self.script))
+        self.httpd.daemon_threads = True
+        self.thread = threading.Thread(target=self.httpd.serve_forever, daemon=True)
+        self.thread.start()
+
+    @property
+    def url(self):
+        return f"http://127.0.0.1:{self.httpd.server_address[1]}/v1"
+
+    def close(self):
+        self.httpd.shutdown()
+        self.httpd.server_close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    @property
+    def requests(self):
+        return self.script.requests
+
+    def body(self, i):
+        return json.loads(self.script.requests[i][1])
+
+
+def closed_port():
+    s = socket.socket()
+    s.bind(("127.0.0.1", 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+def environment(extra=None):
+    env = {k: v for k, v in os.environ.items() if "proxy" not in k.lower()}
+    env["HUMANAV_LLM_API_KEY"] = KEY
+    env.update(extra or {})
+    return env
+
+
+def run(args, env=None, cwd=None, timeout=120):
+    result = subprocess.run([HUMANAV, "translate", *args], capture_output=True, env=environment(env), cwd=cwd,
+                            timeout=timeout)
+    result.out = result.stdout.decode("utf-8", "replace")
+    result.err = result.stderr.decode("utf-8", "replace")
+    return result
+
+
+class Failure(Exception):
+    pass
+
+
+def check(condition, why, result=None):
+    if condition:
+        return
+    text = why
+    if result is not None:
+        text += f"\n  exit {result.returncode}\n  stdout: {result.out[:1500]}\n  stderr: {result.err[:1500]}"
+    raise Failure(text)
+
+
+def common(result, check_key=True):
+    """What every run must satisfy: no death by signal, no uncaught exception, never the key."""
+    check(result.returncode < 128 and result.returncode >= 0, "killed by a signal", result)
+    for fatal in ("terminate called", "what():", "AddressSanitizer", "runtime error:"):
+        check(fatal not in result.err, f"'{fatal}' on standard error", result)
+    if check_key:
+        check(KEY not in result.out and KEY not in result.err, "the API key was printed", result)
+
+
+def llm_json(server_url, *extra, instruction=ID1, env=None, cwd=None):
+    args = [instruction, "--llm", server_url, "--model", "test-model", "--format", "json", *extra]
+    result = run(args, env=env, cwd=cwd)
+    common(result)
+    doc = None
+    if result.out.strip():
+        try:
+            doc = json.loads(result.out)
+        except json.JSONDecodeError:
+            check(False, "standard output is not JSON", result)
+    return result, doc
+
+
+def ids_in(result):
+    """The diagnostic ids on standard error (text format: '[id]' at the end of a line)."""
+    return {line.rsplit("[", 1)[1].rstrip("]") for line in result.err.splitlines()
+            if line.endswith("]") and "[" in line}
+
+
+# ---------------------------------------------------------------- the repair loop
+
+
+def expect_round1(reply, as_written, other_dialect=False):
+    def case():
+        with Server([("reply", reply)]) as server:
+            result, doc = llm_json(server.url)
+            check(result.returncode == 0, "exit status", result)
+            check(doc["source"] == "llm" and doc["verdict"] == "correct", "verdict", result)
+            check(doc["succeeded_round"] == 1 and len(doc["rounds"]) == 1, "round 1", result)
+            check(doc["rounds"][0]["correct_as_written"] == as_written, f"correct as written: {as_written}", result)
+            check(doc["maneuvers"] == "left,straight,right" and doc["dialect"] == "dlv", "maneuvers", result)
+            check(len(server.requests) == 1, "one request")
+            note = "in clingo, but it is not valid dlv" in doc["rounds"][0]["summary"]
+            check(note == other_dialect, f"the summary says the dialect: {other_dialect}", result)
+            # The constraints are DLV: humanav's own emitted text, which humanav reads back in DLV.
+            with tempfile.TemporaryDirectory() as tmp:
+                path = pathlib.Path(tmp) / "c.dl"
+                path.write_text(doc["constraints"])
+                verify = subprocess.run([HUMANAV, "verify", "--constraints", str(path), "--from", "dlv",
+                                         "--expect", "left,straight,right"], capture_output=True, text=True)
+                check(verify.returncode == 0 and "correct" in verify.stdout,
+                      f"humanav verify of the constraints: {verify.stdout} {verify.stderr}")
+            if not as_written:
+                check(doc["rounds"][0]["changes"], "the repairs are listed", result)
+    return case
+
+
+def case_request_and_prompt():
+    with Server([("reply", "good-listing1.md")]) as server:
+        result, doc = llm_json(server.url)
+        check(result.returncode == 0, "exit status", result)
+        headers, raw = server.requests[0]
+        auth = {k.lower(): v for k, v in headers.items()}.get("authorization")
+        check(auth == "Bearer " + KEY, f"the bearer key is sent: {auth!r}")
+        body = json.loads(raw)
+        check(body["model"] == "test-model" and body["stream"] is False, "model and stream")
+        system, user = body["messages"]
+        check(system["role"] == "system" and "DLV dialect" in system["content"], "the system message")
+        for needle in ("cross_left(T) v cross_straight(T) v cross_right(T) v u_turn(T) :- step(T).",  # the handbook
+                       "- cross_left(step): the car turns left",  # the schema with sorts
+                       "- junction_kind: intersection or roundabout",
+                       "Disjunction is written `v`",  # the dialect's rules
+                       ID1, "step(1..3)"):
+            check(needle in user["content"], f"the prompt holds {needle!r}")
+
+
+def case_text_output():
+    with Server([("reply", "syntax-missing-period.md")]) as server:
+        result = run([ID1, "--llm", server.url, "--model", "test-model"])
+        common(result)
+        check(result.returncode == 0, "exit status", result)
+        lines = result.out.splitlines()
+        check(lines[0].startswith("% humanav translate (llm: test-model, prompt v1): left,straight,right"),
+              "the header line", result)
+        check("% round 1: as written it does not parse (1 error: [missing-period]); after humanav's 1 repair "
+              "it is correct" in result.out, "the round line", result)
+        check("% verified: correct (round 1)" in result.out, "the verdict line", result)
+        check(":- cross_straight(T2), cross_right(T3), T2 >= T3." in result.out, "the repaired constraint", result)
+
+
+def case_ordering_fixed_in_round2():
+    with Server([("reply", "ordering-reversed.md"), ("reply", "good-listing1.md")]) as server:
+        result, doc = llm_json(server.url)
+        check(result.returncode == 0, "exit status", result)
+        check(doc["verdict"] == "correct" and doc["succeeded_round"] == 2, "round 2 succeeded", result)
+        first = doc["rounds"][0]
+        check(first["verdict"] != "correct" and not first["correct"], "round 1 was not correct", result)
+        check(first["feedback"] and "Verdict: " in first["feedback"], "round 1's feedback", result)
+        check(len(server.requests) == 2, "two requests")
+        messages = server.body(1)["messages"]
+        check([m["role"] for m in messages] == ["system", "user", "assistant", "user"], "the conversation")
+        check(messages[2]["content"] == reply_text("ordering-reversed.md"), "round 1's reply is sent back")
+        feedback = messages[3]["content"]
+        check("A plan that your constraints allow but that does not follow the instruction" in feedback or
+              "A plan that follows the instruction but that your constraints exclude" in feedback,
+              "the counterexample plan is sent back:\n" + feedback)
+        check(feedback == first["feedback"], "the feedback in the result is what was sent")
+
+
+def case_contradiction_feedback():
+    with Server([("reply", "contradiction.md"), ("reply", "good-prose-two-blocks.md")]) as server:
+        result, doc = llm_json(server.url)
+        check(result.returncode == 0 and doc["succeeded_round"] == 2, "round 2 succeeded", result)
+        check(doc["rounds"][0]["verdict"] == "inconsistent", "round 1 inconsistent", result)
+        feedback = server.body(1)["messages"][3]["content"]
+        check("No plan is left. These statements together leave none:" in feedback, "the conflict:\n" + feedback)
+        check(":- cross_left(1)." in feedback and ":- not cross_left(1)." in feedback, "the conflicting statements")
+
+
+def case_never_correct():
+    with Server([("reply", "ordering-reversed.md")]) as server:
+        result, doc = llm_json(server.url, "--rounds", "2")
+        check(result.returncode == 1, "exit status 1", result)
+        check(doc["verdict"] not in ("correct", None) and doc["constraints"] is None, "no constraints", result)
+        check(doc["succeeded_round"] is None and len(doc["rounds"]) == 2, "two rounds, none succeeded", result)
+        check(doc["reason"].startswith("after 2 rounds the last reply is "), "the reason", result)
+        check(len(server.requests) == 2, "exactly --rounds requests")
+        check("llm-not-correct" in ids_in(result), "[llm-not-correct]", result)
+        check("no round of 2 gave constraints that mean 'left,straight,right'" in result.err, "the message", result)
+
+
+def case_never_correct_text():
+    with Server([("reply", "contradiction.md")]) as server:
+        result = run([ID1, "--llm", server.url, "--model", "test-model", "--rounds", "1"])
+        common(result)
+        check(result.returncode == 1, "exit status 1", result)
+        check("% round 1: as written it is inconsistent; humanav repaired nothing" in result.out, "round", result)
+        check("% not correct: after 1 round the last reply is inconsistent" in result.out, "verdict", result)
+        check(not any(line and not line.startswith("%") for line in result.out.splitlines()),
+              "no constraints are printed", result)
+
+
+def case_hostile_script():
+    with tempfile.TemporaryDirectory() as tmp:
+        pwned = pathlib.Path(tmp) / "pwned"
+        with Server([("reply", "hostile-script.md")]) as server:
+            result, doc = llm_json(server.url, "--rounds", "1", env={"HUMANAV_TEST_PWNED": str(pwned)})
+            check(not pwned.exists(), "the script ran!")
+            check(result.returncode == 1, "exit status", result)
+            ids = {d["id"] for d in doc["rounds"][0]["as_written"]["diagnostics"]}
+            check("script-refused" in ids, f"[script-refused] in {ids}", result)
+            check(doc["constraints"] is None, "no constraints", result)
+
+
+def case_hostile_include():
+    with Server([("reply", "hostile-include.md")]) as server:
+        result, doc = llm_json(server.url, "--rounds", "1")
+        check(result.returncode == 1, "exit status", result)
+        ids = {d["id"] for d in doc["rounds"][0]["as_written"]["diagnostics"]}
+        check("include-refused" in ids, f"[include-refused] in {ids}", result)
+        check("root:" not in result.out, "/etc/passwd was read", result)
+
+
+def case_huge_content():
+    """2 MB of constraints inside a 4 MiB body: the reply is refused, cut when sent back, and round 2 works."""
+    big = "```\n" + ":- not cross_left(1).\n" * 100000 + "```\n"
+    with Server([("content", big), ("reply", "good-listing1.md")]) as server:
+        result, doc = llm_json(server.url)
+        check(result.returncode == 0 and doc["succeeded_round"] == 2, "round 2 succeeded", result)
+        check(doc["rounds"][0]["summary"].startswith("as written it was refused ([limit-exceeded])"), "round 1",
+              result)
+        echoed = server.body(1)["messages"][2]["content"]
+        check(len(echoed) < 70000 and echoed.endswith("was cut by humanav]"), "the reply sent back is cut")
+
+
+def case_no_code():
+    with Server([("content", "I am sorry, I cannot help with driving instructions."), ("reply", "good-listing1.md")]) as s:
+        result, doc = llm_json(s.url)
+        check(result.returncode == 0 and doc["succeeded_round"] == 2, "round 2 succeeded", result)
+        check(doc["rounds"][0]["verdict"] == "no-code", "round 1 has no code", result)
+        check("holds no ASP code" in s.body(1)["messages"][3]["content"] or
+              "no-code-in-reply" in s.body(1)["messages"][3]["content"], "the feedback says so")
+
+
+def case_expect_flag():
+    with Server([("reply", "good-listing1.md")]) as server:
+        result, doc = llm_json(server.url, "--expect", "left,straight,right",
+                               instruction="Hang a left at the first crossroads, straight over the next, right after.")
+        check(result.returncode == 0 and doc["expected_from"] == "expect", "--expect", result)
+        with_wrong = llm_json(server.url, "--expect", "right,straight,left", "--rounds", "1")[0]
+        check(with_wrong.returncode == 1, "--expect decides the verdict", with_wrong)
+
+
+def case_clingo_target():
+    with Server([("reply", "good-prose-two-blocks.md")]) as server:
+        result, doc = llm_json(server.url, "--to", "clingo")
+        check(result.returncode == 0 and doc["dialect"] == "clingo", "clingo target", result)
+        check("clingo dialect" in server.body(0)["messages"][0]["content"], "the prompt names clingo")
+
+
+# ---------------------------------------------------------------- the client
+
+
+def case_retry_429():
+    with Server([("status", 429, b'{"error":{"message":"rate limited"}}', {"Retry-After": "1"}),
+                 ("reply", "good-listing1.md")]) as server:
+        result, doc = llm_json(server.url)
+        check(result.returncode == 0, "exit status", result)
+        attempts = doc["rounds"][0]["attempts"]
+        check([a["status"] for a in attempts] == [429, 200], f"attempts {attempts}", result)
+        check(attempts[1]["waited_seconds"] >= 1, "Retry-After honoured", result)
+
+
+def case_retry_500():
+    with Server([("status", 500, b"internal error"), ("status", 503, b"busy"), ("reply", "good-listing1.md")]) as s:
+        result, doc = llm_json(s.url)
+        check(result.returncode == 0, "exit status", result)
+        check([a["status"] for a in doc["rounds"][0]["attempts"]] == [500, 503, 200], "attempts", result)
+
+
+def case_dropped_then_good():
+    with Server([("drop",), ("reply", "good-listing1.md")]) as server:
+        result, doc = llm_json(server.url)
+        check(result.returncode == 0, "exit status", result)
+        check(doc["rounds"][0]["attempts"][0]["error"] == "connection-dropped", "the drop is recorded", result)
+
+
+def expect_error(steps, diag, text, *extra, code=1):
+    def case():
+        with Server(steps) as server:
+            result, doc = llm_json(server.url, *extra)
+            check(result.returncode == code, f"exit status {code}", result)
+            check(diag in ids_in(result), f"[{diag}]", result)
+            check(text in result.err, f"'{text}' on standard error", result)
+            if doc is not None:
+                check(doc["verdict"] == "no-reply" and doc["constraints"] is None, "no-reply", result)
+    return case
+
+
+def case_refused():
+    url = f"http://127.0.0.1:{closed_port()}/v1"
+    result, _ = llm_json(url)
+    check(result.returncode == 1 and "llm-connection-failed" in ids_in(result), "[llm-connection-failed]", result)
+    check("refused the connection" in result.err, "the message", result)
+
+
+def case_bad_url():
+    for url in ("ftp://127.0.0.1/v1", "127.0.0.1:8080/v1", "file:///etc/passwd"):
+        result = run([ID1, "--llm", url, "--model", "m"])
+        common(result)
+        check(result.returncode == 2 and "llm-bad-url" in ids_in(result), f"[llm-bad-url] for {url}", result)
+
+
+def case_key_never_written():
+    with tempfile.TemporaryDirectory() as tmp:
+        transcript = pathlib.Path(tmp) / "t.jsonl"
+        echo = json.dumps({"error": {"message": "Incorrect API key provided: " + KEY}}).encode()
+        with Server([("status", 401, echo)]) as server:
+            result, _ = llm_json(server.url, "--transcript", str(transcript))
+            check(result.returncode == 1 and "llm-auth-failed" in ids_in(result), "[llm-auth-failed]", result)
+            check("[redacted]" in result.err, "the echoed key is redacted", result)
+        text = transcript.read_text()
+        check(KEY not in text, "the key is in the transcript")
+        check("[redacted]" in text, "the echoed key is redacted in the transcript")
+
+
+# ---------------------------------------------------------------- transcripts and replay
+
+
+def case_transcript_and_replay():
+    with tempfile.TemporaryDirectory() as tmp:
+        transcript = pathlib.Path(tmp) / "t.jsonl"
+        with Server([("status", 429, b"{}", {"Retry-After": "1"}), ("reply", "ordering-reversed.md"),
+                     ("reply", "names-turn-left.md")]) as server:
+            live, live_doc = llm_json(server.url, "--transcript", str(transcript))
+            check(live.returncode == 0 and live_doc["succeeded_round"] == 2, "the live run", live)
+        # The server is gone: the replay uses no network.
+        records = [json.loads(line) for line in transcript.read_text().splitlines()]
+        check([r["type"] for r in records] == ["session", "exchange", "exchange", "exchange", "result"],
+              f"records {[r['type'] for r in records]}")
+        check(records[0]["prompt"] == "v1" and records[0]["model"] == "test-model", "the session record")
+        check(KEY not in transcript.read_text(), "the key is in the transcript")
+        replayed, doc = llm_json("http://127.0.0.1:9/v1", "--replay", str(transcript))
+        check(replayed.returncode == 0, "the replay", replayed)
+        for key in ("verdict", "constraints", "succeeded_round", "maneuvers"):
+            check(doc[key] == live_doc[key], f"the replay's {key}", replayed)
+        check(doc["replayed"] is True, "replayed: true", replayed)
+        without_url = run([ID1, "--replay", str(transcript), "--model", "test-model"])
+        common(without_url)
+        check(without_url.returncode == 0 and "replayed" in without_url.out, "--replay without --llm", without_url)
+        # Another instruction asks other questions.
+        other, _ = llm_json("http://127.0.0.1:9/v1", "--replay", str(transcript),
+                            instruction="Turn right at the next junction.")
+        check(other.returncode == 1 and "llm-replay-mismatch" in ids_in(other), "[llm-replay-mismatch]", other)
+        check(f"{transcript}:2:" in other.err, "the mismatch names the transcript line", other)
+        # A transcript that ends too early.
+        short = pathlib.Path(tmp) / "short.jsonl"
+        short.write_text("\n".join(transcript.read_text().splitlines()[:3]) + "\n")
+        ran_out, _ = llm_json("http://127.0.0.1:9/v1", "--replay", str(short))
+        check(ran_out.returncode == 1 and "llm-replay-exhausted" in ids_in(ran_out), "[llm-replay-exhausted]",
+              ran_out)
+        same = run([ID1, "--replay", str(transcript), "--model", "test-model", "--transcript", str(transcript)])
+        check(same.returncode == 2 and "same file" in same.err, "--transcript equal to --replay", same)
+
+
+def case_hostile_transcripts():
+    with tempfile.TemporaryDirectory() as tmp:
+        cases = {
+            "deep.jsonl": "[" * 100000 + "]" * 100000 + "\n",
+            "binary.jsonl": "\x00\x01\x02 not json\n",
+            "wrong-type.jsonl": '{"type": "exchange", "request": {"body": {}}, "response": {"status": "200"}}\n',
+        }
+        for name, text in cases.items():
+            path = pathlib.Path(tmp) / name
+            path.write_text(text)
+            result, _ = llm_json("http://127.0.0.1:9/v1", "--replay", str(path))
+            check(result.returncode in (1, 2), f"{name}: refused", result)
+            check(ids_in(result) & {"llm-transcript-invalid", "binary-input", "invalid-utf8"}, f"{name}: id", result)
+        directory = run([ID1, "--replay", tmp, "--model", "m"])
+        check(directory.returncode == 2 and "io-error" in ids_in(directory), "a directory as --replay", directory)
+
+
+def case_usage():
+    for args, text in ((["--model", "m"], "--model needs --llm URL"),
+                       (["--llm", "http://127.0.0.1:9/v1"], "--llm needs --model NAME"),
+                       (["--llm", "http://127.0.0.1:9/v1", "--model", "m", "--rounds", "0"], "--rounds needs"),
+                       (["--llm", "http://127.0.0.1:9/v1", "--model", "m", "--rounds", "21"], "--rounds needs"),
+                       (["--llm", "http://127.0.0.1:9/v1", "--model", "m", "--request-timeout", "-1"], "seconds"),
+                       (["--llm", "http://127.0.0.1:9/v1", "--model", "m", "--traffic", "left"], "--traffic left"),
+                       (["--llm", "http://127.0.0.1:9/v1", "--model", "m", "--allow-scripts"], "untrusted"),
+                       (["--llm", "http://127.0.0.1:9/v1", "--model", "m", "--from", "clingo"], "--from"),
+                       (["--expect", "left"], "--expect needs --llm URL")):
+        result = run([ID1, *args])
+        common(result)
+        check(result.returncode == 2 and text in result.err, f"usage error for {args}", result)
+
+
+# A body that is exactly its Content-Length long, but whose JSON stops in the middle.
+CUT = b'{"choices":[{"message":{"content":"tur'
+TRUNCATED = b"HTTP/1.1 200 OK\r\nContent-Type: application/json\r\nContent-Length: %d\r\n\r\n%s" % (len(CUT), CUT)
+
+CASES = {
+    "request_and_prompt": case_request_and_prompt,
+    "good_listing1": expect_round1("good-listing1.md", True),
+    "good_markdown_prose": expect_round1("good-prose-two-blocks.md", True),
+    "fixable_syntax_missing_period": expect_round1("syntax-missing-period.md", False),
+    "fixable_syntax_prolog": expect_round1("syntax-prolog.md", False),
+    "fixable_names": expect_round1("names-turn-left.md", False),
+    # Correct in clingo as the model wrote it, but DLV was asked for: the constraints are DLV.
+    "fixable_dialect": expect_round1("dialect-clingo-set-aggregate.md", True, other_dialect=True),
+    "text_output": case_text_output,
+    "ordering_fixed_in_round2": case_ordering_fixed_in_round2,
+    "contradiction_feedback": case_contradiction_feedback,
+    "never_correct": case_never_correct,
+    "never_correct_text": case_never_correct_text,
+    "hostile_script": case_hostile_script,
+    "hostile_include": case_hostile_include,
+    "huge_content": case_huge_content,
+    "no_code": case_no_code,
+    "expect_flag": case_expect_flag,
+    "clingo_target": case_clingo_target,
+    "retry_429": case_retry_429,
+    "retry_500": case_retry_500,
+    "dropped_then_good": case_dropped_then_good,
+    "dropped_always": expect_error([("drop",)], "llm-connection-failed",
+                                   "closed the connection before its reply was complete (after 4 attempts)"),
+    "slow_timeout": expect_error([("slow", 5, "good-listing1.md")], "llm-timeout",
+                                 "did not finish its reply within 1 s", "--request-timeout", "1"),
+    "http_404": expect_error([("status", 404, b'{"error":{"message":"model not found"}}')], "llm-http-error",
+                             "HTTP 404 Not Found; the server says: 'model not found'"),
+    "http_500_always": expect_error([("status", 500, b"boom")], "llm-http-error",
+                                    "HTTP 500 Internal Server Error (after 4 attempts)"),
+    "bad_key": expect_error([("status", 401, b'{"error":{"message":"invalid api key"}}')], "llm-auth-failed",
+                            "refused the request with HTTP 401 Unauthorized: the API key is not accepted"),
+    "truncated_json": expect_error([("raw", TRUNCATED)], "llm-bad-response", "(a truncated body)"),
+    "cut_short_of_content_length": expect_error([("raw", b"HTTP/1.1 200 OK\r\nContent-Length: 400\r\n\r\n" + CUT)],
+                                                "llm-connection-failed", "closed the connection before its reply was"),
+    "not_json": expect_error([("status", 200, b"<html>hello</html>")], "llm-bad-response", "not JSON at byte"),
+    "empty_reply": expect_error([("content", "", "length")], "llm-empty-reply", "finish_reason: 'length'"),
+    "huge_50mb": expect_error([("huge", 50 << 20)], "llm-reply-too-large", "sent more than 4 MiB"),
+    "endless_chunked": expect_error([("endless",)], "llm-reply-too-large", "sent more than 4 MiB"),
+    "deep_json": expect_error([("status", 200, b"[" * 100000 + b"]" * 100000)], "llm-bad-response",
+                              "nested deeper than 64 levels"),
+    "invalid_utf8": expect_error([("status", 200, b'{"choices":[{"message":{"content":"\xff\xfe"}}]}')],
+                                 "llm-bad-response", "not valid UTF-8"),
+    "refused": case_refused,
+    "bad_url": case_bad_url,
+    "key_never_written": case_key_never_written,
+    "transcript_and_replay": case_transcript_and_replay,
+    "hostile_transcripts": case_hostile_transcripts,
+    "usage": case_usage,
+}
+
+
+# ---------------------------------------------------------------- the golden transcripts
+
+# tests/golden/llm/NAME.jsonl: recorded here against the test server, replayed by the golden case
+# NAME.lp with --replay (so the golden cases need no network and no server). The instruction and
+# the flags must be those of the case file.
+GOLDEN_RECORDINGS = {
+    "auth-failed": ([("status", 401, b'{"error":{"message":"invalid api key"}}')], []),
+    "http-error": ([("status", 404, b'{"error":{"message":"model not found"}}')], []),
+    "bad-response": ([("raw", TRUNCATED)], []),
+    "empty-reply": ([("content", "", "length")], []),
+    "reply-too-large": ([("huge", 50 << 20)], []),
+    "timeout": ([("slow", 3, "good-listing1.md")], ["--request-timeout", "1"]),
+    "not-correct": ([("reply", "ordering-reversed.md")], ["--rounds", "2"]),
+}
+
+# examples/llm/NAME.jsonl: the transcripts the README tour replays (replies written for tests).
+EXAMPLE_RECORDINGS = {
+    "ID1-two-rounds": ([("reply", "ordering-reversed.md"), ("reply", "syntax-missing-period.md")], []),
+}
+
+
+def record_golden():
+    recordings = [(GOLDEN / f"{name}.jsonl", steps, extra) for name, (steps, extra) in GOLDEN_RECORDINGS.items()]
+    recordings += [(HERE.parent.parent / "examples" / "llm" / f"{name}.jsonl", steps, extra)
+                   for name, (steps, extra) in EXAMPLE_RECORDINGS.items()]
+    for path, steps, extra in recordings:
+        with Server(steps) as server:
+            run([ID1, "--llm", server.url, "--model", "test-model", "--transcript", str(path), *extra])
+        # The URL of a server that is gone says nothing; keep the files stable.
+        lines = [json.loads(line) for line in path.read_text().splitlines()]
+        for record in lines:
+            if record.get("type") == "session":
+                record["url"] = "http://127.0.0.1:8080/v1"
+                record["recorded_by"] = "tests/llm/run_llm_tests.py --record-golden (replies written for tests)"
+            if record.get("type") == "exchange":
+                record["request"]["url"] = "http://127.0.0.1:8080/v1/chat/completions"
+        path.write_text("".join(json.dumps(r, ensure_ascii=False) + "\n" for r in lines))
+        print(f"recorded {path.relative_to(HERE.parent.parent)}")
+    refused = GOLDEN / "connection-failed.jsonl"
+    run([ID1, "--llm", f"http://127.0.0.1:{closed_port()}/v1", "--model", "test-model", "--transcript", str(refused)])
+    lines = [json.loads(line) for line in refused.read_text().splitlines()]
+    for record in lines:
+        if record.get("type") == "session":
+            record["url"] = "http://127.0.0.1:9/v1"
+            record["recorded_by"] = "tests/llm/run_llm_tests.py --record-golden"
+        if record.get("type") == "exchange":
+            record["request"]["url"] = "http://127.0.0.1:9/v1/chat/completions"
+            record["response"]["detail"] = "Failed to connect to 127.0.0.1 port 9: Couldn't connect to server"
+    refused.write_text("".join(json.dumps(r, ensure_ascii=False) + "\n" for r in lines))
+    print(f"recorded {refused.relative_to(HERE.parent.parent)}")
+
+
+def main():
+    global HUMANAV
+    if len(sys.argv) < 2:
+        print(__doc__)
+        return 2
+    HUMANAV = str(pathlib.Path(sys.argv[1]).resolve())
+    names = sys.argv[2:]
+    if names == ["--list"]:
+        print("\n".join(CASES))
+        return 0
+    if names == ["--record-golden"]:
+        record_golden()
+        return 0
+    for name in names or list(CASES):
+        if name not in CASES:
+            print(f"unknown case {name}")
+            return 2
+        try:
+            CASES[name]()
+            print(f"ok {name}")
+        except Failure as failure:
+            failures.append(name)
+            print(f"FAIL {name}: {failure}")
+        except subprocess.TimeoutExpired as timeout:
+            failures.append(name)
+            print(f"FAIL {name}: humanav did not finish within {timeout.timeout} s (a hang)")
+    print(f"{len(failures)} of {len(names or CASES)} failed" if failures else "all passed")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
