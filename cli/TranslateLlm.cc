@@ -1,6 +1,7 @@
 #include "cli/TranslateLlm.h"
 
 #ifdef HUMANAV_HAVE_PLANNER
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -100,6 +101,8 @@ int runTranslateLlm(const ArgParser& args, CommandContext& context) {
     return args.usageError(context.err,
                            "--allow-scripts and --include-path are refused with --llm: a model's reply "
                            "is untrusted, its #script and #include are never run or read");
+  if (args.values("--scenario").size() > 1)
+    return args.usageError(context.err, "--llm takes one --scenario FILE (the facts the verification assumes)");
   if (args.has("--from"))
     return args.usageError(context.err,
                            "--from does not apply to --llm: the dialect of a reply is inferred, and "
@@ -209,6 +212,15 @@ int runTranslateLlm(const ArgParser& args, CommandContext& context) {
   client_options.model = args.value("--model");
   if (!replay)
     if (const char* key = std::getenv(llm::kApiKeyVariable)) client_options.api_key = key;
+  // A key goes into a header line: a space or a control byte in it could end the line and add
+  // headers of its own. It is refused, and not shown.
+  if (std::any_of(client_options.api_key.begin(), client_options.api_key.end(),
+                  [](unsigned char c) { return c <= 0x20 || c == 0x7F; })) {
+    session.finish();
+    return args.usageError(context.err, std::string(llm::kApiKeyVariable) +
+                                            " holds a space or a control character (a line break?); the key is "
+                                            "not sent and not shown");
+  }
   client_options.connect_timeout_seconds = *connect_timeout;
   client_options.request_timeout_seconds = *request_timeout;
   if (replay) {

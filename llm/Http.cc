@@ -197,6 +197,12 @@ HttpResponse CurlTransport::post(const HttpRequest& request) {
     response.detail = why;
     return response;
   }
+  if (std::any_of(request.bearer.begin(), request.bearer.end(),
+                  [](unsigned char c) { return c <= 0x20 || c == 0x7F; })) {
+    response.error = TransportError::Other;
+    response.detail = "the API key holds a space or a control character, so it was not sent";
+    return response;
+  }
   CURL* curl = curl_easy_init();
   if (!curl) {
     response.error = TransportError::Other;

@@ -370,6 +370,20 @@ def case_no_code():
               "no-code-in-reply" in s.body(1)["messages"][3]["content"], "the feedback says so")
 
 
+def case_scenario_landmark():
+    """A landmark instruction: the scenario places it, both for the reading and for the verification."""
+    scenario = str(HERE.parent.parent / "examples" / "scenarios" / "landmark.jsonl")
+    landmark = "```\n:- landmark(T,gas_station), not cross_right(T).\n:- before_landmark(T,gas_station), not cross_straight(T).\n```\n"
+    wrong = "```\n:- not cross_right(1).\n```\n"
+    with Server([("content", wrong), ("content", landmark)]) as server:
+        result, doc = llm_json(server.url, "--scenario", scenario, instruction="turn right at the gas station")
+        check(result.returncode == 0 and doc["succeeded_round"] == 2, "round 2 succeeded", result)
+        check(doc["maneuvers"] == "straight,straight,right@gas_station", "placed by the scenario", result)
+    two = run(["turn right at the gas station", "--llm", "http://127.0.0.1:9/v1", "--model", "m",
+               "--scenario", scenario, "--scenario", scenario])
+    check(two.returncode == 2 and "one --scenario" in two.err, "two scenarios", two)
+
+
 def case_expect_flag():
     with Server([("reply", "good-listing1.md")]) as server:
         result, doc = llm_json(server.url, "--expect", "left,straight,right",
@@ -508,6 +522,23 @@ def case_hostile_transcripts():
         check(directory.returncode == 2 and "io-error" in ids_in(directory), "a directory as --replay", directory)
 
 
+def case_key_with_line_break():
+    """A key that would end its header line and add one of its own is refused, not sent, not shown."""
+    with Server([("reply", "good-listing1.md")]) as server:
+        result = run([ID1, "--llm", server.url, "--model", "m"], env={"HUMANAV_LLM_API_KEY": "sk-a\r\nX-Injected: 1"})
+        common(result)
+        check(result.returncode == 2 and "holds a space or a control character" in result.err, "refused", result)
+        check("sk-a" not in result.err and "X-Injected" not in result.err, "the key is not shown", result)
+        check(not server.requests, "nothing was sent")
+
+
+def case_redirect_not_followed():
+    with Server([("status", 302, b"", {"Location": "http://127.0.0.1:9/elsewhere"})]) as server:
+        result, _ = llm_json(server.url)
+        check(result.returncode == 1 and "llm-http-error" in ids_in(result), "[llm-http-error]", result)
+        check("HTTP 302" in result.err and len(server.requests) == 1, "not followed", result)
+
+
 def case_usage():
     for args, text in ((["--model", "m"], "--model needs --llm URL"),
                        (["--llm", "http://127.0.0.1:9/v1"], "--llm needs --model NAME"),
@@ -545,6 +576,7 @@ CASES = {
     "hostile_include": case_hostile_include,
     "huge_content": case_huge_content,
     "no_code": case_no_code,
+    "scenario_landmark": case_scenario_landmark,
     "expect_flag": case_expect_flag,
     "clingo_target": case_clingo_target,
     "retry_429": case_retry_429,
@@ -576,6 +608,8 @@ CASES = {
     "key_never_written": case_key_never_written,
     "transcript_and_replay": case_transcript_and_replay,
     "hostile_transcripts": case_hostile_transcripts,
+    "key_with_line_break": case_key_with_line_break,
+    "redirect_not_followed": case_redirect_not_followed,
     "usage": case_usage,
 }
 

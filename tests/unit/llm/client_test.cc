@@ -362,6 +362,21 @@ TEST(ChatClient, AUrlThatIsNotHttpIsRefusedBeforeAnyRequest) {
   }
 }
 
+TEST(ChatClient, AKeyThatWouldAddAHeaderIsNeverSent) {
+  TestServer server({testing::reply(200, testing::completion("x."))});
+  Harness run;
+  CurlTransport transport;
+  ClientOptions options = run.options(server.url());
+  options.api_key = "sk-a\r\nX-Injected: 1";
+  ChatClient client(options, transport);
+  EXPECT_FALSE(client.complete(kMessages, 1, run.engine));
+  auto d = run.diagnostics();
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_THAT(d[0].message, HasSubstr("the API key holds a space or a control character, so it was not sent"));
+  EXPECT_THAT(d[0].message, Not(HasSubstr("X-Injected")));
+  EXPECT_EQ(server.connections(), 0u);
+}
+
 TEST(ChatClient, CredentialsInTheUrlAreNeverShown) {
   Harness run;
   CurlTransport transport;
