@@ -1,6 +1,7 @@
 #include "llm/RepairLoop.h"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "frontend/Parser.h"
@@ -219,7 +220,7 @@ Json roundsToJson(const LoopResult& result) {
       attempts.push_back({{"attempt", a.attempt},
                           {"status", a.status},
                           {"error", a.error.empty() ? Json(nullptr) : Json(a.error)},
-                          {"waited_seconds", a.waited_seconds}});
+                          {"waited_seconds", std::round(a.waited_seconds * 1000) / 1000}});
     j["attempts"] = std::move(attempts);
     j["verdict"] = r.verdict;
     j["correct"] = r.correct;

@@ -17,6 +17,7 @@ import http.server
 import json
 import os
 import pathlib
+import shutil
 import socket
 import subprocess
 import sys
@@ -30,6 +31,7 @@ GOLDEN = HERE.parent / "golden" / "llm"
 KEY = "sk-humanav-test-3c9d41f0aa"
 ID1 = "Turn left at the next junction, then go straight, then turn right."
 HUMANAV = None
+CLINGO = shutil.which("clingo")  # the oracle, when installed
 failures = []
 
 
@@ -238,6 +240,19 @@ def expect_round1(reply, as_written, other_dialect=False):
                                          "--expect", "left,straight,right"], capture_output=True, text=True)
                 check(verify.returncode == 0 and "correct" in verify.stdout,
                       f"humanav verify of the constraints: {verify.stdout} {verify.stderr}")
+                # The oracle: the clingo binary solves KB + horizon + the constraints and finds the
+                # paper's 8 plans, each of them left at 1, straight at 2, right at 3.
+                if CLINGO:
+                    program = subprocess.run([HUMANAV, "plan", "--constraints", str(path), "--from", "dlv",
+                                              "--horizon", "3", "--emit-program"], capture_output=True, text=True)
+                    solved = subprocess.run([CLINGO, "-n", "0", "--outf=2"], input=program.stdout,
+                                            capture_output=True, text=True)
+                    witnesses = json.loads(solved.stdout)["Call"][0].get("Witnesses", [])
+                    maneuvers = {tuple(sorted(a for a in w["Value"] if a.startswith(("cross_", "u_turn"))))
+                                 for w in witnesses}
+                    check(len(witnesses) == 8, f"clingo finds {len(witnesses)} plans, not the paper's 8")
+                    check(maneuvers == {("cross_left(1)", "cross_right(3)", "cross_straight(2)")},
+                          f"clingo's plans follow another sequence: {maneuvers}")
             if not as_written:
                 check(doc["rounds"][0]["changes"], "the repairs are listed", result)
     return case
