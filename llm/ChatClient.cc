@@ -142,7 +142,7 @@ std::optional<ChatReply> ChatClient::complete(const std::vector<ChatMessage>& me
     if (!retry || attempt >= options_.max_attempts) break;
     if (response.retry_after_seconds && *response.retry_after_seconds > options_.max_retry_after_seconds) {
       diagnostics
-          .report(DiagId::LlmHttpError, {},
+          .report(DiagId::LlmServerError, {},
                   "the LLM server at " + shown + " answered HTTP " + statusText(response.status) +
                       " and asks to retry after " + seconds(*response.retry_after_seconds) + ", longer than the " +
                       seconds(options_.max_retry_after_seconds) + " humanav waits" + serverMessage(response.body))
@@ -219,7 +219,7 @@ std::optional<ChatReply> ChatClient::interpret(const HttpResponse& response, Dia
     return std::nullopt;
   }
   if (response.status < 200 || response.status > 299) {
-    Diagnostic& d = diagnostics.report(DiagId::LlmHttpError, {},
+    Diagnostic& d = diagnostics.report(DiagId::LlmServerError, {},
                                        "the LLM server at " + shown + " answered HTTP " + statusText(response.status) +
                                            tries + serverMessage(response.body));
     if (response.status == 404) d.note("is the base URL right (it usually ends in /v1) and does --model exist there?");

@@ -550,7 +550,7 @@ def case_key_with_line_break():
 def case_redirect_not_followed():
     with Server([("status", 302, b"", {"Location": "http://127.0.0.1:9/elsewhere"})]) as server:
         result, _ = llm_json(server.url)
-        check(result.returncode == 1 and "llm-http-error" in ids_in(result), "[llm-http-error]", result)
+        check(result.returncode == 1 and "llm-server-error" in ids_in(result), "[llm-server-error]", result)
         check("HTTP 302" in result.err and len(server.requests) == 1, "not followed", result)
 
 
@@ -601,9 +601,9 @@ CASES = {
                                    "closed the connection before its reply was complete (after 4 attempts)"),
     "slow_timeout": expect_error([("slow", 5, "good-listing1.md")], "llm-timeout",
                                  "did not finish its reply within 1 s", "--request-timeout", "1"),
-    "http_404": expect_error([("status", 404, b'{"error":{"message":"model not found"}}')], "llm-http-error",
+    "http_404": expect_error([("status", 404, b'{"error":{"message":"model not found"}}')], "llm-server-error",
                              "HTTP 404 Not Found; the server says: 'model not found'"),
-    "http_500_always": expect_error([("status", 500, b"boom")], "llm-http-error",
+    "http_500_always": expect_error([("status", 500, b"boom")], "llm-server-error",
                                     "HTTP 500 Internal Server Error (after 4 attempts)"),
     "bad_key": expect_error([("status", 401, b'{"error":{"message":"invalid api key"}}')], "llm-auth-failed",
                             "refused the request with HTTP 401 Unauthorized: the API key is not accepted"),
@@ -636,7 +636,7 @@ CASES = {
 # the flags must be those of the case file.
 GOLDEN_RECORDINGS = {
     "auth-failed": ([("status", 401, b'{"error":{"message":"invalid api key"}}')], []),
-    "http-error": ([("status", 404, b'{"error":{"message":"model not found"}}')], []),
+    "server-error": ([("status", 404, b'{"error":{"message":"model not found"}}')], []),
     "bad-response": ([("raw", TRUNCATED)], []),
     "empty-reply": ([("content", "", "length")], []),
     "reply-too-large": ([("huge", 50 << 20)], []),

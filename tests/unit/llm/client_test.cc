@@ -139,7 +139,7 @@ TEST(ChatClient, ARetryAfterLongerThanTheCapIsAnErrorNotAWait) {
   ChatClient client(run.options(server.url()), transport);
   EXPECT_FALSE(client.complete(kMessages, 1, run.engine));
   EXPECT_TRUE(run.slept.empty());
-  EXPECT_THAT(run.only(DiagId::LlmHttpError), HasSubstr("asks to retry after 3600 s, longer than the 60 s"));
+  EXPECT_THAT(run.only(DiagId::LlmServerError), HasSubstr("asks to retry after 3600 s, longer than the 60 s"));
 }
 
 TEST(ChatClient, Retries5xxWithExponentialBackoffThenSucceeds) {
@@ -162,7 +162,7 @@ TEST(ChatClient, GivesUpAfterTheLastAttemptWithTheStatus) {
   CurlTransport transport;
   ChatClient client(run.options(server.url()), transport);
   EXPECT_FALSE(client.complete(kMessages, 1, run.engine));
-  std::string message = run.only(DiagId::LlmHttpError);
+  std::string message = run.only(DiagId::LlmServerError);
   EXPECT_THAT(message, HasSubstr("HTTP 502 Bad Gateway (after 4 attempts)"));
   EXPECT_THAT(message, HasSubstr("upstream down"));
   EXPECT_EQ(server.requests().size(), 4u);
@@ -175,7 +175,7 @@ TEST(ChatClient, A404IsNotRetriedAndNamesTheURL) {
   CurlTransport transport;
   ChatClient client(run.options(server.url()), transport);
   EXPECT_FALSE(client.complete(kMessages, 1, run.engine));
-  std::string message = run.only(DiagId::LlmHttpError);
+  std::string message = run.only(DiagId::LlmServerError);
   EXPECT_THAT(message, HasSubstr("HTTP 404 Not Found"));
   EXPECT_THAT(message, HasSubstr(server.url() + "/chat/completions"));
   EXPECT_EQ(server.requests().size(), 1u);
