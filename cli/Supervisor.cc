@@ -489,7 +489,7 @@ int runCommand(const Command& command, const std::vector<std::string>& args, Com
     if (::getppid() != parent) ::_exit(kExitErrors);
     installHandler(SIGINT, childInterruptHandler);
     installHandler(SIGTERM, childInterruptHandler);
-    installHandler(SIGFPE, childFatalSignal);
+    letFatalSignalsKill();
     ::sigprocmask(SIG_SETMASK, &previous, nullptr);
     return command.run(args, context);
   }
@@ -502,5 +502,7 @@ int runCommand(const Command& command, const std::vector<std::string>& args, Com
   ::sigprocmask(SIG_SETMASK, &previous, nullptr);
   return supervise(child, sockets[0], context);
 }
+
+void letFatalSignalsKill() { installHandler(SIGFPE, childFatalSignal); }
 
 }  // namespace humanav::cli

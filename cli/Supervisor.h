@@ -100,6 +100,11 @@ class OutputSection {
 // in-process. Returns the exit status.
 int runCommand(const Command& command, const std::vector<std::string>& args, CommandContext& context);
 
+// In a forked child that runs the solver (the supervised command, an `eval` worker): SIGFPE ends the
+// process by that signal, so that the parent can name it. A sanitizer runtime would otherwise catch
+// it, print its own report and exit 1, and the parent would see only "exited with status 1".
+void letFatalSignalsKill();
+
 // "SIGFPE (arithmetic exception)" and what most likely caused it (for the diagnostic and its tests).
 std::string describeSignal(int signal);
 

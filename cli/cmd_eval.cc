@@ -91,6 +91,7 @@ std::string evaluateToLine(const Task& task, const llm::ReplySource& source, con
 [[noreturn]] void workerMain(int tasks, int results, const std::vector<Task>& all, const llm::ReplySource& source,
                              const llm::AssessOptions& options, const ResourceLimits& limits) {
   ::signal(SIGPIPE, SIG_IGN);
+  letFatalSignalsKill();  // a reply that crashes libclingo is reported as SIGFPE, sanitizers or not
   // A worker never outlives the parent (killed, or stopped by a signal the worker did not get): a
   // grounding that does not end would otherwise go on with nobody to kill it.
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
