@@ -35,6 +35,10 @@ struct EmitOptions {
   bool keep_comments = true;         // copy `%` comments above statements
   // DLV's `-N=N` (#maxint) when the program has no `#maxint = N.`: bounds DLV arithmetic.
   std::optional<std::int64_t> maxint;
+  // The program is one part of a larger one whose other part declares the bound (the planner's
+  // constraints beside the handbook): `maxint` above is that bound, #int and DLV's arithmetic use
+  // it, and the output does not declare it again.
+  bool maxint_declared_elsewhere = false;
 };
 
 // What the target needs besides the text (e.g. DLV queries become brave/cautious reasoning).

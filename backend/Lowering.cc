@@ -221,7 +221,8 @@ std::vector<Lowered> lowerForClingo(EmitContext& context, EmitResult& result) {
   bool auxiliary = false;  // the output has predicates that the program does not
   const bool declared = std::any_of(context.program.statements.begin(), context.program.statements.end(),
                                     [](const Statement& s) { return s.kind == StatementKind::MaxInt; });
-  if (context.options.maxint && !declared) {  // --maxint N: DLV's -N=N, declared in the output
+  if (context.options.maxint && !declared &&
+      !context.options.maxint_declared_elsewhere) {  // --maxint N: DLV's -N=N, declared in the output
     Statement decl;
     decl.kind = StatementKind::MaxInt;
     decl.data = MaxIntDecl{*context.options.maxint};

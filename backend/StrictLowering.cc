@@ -32,9 +32,9 @@ std::vector<Lowered> StrictLowering::run() {
   collectCosts();
   collectShows();
   const auto& statements = context_.program.statements;
-  if (dlv_ && context_.options.maxint && std::none_of(statements.begin(), statements.end(), [](const Statement& s) {
-        return s.kind == StatementKind::MaxInt;
-      })) {
+  if (dlv_ && context_.options.maxint && !context_.options.maxint_declared_elsewhere &&
+      std::none_of(statements.begin(), statements.end(),
+                   [](const Statement& s) { return s.kind == StatementKind::MaxInt; })) {
     Statement decl;  // --maxint N: DLV's -N=N, declared in the output
     decl.kind = StatementKind::MaxInt;
     decl.data = MaxIntDecl{*context_.options.maxint};

@@ -75,8 +75,9 @@ ir::Literal probeAtom(const char* name, std::vector<std::int64_t> args) {
 std::string fireAtom(std::size_t i) { return fmt::format("hv_fire({})", i); }
 std::string litAtom(std::size_t i, std::size_t k) { return fmt::format("hv_lit({},{})", i, k); }
 
-// The probe rules of every integrity constraint, emitted for clingo.
-std::string probeRules(const planner::Problem& problem, Dialect dialect, DiagnosticEngine& diagnostics) {
+// The probe rules of every integrity constraint, emitted for clingo (nullopt: they could not be, and
+// no probe may then report anything).
+std::optional<std::string> probeRules(const planner::Problem& problem, Dialect dialect, DiagnosticEngine& diagnostics) {
   ir::Program probes;
   probes.dialect = dialect;
   const auto& constraints = problem.constraints();
@@ -101,11 +102,9 @@ std::string probeRules(const planner::Problem& problem, Dialect dialect, Diagnos
       probes.statements.push_back(std::move(lit));
     }
   }
-  backend::EmitOptions options;
-  options.target = Dialect::Clingo;
-  options.keep_comments = false;
-  backend::EmitResult emitted = backend::emit(probes, options, diagnostics);
-  return emitted.ok ? emitted.text : std::string();
+  backend::EmitResult emitted = backend::emit(probes, problem.besideKbEmitOptions(), diagnostics);
+  if (!emitted.ok) return std::nullopt;
+  return emitted.text;
 }
 
 // One scenario's grounding and the questions asked of it.
@@ -114,7 +113,9 @@ class Probe {
   Probe(const planner::Problem& problem, Dialect dialect, DiagnosticEngine& diagnostics,
         const SolverAnalysisOptions& options)
       : problem_(problem), ground_(problem, diagnostics, solveOptions(options)), options_(options) {
-    ground_.addText(probeRules(problem, dialect, diagnostics));
+    auto probes = probeRules(problem, dialect, diagnostics);
+    if (!probes) return;  // grounded_ stays false
+    ground_.addText(*probes);
     ground_.addText("#defined hv_fire/1. #defined hv_lit/2.\n");
     grounded_ = ground_.ground();
   }

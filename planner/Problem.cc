@@ -81,10 +81,17 @@ bool refuseReservedNames(const ir::Statement& statement, DiagnosticEngine& diagn
 }
 
 // Emits one program for clingo; false when something could not be expressed (already diagnosed).
-bool emitClingo(const ir::Program& program, DiagnosticEngine& diagnostics, backend::EmitResult& out) {
+// `kb_maxint`: the program is emitted beside the handbook, whose `#const maxint` bounds its #int
+// and DLV arithmetic (the handbook and the user's #maxint merged), so it must not declare its own.
+bool emitClingo(const ir::Program& program, DiagnosticEngine& diagnostics, backend::EmitResult& out,
+                std::optional<std::int64_t> kb_maxint = std::nullopt) {
   backend::EmitOptions options;
   options.target = Dialect::Clingo;
   options.keep_comments = false;
+  if (kb_maxint) {
+    options.maxint = kb_maxint;
+    options.maxint_declared_elsewhere = true;
+  }
   out = backend::emit(program, options, diagnostics);
   return out.ok;
 }
@@ -135,12 +142,15 @@ std::optional<Problem> Problem::load(const ProblemOptions& options, SourceManage
     if (!parsed) return std::nullopt;
     programs.push_back(std::move(*parsed));
   }
+  for (const auto& parsed : programs) constraint_maxint = std::max(constraint_maxint, maxIntOf(parsed));
+  // The bound that the handbook declares for the whole program (see assembleKb and horizonFacts).
+  const std::int64_t kb_maxint = std::max(kb::horizonLayout(problem.horizon_).maxint, constraint_maxint);
+  problem.maxint_ = kb_maxint;
   {
     solver::ScopedStat stat(options.stats, "emit", "the constraints, statement by statement");
     for (auto& parsed : programs) {
       ir::Program* program = &parsed;
       guarded_program.dialect = program->dialect;
-      constraint_maxint = std::max(constraint_maxint, maxIntOf(*program));
       bool reserved_ok = true;
       for (const auto& statement : program->statements)
         reserved_ok = refuseReservedNames(statement, diagnostics) && reserved_ok;
@@ -155,14 +165,14 @@ std::optional<Problem> Problem::load(const ProblemOptions& options, SourceManage
         single.dialect = program->dialect;
         single.statements.push_back(statement);
         backend::EmitResult emitted;
-        if (!emitClingo(single, diagnostics, emitted)) return std::nullopt;
+        if (!emitClingo(single, diagnostics, emitted, kb_maxint)) return std::nullopt;
         constraint.clingo = emitted.text;
         guarded_program.statements.push_back(withGuard(statement, "hv_on", static_cast<std::int64_t>(index)));
         constraint.statement = std::move(statement);
         problem.constraints_.push_back(std::move(constraint));
       }
     }
-    if (!emitClingo(guarded_program, diagnostics, problem.guarded_)) return std::nullopt;
+    if (!emitClingo(guarded_program, diagnostics, problem.guarded_, kb_maxint)) return std::nullopt;
   }
 
   if (compiled) {
@@ -199,6 +209,15 @@ std::string Problem::scenarioText() const {
   std::string text;
   for (const auto& fact : scenario_facts_) text += fact.atom + ".\n";
   return text;
+}
+
+backend::EmitOptions Problem::besideKbEmitOptions() const {
+  backend::EmitOptions options;
+  options.target = Dialect::Clingo;
+  options.keep_comments = false;
+  options.maxint = maxint_;
+  options.maxint_declared_elsewhere = true;
+  return options;
 }
 
 std::string Problem::guardExternals() const {

@@ -79,6 +79,10 @@ class Problem {
   // declarations of the guards; with its source map.
   const backend::EmitResult& guardedConstraints() const { return guarded_; }
   std::string guardExternals() const;  // "#external hv_on(0). ..."
+  // How to emit further statements for the same program (the checks' probes): for clingo, with the
+  // handbook's `#const maxint` (merged with the constraints' #maxint) bounding #int and DLV
+  // arithmetic, without declaring it again.
+  backend::EmitOptions besideKbEmitOptions() const;
 
   // KB + horizon + scenario, for one-shot solving (used by benchmarks and the from-scratch path).
   std::string baseText() const;
@@ -90,6 +94,7 @@ class Problem {
   ir::Program kb_program_;
   backend::EmitResult kb_emitted_;
   std::string horizon_text_;
+  std::int64_t maxint_ = 0;  // the bound the handbook declares for the whole program
   std::vector<SensorFact> scenario_facts_;
   std::vector<ConstraintStatement> constraints_;
   backend::EmitResult guarded_;

@@ -127,12 +127,21 @@ bool distinguishing(Feature f) {
 }  // namespace
 
 void DialectMixingCheck::runOnStatement(const ir::Statement& s, PassContext& context) {
+  if (s.kind == ir::StatementKind::MaxInt ||
+      (s.kind == ir::StatementKind::Const && s.as<ir::Const>().name.str() == "maxint"))
+    bound_declared_ = true;
   if (s.feature_uses.empty()) return;
   for (const ir::FeatureUse& u : s.feature_uses) {
     if (!distinguishing(u.feature)) continue;
     if (context.target) {
-      if (!frontend::frontendSupports(*context.target, u.feature))
-        reportForTarget(u.feature, Use{u.range, fixesFor(u.feature, u.range, s)}, *context.target, context);
+      if (frontend::frontendSupports(*context.target, u.feature)) continue;
+      Use use{u.range, fixesFor(u.feature, u.range, s)};
+      // `#int(X)` -> `X = 0..maxint` keeps the meaning only where a bound is declared, perhaps
+      // further down: decided in finish().
+      if (u.feature == Feature::IntBuiltin)
+        pending_int_.push_back(std::move(use));
+      else
+        reportForTarget(u.feature, use, *context.target, context);
       continue;
     }
     if (context.requested != Dialect::Auto) continue;  // [dialect-feature] speaks for an explicit --from
@@ -154,8 +163,22 @@ void DialectMixingCheck::reportForTarget(Feature feature, const Use& use, Dialec
   if (fix != use.fixes.end()) d.fix(use.range, bracketed(fix->second, use.range, context.sources));
 }
 
+void DialectMixingCheck::dropIntFixWithoutBound(Use& use, const PassContext& context) const {
+  // Without `#maxint = N.` or `#const maxint = N.` (or a knowledge base that declares it), clingo
+  // reads `maxint` as a symbolic constant and `X = 0..maxint` as empty: the rule would never fire.
+  if (!bound_declared_ && !context.knowledge) use.fixes.erase(kClingo);
+}
+
 void DialectMixingCheck::finish(PassContext& context) {
-  if (context.target || context.requested != Dialect::Auto || features_.empty()) return;
+  if (context.target) {
+    for (Use& use : pending_int_) {
+      dropIntFixWithoutBound(use, context);
+      reportForTarget(Feature::IntBuiltin, use, *context.target, context);
+    }
+    return;
+  }
+  if (context.requested != Dialect::Auto || features_.empty()) return;
+  for (Use& use : uses_[Feature::IntBuiltin]) dropIntFixWithoutBound(use, context);
   // The dialect that reads the most of the program, and what it lacks.
   const Dialect order[] = {Dialect::Clingo, Dialect::Dlv, Dialect::Dlv2, Dialect::Core2};
   Dialect best = Dialect::Clingo;

@@ -30,9 +30,12 @@ class DialectMixingCheck : public Pass {
 
  private:
   void reportForTarget(Feature feature, const Use& use, Dialect target, PassContext& context);
+  void dropIntFixWithoutBound(Use& use, const PassContext& context) const;
 
   std::map<Feature, std::vector<Use>> uses_;  // without --to: every use (capped) of each feature
   std::vector<SourceRange> block_comments_;
+  std::vector<Use> pending_int_;  // with --to: the uses of #int, reported in finish()
+  bool bound_declared_ = false;   // `#maxint = N.` or `#const maxint = N.` somewhere in the program
   FeatureSet features_;
 };
 

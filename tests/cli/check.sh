@@ -86,5 +86,22 @@ expect_exit 2 "$HUMANAV" check --to prolog "$WORK/kb.lp"
 expect_exit 2 "$HUMANAV" check --passes no-such-check "$WORK/kb.lp"
 expect_exit 0 "$HUMANAV" check --time-passes "$WORK/good.lp"
 expect_contains "$WORK/err" "time per check"
+# DLV's #int(X) for clingo: the fix-it 'X = 0..maxint' only where a bound is declared, since clingo
+# reads an undeclared 'maxint' as a symbol and the range as empty (the rule would never fire).
+printf ':- cross_left(T), #int(T), T > 2.\n' > "$WORK/int.dl"
+expect_exit 1 "$HUMANAV" check --from dlv --to clingo --format json "$WORK/int.dl"
+expect_contains "$WORK/out" '#int(X) is not clingo syntax'
+expect_lacks "$WORK/out" '"replacement":"T = 0..maxint"'
+expect_exit 1 "$HUMANAV" fix --from dlv --to clingo "$WORK/int.dl"
+expect_lacks "$WORK/out" "0..maxint"
+printf ':- cross_left(T), #int(T), T > 2.\n#maxint = 5.\n' > "$WORK/int-bound.dl"
+expect_exit 1 "$HUMANAV" check --from dlv --to clingo --format json "$WORK/int-bound.dl"
+expect_contains "$WORK/out" '"replacement":"T = 0..maxint"'
+expect_exit 0 "$HUMANAV" fix --from dlv --to clingo "$WORK/int-bound.dl"
+expect_contains "$WORK/out" "T = 0..maxint"
+expect_contains "$WORK/out" "#const maxint = 5."
+# ... and beside the handbook, whose #maxint bounds it: no false 'not-expressible' or 'vacuous'.
+expect_exit 0 "$HUMANAV" check --from dlv --kb builtin --horizon 3 "$WORK/int.dl"
+expect_empty "$WORK/out"
 
 finish

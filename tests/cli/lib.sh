@@ -37,6 +37,11 @@ expect_contains() {
   grep -qF -- "$2" "$1" || { fail "$(basename "$1") lacks '$2'"; sed 's/^/  | /' "$1" | head -20; }
 }
 
+# expect_lacks FILE TEXT: FILE does not have TEXT (fixed string).
+expect_lacks() {
+  ! grep -qF -- "$2" "$1" || { fail "$(basename "$1") has '$2'"; sed 's/^/  | /' "$1" | head -20; }
+}
+
 expect_empty() { [ ! -s "$1" ] || { fail "$(basename "$1") is not empty"; sed 's/^/  | /' "$1" | head -10; }; }
 
 have_python() { command -v python3 >/dev/null 2>&1; }
