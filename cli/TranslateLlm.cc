@@ -12,8 +12,7 @@
 #include "cli/Supervisor.h"
 #include "frontend/Instruction.h"
 #include "ir/ProgramText.h"
-#include "kb/KnowledgeBase.h"
-#include "kb/Schema.h"
+#include "llm/Ask.h"
 #include "llm/ChatClient.h"
 #include "llm/Prompt.h"
 #include "llm/RepairLoop.h"
@@ -73,12 +72,56 @@ Json stepsToJson(const ir::ManeuverSequence& sequence) {
 void addLlmFlags(ArgParser& args) {
   args.option("--llm", "URL", "ask the model at this OpenAI-compatible base URL (https://.../v1) instead");
   args.option("--model", "NAME", "the model to ask (with --llm or --replay)");
-  args.option("--rounds", "N", "rounds of the repair loop, 1 to 20", "3");
-  args.option("--transcript", "FILE", "write every request and reply to FILE (JSON lines; never the key)");
-  args.option("--replay", "FILE", "answer the requests from a transcript instead of the network");
+  addLlmClientFlags(args, "write every request and reply to FILE (JSON lines; never the key)",
+                    "answer the requests from a transcript instead of the network");
   args.option("--expect", "STEPS", "the intended maneuvers (default: the built-in compiler's reading)");
+}
+
+void addLlmClientFlags(ArgParser& args, const std::string& transcript_help, const std::string& replay_help) {
+  args.option("--rounds", "N", "rounds of the repair loop, 1 to 20", "3");
+  args.option("--transcript", "FILE", transcript_help);
+  args.option("--replay", "FILE", replay_help);
   args.option("--connect-timeout", "SECONDS", "wait this long for a connection to the model's server", "10");
   args.option("--request-timeout", "SECONDS", "wait this long for one reply (including its download)", "120");
+}
+
+std::optional<LlmClientFlags> readLlmClientFlags(const ArgParser& args, std::ostream& err) {
+  LlmClientFlags flags;
+  {
+    const std::string text = args.value("--rounds");
+    char* end = nullptr;
+    long value = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || end != text.c_str() + text.size() || value < 1 || value > llm::kMaxRounds) {
+      args.usageError(err, "--rounds needs a number from 1 to 20, got '" + text + "'");
+      return std::nullopt;
+    }
+    flags.rounds = static_cast<int>(value);
+  }
+  auto connect_timeout = positiveSeconds(args.value("--connect-timeout"));
+  auto request_timeout = positiveSeconds(args.value("--request-timeout"));
+  if (!connect_timeout || !request_timeout) {
+    args.usageError(err, "--connect-timeout and --request-timeout need seconds above 0");
+    return std::nullopt;
+  }
+  flags.connect_timeout_seconds = *connect_timeout;
+  flags.request_timeout_seconds = *request_timeout;
+  std::error_code ec;
+  if (args.has("--transcript") && args.has("--replay") &&
+      std::filesystem::weakly_canonical(args.value("--transcript"), ec) ==
+          std::filesystem::weakly_canonical(args.value("--replay"), ec)) {
+    args.usageError(err, "--transcript and --replay name the same file (it would be overwritten)");
+    return std::nullopt;
+  }
+  if (args.has("--transcript") && std::filesystem::is_directory(args.value("--transcript"), ec)) {
+    args.usageError(err, "--transcript '" + args.value("--transcript") + "' is a directory");
+    return std::nullopt;
+  }
+  return flags;
+}
+
+std::string apiKeyRefused() {
+  return std::string(llm::kApiKeyVariable) +
+         " holds a space or a control character (a line break?); the key is not sent and not shown";
 }
 
 bool wantsLlm(const ArgParser& args) { return args.has("--llm") || args.has("--replay"); }
@@ -107,26 +150,9 @@ int runTranslateLlm(const ArgParser& args, CommandContext& context) {
     return args.usageError(context.err,
                            "--from does not apply to --llm: the dialect of a reply is inferred, and "
                            "--to says which one is asked for");
-  int rounds = 0;
-  {
-    const std::string text = args.value("--rounds");
-    char* end = nullptr;
-    long value = std::strtol(text.c_str(), &end, 10);
-    if (text.empty() || end != text.c_str() + text.size() || value < 1 || value > llm::kMaxRounds)
-      return args.usageError(context.err, "--rounds needs a number from 1 to 20, got '" + text + "'");
-    rounds = static_cast<int>(value);
-  }
-  auto connect_timeout = positiveSeconds(args.value("--connect-timeout"));
-  auto request_timeout = positiveSeconds(args.value("--request-timeout"));
-  if (!connect_timeout || !request_timeout)
-    return args.usageError(context.err, "--connect-timeout and --request-timeout need seconds above 0");
-  std::error_code ec;
-  if (args.has("--transcript") && args.has("--replay") &&
-      std::filesystem::weakly_canonical(args.value("--transcript"), ec) ==
-          std::filesystem::weakly_canonical(args.value("--replay"), ec))
-    return args.usageError(context.err, "--transcript and --replay name the same file (it would be overwritten)");
-  if (args.has("--transcript") && std::filesystem::is_directory(args.value("--transcript"), ec))
-    return args.usageError(context.err, "--transcript '" + args.value("--transcript") + "' is a directory");
+  auto client_flags = readLlmClientFlags(args, context.err);
+  if (!client_flags) return kExitUsage;
+  const int rounds = client_flags->rounds;
 
   auto input = readInputFlags(args, context.err);
   if (!input) return kExitUsage;
@@ -184,7 +210,6 @@ int runTranslateLlm(const ArgParser& args, CommandContext& context) {
     }
   }
   const Dialect target = args.value("--to") == "clingo" ? Dialect::Clingo : Dialect::Dlv;
-  const int horizon = std::max<int>(1, static_cast<int>(expected->steps.size()));
   const std::string expected_text = ir::formatManeuverSequence(*expected);
 
   // The scenario facts the verification assumes (landmarks), as one text for the assessment.
@@ -204,31 +229,24 @@ int runTranslateLlm(const ArgParser& args, CommandContext& context) {
     replay = llm::ReplayTransport::load(*file, session.sources(), session.diagnostics());
     if (!replay) return fail(kExitErrors);
   }
-  llm::ClientOptions client_options;
-  client_options.base_url = args.has("--llm") ? args.value("--llm")
-                            : replay && replay->session().contains("url") && replay->session()["url"].is_string()
-                                ? replay->session()["url"].get<std::string>()
-                                : "http://replay.invalid/v1";
-  client_options.model = args.value("--model");
-  if (!replay)
-    if (const char* key = std::getenv(llm::kApiKeyVariable)) client_options.api_key = key;
-  // A key goes into a header line: a space or a control byte in it could end the line and add
-  // headers of its own. It is refused, and not shown.
-  if (std::any_of(client_options.api_key.begin(), client_options.api_key.end(),
-                  [](unsigned char c) { return c <= 0x20 || c == 0x7F; })) {
+  std::optional<std::string> key = replay ? std::optional<std::string>("") : llm::apiKeyFromEnvironment();
+  if (!key) {
     session.finish();
-    return args.usageError(context.err, std::string(llm::kApiKeyVariable) +
-                                            " holds a space or a control character (a line break?); the key is "
-                                            "not sent and not shown");
+    return args.usageError(context.err, apiKeyRefused());
   }
-  client_options.connect_timeout_seconds = *connect_timeout;
-  client_options.request_timeout_seconds = *request_timeout;
-  if (replay) {
-    client_options.sleep = [](double) {};  // nothing to wait for
-    const auto& recorded = replay->session();
-    if (recorded.contains("key_sent") && recorded["key_sent"].is_boolean())
-      client_options.key_sent = recorded["key_sent"].get<bool>();
-  }
+  llm::AskSettings settings;
+  if (args.has("--llm")) settings.base_url = args.value("--llm");
+  settings.model = args.value("--model");
+  settings.connect_timeout_seconds = client_flags->connect_timeout_seconds;
+  settings.request_timeout_seconds = client_flags->request_timeout_seconds;
+  llm::ClientOptions client_options =
+      llm::askClientOptions(settings, std::move(*key), replay ? &replay->session() : nullptr);
+  llm::Question question;
+  question.instruction = instruction;
+  question.expected = *expected;
+  question.target = target;
+  question.rounds = rounds;
+  question.scenario = scenario;
 
   std::ofstream transcript_file;
   std::optional<llm::TranscriptWriter> transcript;
@@ -244,35 +262,16 @@ int runTranslateLlm(const ArgParser& args, CommandContext& context) {
   llm::ChatClient client(client_options, replay ? static_cast<llm::Transport&>(*replay) : network,
                          transcript ? &*transcript : nullptr);
   const std::string shown_url = llm::redactUrl(client_options.base_url);
-  if (transcript)
-    transcript->session({{"humanav", HUMANAV_VERSION},
-                         {"prompt", std::string(llm::kPromptVersion)},
-                         {"model", client_options.model},
-                         {"url", shown_url},
-                         {"key_sent", client_options.key_sent.value_or(!client_options.api_key.empty())},
-                         {"instruction", instruction},
-                         {"expected", expected_text},
-                         {"dialect", target == Dialect::Clingo ? "clingo" : "dlv"},
-                         {"rounds", rounds}});
+  if (transcript) transcript->session(llm::sessionFields(HUMANAV_VERSION, client_options, question));
 
-  llm::PromptInput prompt;
-  prompt.handbook = kb::handbookText();
-  prompt.schema = &kb::Schema::builtin();
-  prompt.target = target;
-  prompt.instruction = instruction;
-  prompt.horizon = horizon;
-  llm::LoopOptions loop;
-  loop.rounds = rounds;
-  loop.target = target;
-  loop.assess.horizon = horizon;
-  loop.assess.scenario = scenario;
+  llm::LoopOptions loop = llm::questionLoopOptions(question);
   loop.before_request = [](int) { reportIdle(); };
   loop.after_reply = [](int round) {
     restartTimeLimit("checking and verifying the reply of round " + std::to_string(round),
                      "reply-" + std::to_string(round) + ".md");
   };
   llm::LoopResult result =
-      llm::runRepairLoop(client, llm::initialMessages(prompt), *expected, loop, session.diagnostics());
+      llm::runRepairLoop(client, llm::questionMessages(question), *expected, loop, session.diagnostics());
 
   Json j;
   j["instruction"] = instruction;

@@ -2,6 +2,9 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <ostream>
+#include <string>
 
 #include "cli/Args.h"
 #include "cli/Command.h"
@@ -12,6 +15,20 @@ namespace humanav::cli {
 // Declares --llm, --model, --rounds, --transcript, --replay, --expect, --connect-timeout and
 // --request-timeout on translate's parser.
 void addLlmFlags(ArgParser& args);
+// Declares the client's flags that translate and eval share: --rounds, --transcript, --replay,
+// --connect-timeout and --request-timeout.
+void addLlmClientFlags(ArgParser& args, const std::string& transcript_help, const std::string& replay_help);
+struct LlmClientFlags {
+  int rounds = 3;
+  double connect_timeout_seconds = 10;
+  double request_timeout_seconds = 120;
+};
+// Reads them back; nullopt after a usage error on `err` (a bad number, --transcript equal to
+// --replay or a directory).
+std::optional<LlmClientFlags> readLlmClientFlags(const ArgParser& args, std::ostream& err);
+// The usage error for a key that llm::apiKeyFromEnvironment refuses.
+std::string apiKeyRefused();
+
 // True when the LLM path was asked for (--llm or --replay).
 bool wantsLlm(const ArgParser& args);
 // A usage error for an LLM flag given without --llm/--replay, or "" when there is none.

@@ -1,13 +1,27 @@
-// `humanav eval SUITE --responses DIR`: the paper's experiment (its Tables II-IV) as a command. For
-// each instruction of the suite and each model (a subdirectory of DIR holding one recorded reply per
-// instruction id), llm::evaluate assesses the reply as written and after humanav's repairs; the
+// `humanav eval SUITE --responses DIR | --llm URL --model NAME...`: the paper's experiment (its
+// Tables II-IV) as a command. For each instruction of the suite and each model (a subdirectory of
+// DIR holding one recorded reply per instruction id, or a model asked through the repair loop,
+// llm/ModelReplies.h), llm::evaluate assesses the reply as written and after humanav's repairs; the
 // table (markdown, CSV or JSON) and a summary per model follow.
 //
 // Every assessment runs in a worker process (fork, before anything in this process has touched the
 // solver): libclingo 5.4.1 cannot interrupt its grounder and a few inputs crash it, so a worker that
 // exceeds --time-limit on one reply is killed and that row says "timed-out", a worker that dies says
 // "crashed", and the other rows go on. --jobs workers run at once. Workers receive a row index on a
-// pipe and answer with the row as one line of JSON (llm::evalRowToJson).
+// pipe and answer with one line of JSON: {"row": llm::evalRowToJson, "reply": the text assessed (a
+// model's, for --save-responses), "transcript": the row's transcript lines}; a model's row also sends
+// "!wait" before each request and "!work" after each reply, and the parent does not run the row's
+// --time-limit in between (the client's own timeouts bound the waiting, as in translate --llm).
+//
+// With --llm, each worker asks the model itself: a row is a conversation of up to --rounds requests,
+// each needing the solver's assessment of the previous reply, and the solver stays out of the parent
+// (a crash or a grounding that does not end takes only one worker down). So --jobs rows' requests
+// run at once, each worker with its own client, which honours 429's Retry-After and backs off on its
+// own. libcurl and fork: the parent initialises libcurl (curl_global_init, not thread-safe) while it
+// has one thread, before the first fork, and never performs a transfer itself; every request in a
+// worker creates and cleans up its own easy handle, so no handle, connection or resolver thread is
+// ever shared across a fork. The parent writes the transcript and the saved replies from the rows'
+// lines, so that workers never write the same file.
 #ifdef HUMANAV_HAVE_PLANNER
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -24,6 +38,9 @@
 #include <cmath>
 #include <csignal>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -34,8 +51,11 @@
 #include "cli/Command.h"
 #include "cli/OutputFile.h"
 #include "cli/Supervisor.h"
+#include "cli/TranslateLlm.h"
 #include "ir/InputFile.h"
 #include "llm/Eval.h"
+#include "llm/Http.h"
+#include "llm/ModelReplies.h"
 
 namespace humanav::cli {
 namespace {
@@ -57,7 +77,11 @@ struct Worker {
   std::string buffer;
   std::optional<std::size_t> busy;  // the row it works on
   Clock::time_point started;
+  bool waiting = false;  // for the model's reply: --time-limit does not run
 };
+
+// In a worker: where its results go (for the "!wait" / "!work" lines); -1 in the parent.
+int g_worker_results = -1;
 
 bool writeAll(int fd, std::string_view text) {
   while (!text.empty()) {
@@ -70,9 +94,12 @@ bool writeAll(int fd, std::string_view text) {
 }
 
 std::string evaluateToLine(const Task& task, const llm::ReplySource& source, const llm::AssessOptions& options) {
-  Json row;
+  Json line;
   try {
-    row = llm::evalRowToJson(llm::evaluate(*task.entry, task.model, source, options));
+    llm::EvalRow row = llm::evaluate(*task.entry, task.model, source, options);
+    line["row"] = llm::evalRowToJson(row);
+    if (!row.reply.empty()) line["reply"] = row.reply;
+    if (!row.transcript.empty()) line["transcript"] = row.transcript;
   } catch (const std::bad_alloc&) {
     llm::EvalRow failed;
     failed.id = task.entry->id;
@@ -82,15 +109,20 @@ std::string evaluateToLine(const Task& task, const llm::ReplySource& source, con
     failed.file = source.locate(task.model, *task.entry);
     failed.status = "crashed";
     failed.message = "out of memory (--memory-limit)";
-    row = llm::evalRowToJson(failed);
+    line = Json::object();
+    line["row"] = llm::evalRowToJson(failed);
   }
-  return row.dump(-1, ' ', false, Json::error_handler_t::replace) + "\n";
+  return line.dump(-1, ' ', false, Json::error_handler_t::replace) + "\n";
 }
+
+// What the parent does with each row's line as it arrives (in the order rows finish).
+using RowSink = std::function<void(std::size_t index, const Json& line)>;
 
 // The worker's life: read an index, write its row, until the task pipe closes.
 [[noreturn]] void workerMain(int tasks, int results, const std::vector<Task>& all, const llm::ReplySource& source,
                              const llm::AssessOptions& options, const ResourceLimits& limits) {
   ::signal(SIGPIPE, SIG_IGN);
+  g_worker_results = results;
   letFatalSignalsKill();  // a reply that crashes libclingo is reported as SIGFPE, sanitizers or not
   // A worker never outlives the parent (killed, or stopped by a signal the worker did not get): a
   // grounding that does not end would otherwise go on with nobody to kill it.
@@ -211,7 +243,8 @@ class Progress {
 // Runs every task in up to `jobs` workers; rows in task order.
 std::optional<std::vector<Json>> runPool(const std::vector<Task>& tasks, const llm::ReplySource& source,
                                          const llm::AssessOptions& options, const ResourceLimits& limits,
-                                         std::size_t jobs, Progress& progress, std::string* error) {
+                                         std::size_t jobs, Progress& progress, const RowSink& sink,
+                                         std::string* error) {
   std::vector<Json> rows(tasks.size());
   std::vector<bool> have(tasks.size(), false);
   std::vector<Worker> workers;
@@ -261,14 +294,24 @@ std::optional<std::vector<Json>> runPool(const std::vector<Task>& tasks, const l
           w.buffer.append(chunk, static_cast<std::size_t>(n));
           std::size_t newline;
           while ((newline = w.buffer.find('\n')) != std::string::npos) {
-            Json row = Json::parse(w.buffer.substr(0, newline), nullptr, false);
+            std::string text = w.buffer.substr(0, newline);
             w.buffer.erase(0, newline + 1);
+            if (text == "!wait" || text == "!work") {  // the model is waited for, or its reply is checked
+              w.waiting = text == "!wait";
+              w.started = Clock::now();
+              continue;
+            }
+            Json line = Json::parse(text, nullptr, false);
             if (w.busy) {
               std::size_t index = *w.busy;
               w.busy.reset();
-              finishRow(index, row.is_discarded()
-                                   ? failedRow(tasks[index], source, "crashed", "the worker sent a malformed row")
-                                   : std::move(row));
+              w.waiting = false;
+              if (line.is_discarded() || !line.is_object() || !line.contains("row")) {
+                finishRow(index, failedRow(tasks[index], source, "crashed", "the worker sent a malformed row"));
+              } else {
+                sink(index, line);
+                finishRow(index, std::move(line["row"]));
+              }
               dispatch(w);
             }
           }
@@ -290,7 +333,7 @@ std::optional<std::vector<Json>> runPool(const std::vector<Task>& tasks, const l
           restart = true;
         }
       }
-      if (!restart && w.busy && limits.time_seconds > 0 &&
+      if (!restart && w.busy && !w.waiting && limits.time_seconds > 0 &&
           std::chrono::duration<double>(Clock::now() - w.started).count() > limits.time_seconds) {
         lost = w.busy;
         stopWorker(w, /*kill=*/true);
@@ -329,10 +372,12 @@ std::optional<std::vector<Json>> runPool(const std::vector<Task>& tasks, const l
 
 // In this process, one row after another (--no-isolation: for debuggers).
 std::vector<Json> runInProcess(const std::vector<Task>& tasks, const llm::ReplySource& source,
-                               const llm::AssessOptions& options, Progress& progress) {
+                               const llm::AssessOptions& options, Progress& progress, const RowSink& sink) {
   std::vector<Json> rows;
   for (const Task& task : tasks) {
-    rows.push_back(Json::parse(evaluateToLine(task, source, options)));
+    Json line = Json::parse(evaluateToLine(task, source, options));
+    sink(rows.size(), line);
+    rows.push_back(std::move(line["row"]));
     progress.update(rows.size(), task.model + "/" + task.entry->id);
   }
   progress.done();
@@ -426,15 +471,34 @@ std::string verdictCell(const Json& stage) {
   return stage["verdict"].is_null() ? mark(false) : mark(false) + " " + stage["verdict"].get<std::string>();
 }
 
+// Where the rows' replies came from, for the reports.
+struct ReplyOrigin {
+  std::string kind = "recorded";  // "recorded", "llm" or "replay"
+  std::string where;              // DIR, the URL or the transcript
+  int rounds = 0;                 // the repair loop's (llm, replay)
+  std::string dialect;            // the dialect asked for (llm, replay)
+  std::string transcript;         // --transcript FILE, or empty
+};
+
 std::string renderMarkdown(const llm::Suite& suite, const std::vector<Json>& rows, const std::string& suite_path,
-                           const std::string& dir) {
+                           const ReplyOrigin& origin) {
   std::ostringstream out;
-  out << "# humanav eval: " << cell(suite_path) << ", replies from " << cell(dir) << "\n\n";
+  out << "# humanav eval: " << cell(suite_path);
+  if (origin.kind == "recorded")
+    out << ", replies from " << cell(origin.where) << "\n\n";
+  else
+    out << ", replies " << (origin.kind == "replay" ? "replayed from " : "of the models at ") << cell(origin.where)
+        << " (prompt " << llm::kPromptVersion << ", " << origin.dialect << ", up to " << origin.rounds << " round"
+        << (origin.rounds == 1 ? "" : "s") << ")\n\n";
   out << "Syntax: the reply's code parses without errors in the dialect it claims (--from, else its code "
          "fences). Semantic: `verify` (the solver) finds that the plans of the knowledge base, the scenario and "
          "the reply's constraints are exactly the realisations of the expected sequence. Lines: lines of ASP code "
          "of a correct reply, as the paper counts them. Repaired: the same after humanav's repairs (`fix --kb "
-         "builtin`). Rounds: 0 for recorded replies.\n";
+         "builtin`). "
+      << (origin.kind == "recorded"
+              ? "Rounds: 0 for recorded replies.\n"
+              : "Rounds: the rounds of the repair loop the model's conversation took (1: its first reply was its "
+                "last); the other columns are those of its last reply.\n");
   for (const auto& entry : suite.entries) {
     out << "\n## " << cell(entry.id) << ": " << cell(entry.instruction) << "\n\nexpected: `" << cell(entry.expected)
         << "`\n\n";
@@ -526,11 +590,18 @@ std::string renderCsv(const std::vector<Json>& rows) {
 }
 
 std::string renderJson(const llm::Suite& suite, const std::vector<Json>& rows, const std::vector<std::string>& models,
-                       const std::string& suite_path, const std::string& dir) {
+                       const std::string& suite_path, const ReplyOrigin& origin) {
   Json doc;
   doc["suite"] = suite_path;
-  doc["responses"] = dir;
-  doc["source"] = "recorded";
+  doc["responses"] = origin.kind == "recorded" ? Json(origin.where) : Json(nullptr);
+  doc["source"] = origin.kind;
+  if (origin.kind != "recorded")
+    doc["llm"] = {{"url", origin.kind == "llm" ? Json(origin.where) : Json(nullptr)},
+                  {"replay", origin.kind == "replay" ? Json(origin.where) : Json(nullptr)},
+                  {"prompt", std::string(llm::kPromptVersion)},
+                  {"dialect", origin.dialect},
+                  {"rounds", origin.rounds},
+                  {"transcript", origin.transcript.empty() ? Json(nullptr) : Json(origin.transcript)}};
   doc["models"] = models;
   doc["instructions"] = Json::array();
   for (const auto& e : suite.entries) {
@@ -547,8 +618,21 @@ std::string renderJson(const llm::Suite& suite, const std::vector<Json>& rows, c
   return doc.dump(1, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
+// --model NAME: a name the table and the request carry, and (sanitised) a directory name.
+std::string modelNameProblem(const std::string& model) {
+  if (model.empty()) return "--model needs a name, got ''";
+  if (model.size() > 200) return "--model: a name of at most 200 bytes, got " + std::to_string(model.size());
+  for (unsigned char c : model)
+    if (c < 0x20 || c == 0x7F) return "--model: the name holds a control character";
+  return "";
+}
+
 int runEval(const std::vector<std::string>& argv, CommandContext& context) {
-  ArgParser args("eval", "humanav eval SUITE --responses DIR [--format md|csv|json] [-o OUT] [--jobs N]",
+  ArgParser args("eval",
+                 "humanav eval SUITE --responses DIR [--format md|csv|json] [-o OUT] [--jobs N]\n"
+                 "       humanav eval SUITE --llm URL --model NAME [--model NAME...] [--rounds N] [--transcript FILE]\n"
+                 "                    [--save-responses DIR] [--format md|csv|json] [-o OUT] [--jobs N]\n"
+                 "       humanav eval SUITE --replay FILE [--model NAME...] [--rounds N] [--save-responses DIR]",
                  "The paper's experiment (its Tables II-IV): for each instruction of SUITE and each model, is the\n"
                  "reply syntactically valid, does it mean the expected maneuvers (verify: the solver compares the\n"
                  "plans of the knowledge base and the constraints with the expected sequence), how many lines of\n"
@@ -557,30 +641,74 @@ int runEval(const std::vector<std::string>& argv, CommandContext& context) {
                  "SUITE: one instruction a line, '[id<TAB>]instruction<TAB>expected[<TAB>scenario]' (the format of\n"
                  "tests/data/instructions.tsv; a row without an id gets L<line>). DIR: DIR/<model>/<id>.md (or\n"
                  ".txt, .lp, .dl), one recorded reply per model and instruction; a missing reply is a row that\n"
-                 "says so. Replies come only from --responses: asking a model (--llm URL --model NAME) is not\n"
-                 "implemented for eval yet. Rounds are 0 for recorded replies.\n"
-                 "Each reply is assessed in a worker process (--jobs at once); one that exceeds --time-limit or\n"
-                 "crashes is a row that says so. A progress bar is drawn on standard error when it is a terminal.\n"
-                 "Exit status: 0 the table was written, 2 usage or I/O error (an unreadable or broken suite, DIR not\n"
-                 "a directory, OUT not writable).");
+                 "says so. Rounds are 0 for recorded replies.\n"
+                 "With --llm URL --model NAME (repeatable: one model per --model) each model is asked every\n"
+                 "instruction as translate --llm asks it (the same prompt, HUMANAV_LLM_API_KEY, timeouts, retries\n"
+                 "and repair loop); the row is its last reply, Rounds the rounds it took. A request that fails is\n"
+                 "a row 'llm-error' with the reason, and the other rows go on. --transcript FILE records every\n"
+                 "request and reply (never the key); --replay FILE runs from it with no network;\n"
+                 "--save-responses DIR writes each last reply as DIR/<model>/<id>.md, for --responses DIR.\n"
+                 "Each reply is assessed in a worker process (--jobs at once; with --llm the workers also ask the\n"
+                 "model); one that exceeds --time-limit or crashes is a row that says so. A progress bar is drawn\n"
+                 "on standard error when it is a terminal.\n"
+                 "Exit status: 0 the table was written (rows that failed say so in it), 2 usage or I/O error (an\n"
+                 "unreadable or broken suite or transcript, DIR not a directory, OUT not writable).");
   args.option("--responses", "DIR", "the recorded replies: DIR/<model>/<instruction id>.md");
+  args.option("--llm", "URL", "ask the models at this OpenAI-compatible base URL (https://.../v1) instead");
+  args.repeated("--model", "NAME", "a model to ask (with --llm or --replay; once per model)");
+  addLlmClientFlags(args, "write every request and reply to FILE (JSON lines, one session per row; never the key)",
+                    "answer the requests from an eval transcript instead of the network");
+  args.option("--save-responses", "DIR", "write each model's last reply as DIR/<model>/<id>.md (with --llm)");
   args.option("--format", "FORMAT", "md (the paper's tables), csv (one row per reply) or json", "md")
       .choices({"md", "csv", "json"});
   args.option("-o", "OUT", "write the table to OUT (default: standard output)").alias("--output");
   args.option("--jobs", "N", "worker processes (default: the number of cores)").alias("-j");
-  args.option("--from", "DIALECT", "the dialect the replies are read as", "auto")
+  args.option("--from", "DIALECT", "the dialect the replies are read as (recorded replies)", "auto")
       .choices({"auto", "dlv", "dlv2", "clingo", "core2"});
-  args.option("--to", "DIALECT", "the dialect the repairs write (default: the one each reply was read as)")
+  args.option("--to", "DIALECT",
+              "the dialect the repairs write (default: the one each reply was read as; with --llm: the one asked "
+              "for, dlv or clingo, default dlv)")
       .choices({"dlv", "dlv2", "clingo", "core2"});
   args.option("--max-reply-size", "BYTES", "a larger reply is a row 'too-large', not read (suffixes K, M, G)", "1M");
-  addLimitFlags(args, "seconds per reply");
+  addLimitFlags(args, "seconds per reply (not counting the wait for a model's reply)");
   args.positionals("SUITE", "the instructions and their expected sequences", 1);
   if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok)
     return args.exitCode(status, context.out);
   if (args.positional().size() != 1) return args.usageError(context.err, "eval takes exactly one SUITE");
-  if (!args.has("--responses"))
+  const bool asks = args.has("--llm") || args.has("--replay");
+  if (asks && args.has("--responses"))
     return args.usageError(context.err,
-                           "--responses DIR is required (recorded replies; asking a model is not implemented yet)");
+                           "--responses DIR and --llm URL (or --replay FILE) are two sources of replies; give one");
+  if (!asks) {
+    for (const char* flag :
+         {"--model", "--rounds", "--transcript", "--save-responses", "--connect-timeout", "--request-timeout"})
+      if (args.has(flag))
+        return args.usageError(context.err, std::string(flag) + " needs --llm URL (or --replay FILE)");
+    if (!args.has("--responses"))
+      return args.usageError(context.err,
+                             "give the replies: --responses DIR (recorded) or --llm URL --model NAME (asked)");
+  }
+  std::vector<std::string> model_flags = args.values("--model");
+  if (args.has("--llm") && model_flags.empty())
+    return args.usageError(context.err, "--llm needs --model NAME (the model to ask; once per model)");
+  for (std::size_t i = 0; i < model_flags.size(); ++i) {
+    if (std::string problem = modelNameProblem(model_flags[i]); !problem.empty())
+      return args.usageError(context.err, problem);
+    if (std::find(model_flags.begin(), model_flags.begin() + static_cast<long>(i), model_flags[i]) !=
+        model_flags.begin() + static_cast<long>(i))
+      return args.usageError(context.err, "--model '" + model_flags[i] + "' is given twice");
+  }
+  if (asks && args.has("--from"))
+    return args.usageError(context.err,
+                           "--from does not apply to --llm: the dialect of a reply is inferred, and --to says which "
+                           "one is asked for");
+  if (asks && args.has("--to") && args.value("--to") != "dlv" && args.value("--to") != "clingo")
+    return args.usageError(context.err, "--to with --llm is dlv or clingo (the dialects the prompt asks for)");
+  std::optional<LlmClientFlags> client_flags;
+  if (asks) {
+    client_flags = readLlmClientFlags(args, context.err);
+    if (!client_flags) return kExitUsage;
+  }
   auto limits = readLimitFlags(args, context.err);
   if (!limits) return kExitUsage;
   std::size_t jobs = std::max<long>(1, ::sysconf(_SC_NPROCESSORS_ONLN));
@@ -601,11 +729,13 @@ int runEval(const std::vector<std::string>& argv, CommandContext& context) {
   options.max_reply_bytes = max_reply;
 
   const std::string suite_path = args.positional().front();
-  const std::string dir = args.value("--responses");
-  auto fail = [&](const std::string& message) {
-    context.err << "humanav eval: error: " << message << " [io-error]\n";
+  auto fail = [&](const std::string& message, const char* id = "io-error") {
+    context.err << "humanav eval: error: " << message << " [" << id << "]\n";
     return kExitUsage;
   };
+  if (args.has("--llm"))
+    if (std::string why = llm::checkBaseUrl(args.value("--llm")); !why.empty())
+      return fail("--llm '" + llm::redactUrl(args.value("--llm")) + "' is not usable: " + why, "llm-bad-url");
   ReadResult read = suite_path == "-" ? readInputStream(context.in, "<stdin>") : readInputFile(suite_path, "the suite");
   if (!read.ok()) return fail(read.message);
   llm::Suite suite = llm::parseSuite(read.text);
@@ -618,40 +748,136 @@ int runEval(const std::vector<std::string>& argv, CommandContext& context) {
     return kExitUsage;
   }
   std::string error;
-  auto replies = llm::RecordedReplies::open(dir, max_reply, &error);
-  if (!replies) return fail("--responses: " + error);
-  std::vector<std::string> models = replies->models();
-  if (models.empty()) return fail("--responses: '" + dir + "' holds no model directory (DIR/<model>/<id>.md)");
+  std::optional<llm::RecordedReplies> recorded;
+  std::optional<llm::ModelReplies> asked;
+  ReplyOrigin origin;
+  if (!asks) {
+    const std::string dir = args.value("--responses");
+    recorded = llm::RecordedReplies::open(dir, max_reply, &error);
+    if (!recorded) return fail("--responses: " + error);
+    if (recorded->models().empty())
+      return fail("--responses: '" + dir + "' holds no model directory (DIR/<model>/<id>.md)");
+    origin.where = dir;
+  } else {
+    llm::ModelRepliesOptions ask;
+    if (args.has("--llm")) ask.client.base_url = args.value("--llm");
+    ask.client.connect_timeout_seconds = client_flags->connect_timeout_seconds;
+    ask.client.request_timeout_seconds = client_flags->request_timeout_seconds;
+    ask.rounds = client_flags->rounds;
+    ask.target = args.value("--to") == "clingo" ? Dialect::Clingo : Dialect::Dlv;
+    ask.keep_transcript = args.has("--transcript");
+    ask.version = HUMANAV_VERSION;
+    ask.on_network = [](bool waiting) {
+      if (g_worker_results >= 0) (void)writeAll(g_worker_results, waiting ? "!wait\n" : "!work\n");
+    };
+    origin.rounds = ask.rounds;
+    origin.dialect = llm::targetName(ask.target);
+    origin.transcript = args.has("--transcript") ? args.value("--transcript") : "";
+    if (args.has("--replay")) {
+      const std::string path = args.value("--replay");
+      ReadResult transcript = readInputFile(path, "the transcript");
+      if (!transcript.ok()) return fail(transcript.message);
+      asked = llm::ModelReplies::replay(path, std::move(transcript.text), model_flags, std::move(ask), &error);
+      if (!asked) {
+        context.err << error << "\nhumanav eval: the transcript '" << path << "' cannot be replayed\n";
+        return kExitUsage;
+      }
+      if (asked->models().empty()) return fail("--replay: '" + path + "' records no row");
+      origin.kind = "replay";
+      origin.where = path;
+    } else {
+      auto key = llm::apiKeyFromEnvironment();
+      if (!key) return args.usageError(context.err, apiKeyRefused());
+      ask.api_key = std::move(*key);
+      asked.emplace(model_flags, std::move(ask));
+      origin.kind = "llm";
+      origin.where = llm::redactUrl(args.value("--llm"));
+    }
+  }
+  const llm::ReplySource& source = recorded ? static_cast<const llm::ReplySource&>(*recorded) : *asked;
+  std::vector<std::string> models = source.models();
   if (args.has("-o") && args.value("-o") != "-")
     if (auto same = outputIsInput(args.value("-o"), {suite_path})) return fail(*same);
+
+  // --save-responses DIR: one directory per model, named so that it never leaves DIR.
+  namespace fs = std::filesystem;
+  std::map<std::string, fs::path> save_dirs;
+  if (args.has("--save-responses")) {
+    const fs::path dir = args.value("--save-responses");
+    std::map<std::string, std::string> taken;  // directory name -> model
+    for (const auto& model : models) {
+      std::string name = llm::modelDirectoryName(model);
+      if (name.empty()) return fail("--save-responses: the model name '" + model + "' cannot name a directory");
+      if (auto other = taken.find(name); other != taken.end())
+        return fail("--save-responses: the models '" + other->second + "' and '" + model +
+                    "' would share the directory '" + name + "'");
+      taken[name] = model;
+      save_dirs[model] = dir / name;
+    }
+    for (const auto& [model, path] : save_dirs) {  // only once every name is known to be usable
+      std::error_code ec;
+      fs::create_directories(path, ec);
+      if (ec || !fs::is_directory(path))
+        return fail("--save-responses: cannot create '" + path.string() + "'" +
+                    (ec ? ": " + ec.message() : std::string()));
+    }
+  }
+  std::ofstream transcript_file;
+  if (args.has("--transcript")) {
+    transcript_file.open(args.value("--transcript"), std::ios::binary | std::ios::trunc);
+    if (!transcript_file) return fail("cannot write the transcript '" + args.value("--transcript") + "'");
+  }
 
   std::vector<Task> tasks;
   for (const auto& entry : suite.entries)
     for (const auto& model : models) tasks.push_back({&entry, model});
+  std::vector<std::string> save_errors;
+  RowSink sink = [&](std::size_t index, const Json& line) {
+    if (transcript_file.is_open() && line.contains("transcript") && line["transcript"].is_string()) {
+      transcript_file << line["transcript"].get<std::string>();
+      transcript_file.flush();
+    }
+    const Task& task = tasks[index];
+    auto dir = save_dirs.find(task.model);
+    if (dir != save_dirs.end() && line.contains("reply") && line["reply"].is_string() &&
+        line["row"]["status"] == "assessed")
+      if (auto failed =
+              writeFileAtomically((dir->second / (task.entry->id + ".md")).string(), line["reply"].get<std::string>()))
+        save_errors.push_back(*failed);
+  };
   bool terminal = &context.err == &std::cerr && ::isatty(STDERR_FILENO);
   Progress progress(context.err, terminal, tasks.size());
   std::vector<Json> rows;
+  if (origin.kind == "llm") llm::initNetwork();  // before any fork, while this process has one thread
   if (args.has("--no-isolation") || std::getenv("HUMANAV_NO_ISOLATION")) {
-    rows = runInProcess(tasks, *replies, options, progress);
+    rows = runInProcess(tasks, source, options, progress, sink);
   } else {
-    auto pooled = runPool(tasks, *replies, options, *limits, jobs, progress, &error);
+    auto pooled = runPool(tasks, source, options, *limits, jobs, progress, sink, &error);
     if (!pooled) return fail(error);
     rows = std::move(*pooled);
   }
   std::string format = args.value("--format");
   std::string text = format == "csv"    ? renderCsv(rows)
-                     : format == "json" ? renderJson(suite, rows, models, suite_path, dir)
-                                        : renderMarkdown(suite, rows, suite_path, dir);
+                     : format == "json" ? renderJson(suite, rows, models, suite_path, origin)
+                                        : renderMarkdown(suite, rows, suite_path, origin);
   if (args.has("-o") && args.value("-o") != "-") {
     if (auto failed = writeFileAtomically(args.value("-o"), text)) return fail(*failed);
   } else {
     context.out << text;
   }
+  std::size_t llm_errors = static_cast<std::size_t>(
+      std::count_if(rows.begin(), rows.end(), [](const Json& row) { return row["status"] == "llm-error"; }));
+  if (llm_errors > 0)
+    context.err << "humanav eval: " << llm_errors << " of " << rows.size() << " row" << (rows.size() == 1 ? "" : "s")
+                << " got no reply from the model (status llm-error; the table says why)\n";
+  if (transcript_file.is_open() && !transcript_file)
+    return fail("the transcript '" + args.value("--transcript") + "' could not be written");
+  if (!save_errors.empty()) return fail("--save-responses: " + save_errors.front());
   return kExitOk;
 }
 
-const bool registered =
-    registerCommand({"eval", "the paper's experiment: assess recorded LLM replies against a suite", runEval});
+const bool registered = registerCommand(
+    {"eval", "the paper's experiment: assess LLM replies (recorded or asked) against a suite", runEval});
 
 }  // namespace
 }  // namespace humanav::cli

@@ -137,6 +137,7 @@ std::string_view replyStatusName(ReplyText::Status status) {
     case ReplyText::Status::Unreadable: return "unreadable";
     case ReplyText::Status::TooLarge: return "too-large";
     case ReplyText::Status::Ambiguous: return "ambiguous";
+    case ReplyText::Status::LlmError: return "llm-error";
   }
   return "missing";
 }
@@ -220,14 +221,31 @@ ReplyText RecordedReplies::reply(const std::string& model, const SuiteEntry& ent
   return reply;
 }
 
+std::string modelDirectoryName(std::string_view model) {
+  if (model.empty() || model.size() > 200) return {};
+  std::string out;
+  if (model.front() == '.') out += '_';
+  for (char c : model)
+    out += std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-' || c == '+' ? c : '_';
+  return out;
+}
+
+EvalRow ReplySource::row(const SuiteEntry& entry, const std::string& model, const AssessOptions& options) const {
+  return assessRow(entry, model, reply(model, entry), options);
+}
+
 EvalRow evaluate(const SuiteEntry& entry, const std::string& model, const ReplySource& source,
                  const AssessOptions& options) {
+  return source.row(entry, model, options);
+}
+
+EvalRow assessRow(const SuiteEntry& entry, const std::string& model, const ReplyText& reply,
+                  const AssessOptions& options) {
   EvalRow row;
   row.id = entry.id;
   row.model = model;
   row.instruction = entry.instruction;
   row.expected = entry.expected;
-  ReplyText reply = source.reply(model, entry);
   row.file = reply.file;
   if (reply.status != ReplyText::Status::Ok) {
     row.status = std::string(replyStatusName(reply.status));

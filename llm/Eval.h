@@ -41,16 +41,18 @@ Suite parseSuite(std::string_view text);
 
 // One reply as the source found it.
 struct ReplyText {
-  enum class Status : std::uint8_t { Ok, Missing, Unreadable, TooLarge, Ambiguous };
+  enum class Status : std::uint8_t { Ok, Missing, Unreadable, TooLarge, Ambiguous, LlmError };
   Status status = Status::Missing;
   std::string file;  // where it was (or was looked for)
   std::string text;
   std::string message;  // why it is not Ok
 };
-std::string_view replyStatusName(ReplyText::Status status);  // "ok", "missing", "unreadable", ...
+std::string_view replyStatusName(ReplyText::Status status);  // "ok", "missing", ..., "llm-error"
 
-// Where replies come from. Today: recorded replies in a directory. The LLM path (a model asked
-// through llm/'s client, with the repair loop's rounds) is a second source, not written yet.
+struct EvalRow;
+
+// Where replies come from: recorded replies in a directory (RecordedReplies, below), or models asked
+// through llm/'s client with the repair loop's rounds (llm/ModelReplies.h).
 class ReplySource {
  public:
   virtual ~ReplySource() = default;
@@ -58,6 +60,9 @@ class ReplySource {
   virtual ReplyText reply(const std::string& model, const SuiteEntry& entry) const = 0;
   // Where the reply of (model, entry) is, without reading it (for messages and progress).
   virtual std::string locate(const std::string& model, const SuiteEntry& entry) const = 0;
+  // The row of (model, entry). By default reply() assessed (assessRow); a source that assesses as
+  // it goes (the repair loop) gives its own.
+  virtual EvalRow row(const SuiteEntry& entry, const std::string& model, const AssessOptions& options) const;
 };
 
 // DIR/<model>/<id>.md (or .txt, .lp, .dl): every subdirectory of DIR is a model (hidden ones and
@@ -80,19 +85,34 @@ class RecordedReplies : public ReplySource {
 // The extensions a recorded reply may have, in the order they are looked for.
 inline constexpr std::string_view kReplyExtensions[] = {".md", ".txt", ".lp", ".dl"};
 
+// A model's name as a directory name under --save-responses DIR (and so a model of --responses
+// DIR): letters, digits, '.', '_', '-' and '+' are kept, every other byte becomes '_', and a name
+// starting with '.' gets a '_' in front ("../../etc" -> "_.._.._etc", "meta-llama/llama-4" ->
+// "meta-llama_llama-4"): never a path, never "." or "..", never hidden. Empty for an empty name
+// or one longer than 200 bytes (refused).
+std::string modelDirectoryName(std::string_view model);
+
 // One row of the table: the reply of `model` for `entry`, assessed. Rows of replies that could not
-// be read carry their status and no assessment. `rounds` is 0 for recorded replies (the repair
-// loop's rounds, when replies come from a model).
+// be read carry their status and no assessment. `rounds` is 0 for recorded replies; for a model
+// asked through the repair loop, the rounds it ran (1: the first reply was the last).
 struct EvalRow {
   std::string id, model, instruction, expected, file;
   std::string status = "assessed";  // or a ReplyText status, "crashed", "timed-out", "bad-suite-row"
   std::string message;
   int rounds = 0;
   std::optional<Assessment> assessment;
+  // Not part of the row's JSON: the text that was assessed (a model's last reply, for
+  // --save-responses) and the transcript lines of the row's exchanges (JSON lines; may be empty).
+  std::string reply;
+  std::string transcript;
 };
 
+// source.row(entry, model, options).
 EvalRow evaluate(const SuiteEntry& entry, const std::string& model, const ReplySource& source,
                  const AssessOptions& options);
+// The row of a reply that `source` found (or did not find): assessed when it is Ok.
+EvalRow assessRow(const SuiteEntry& entry, const std::string& model, const ReplyText& reply,
+                  const AssessOptions& options);
 
 // One row as JSON (what `eval --format json` prints per row, and what eval's workers send):
 // {"id", "model", "instruction", "expected", "file", "status", "message", "rounds",

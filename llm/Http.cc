@@ -122,6 +122,8 @@ void globalInit() {
 
 }  // namespace
 
+void initNetwork() { globalInit(); }
+
 std::string_view transportErrorName(TransportError error) {
   for (const auto& [e, name] : kTransportNames)
     if (e == error) return name;

@@ -65,6 +65,12 @@ class CurlTransport : public Transport {
   HttpResponse post(const HttpRequest& request) override;
 };
 
+// libcurl's global initialisation (curl_global_init), once per process; post() does it too. It is
+// not thread-safe: call it while the process has one thread, and before fork() when the children
+// will use the network (they inherit it; each post() has its own handle, so no connection is ever
+// shared across a fork).
+void initNetwork();
+
 // The scheme check done before any request: "" when `url` is an http:// or https:// URL with a
 // host, else why not (for [llm-bad-url]).
 std::string checkBaseUrl(std::string_view url);

@@ -142,7 +142,20 @@ void TranscriptWriter::result(const OrderedJson& fields) {
 
 std::optional<ReplayTransport> ReplayTransport::load(FileId file, SourceManager& sources,
                                                      DiagnosticEngine& diagnostics) {
-  ReplayTransport replay(file, diagnostics);
+  auto replays = parse(file, sources, diagnostics, /*split=*/false);
+  if (!replays) return std::nullopt;
+  return std::move(replays->front());
+}
+
+std::optional<std::vector<ReplayTransport>> ReplayTransport::loadSessions(FileId file, SourceManager& sources,
+                                                                          DiagnosticEngine& diagnostics) {
+  return parse(file, sources, diagnostics, /*split=*/true);
+}
+
+std::optional<std::vector<ReplayTransport>> ReplayTransport::parse(FileId file, SourceManager& sources,
+                                                                   DiagnosticEngine& diagnostics, bool split) {
+  std::vector<ReplayTransport> replays;
+  replays.push_back(ReplayTransport(file, diagnostics));
   std::string_view text = sources.text(file);
   bool ok = true;
   std::uint32_t line_number = 0;
@@ -174,7 +187,9 @@ std::optional<ReplayTransport> ReplayTransport::load(FileId file, SourceManager&
         bad("transcript format " + record["format"].dump() + ", expected " + std::to_string(kTranscriptFormat));
         continue;
       }
-      replay.session_ = record;
+      if (split && (!replays.back().session_.is_null() || !replays.back().exchanges_.empty()))
+        replays.push_back(ReplayTransport(file, diagnostics));
+      replays.back().session_ = record;
       continue;
     }
     if (type == "result") continue;
@@ -223,10 +238,11 @@ std::optional<ReplayTransport> ReplayTransport::load(FileId file, SourceManager&
     } else if (response.contains("body") && response["body"].is_string()) {
       r.body = response["body"].get<std::string>();
     }
-    replay.exchanges_.push_back(std::move(exchange));
+    replays.back().exchanges_.push_back(std::move(exchange));
   }
   if (!ok) return std::nullopt;
-  return replay;
+  if (split && replays.front().session_.is_null() && replays.front().exchanges_.empty()) replays.erase(replays.begin());
+  return replays;
 }
 
 HttpResponse ReplayTransport::post(const HttpRequest& request) {

@@ -65,7 +65,14 @@ class ReplayTransport : public Transport {
   // Reads the transcript buffer `file`; a line that is not a transcript record is reported
   // ([llm-transcript-invalid], at its line) and gives nullopt.
   static std::optional<ReplayTransport> load(FileId file, SourceManager& sources, DiagnosticEngine& diagnostics);
+  // The same, split at each session record: one replay per session (eval's transcript holds one
+  // session per row). Exchanges before the first session record are a replay without a session.
+  static std::optional<std::vector<ReplayTransport>> loadSessions(FileId file, SourceManager& sources,
+                                                                  DiagnosticEngine& diagnostics);
   HttpResponse post(const HttpRequest& request) override;
+  // Where [llm-replay-mismatch] and [llm-replay-exhausted] go from now on (the engine must read the
+  // same SourceManager as the one the transcript was loaded into).
+  void reportTo(DiagnosticEngine& diagnostics) { diagnostics_ = &diagnostics; }
   // The session record's fields (empty when the transcript has none).
   const nlohmann::json& session() const { return session_; }
   std::size_t remaining() const { return exchanges_.size() - next_; }
@@ -73,6 +80,8 @@ class ReplayTransport : public Transport {
 
  private:
   ReplayTransport(FileId file, DiagnosticEngine& diagnostics) : file_(file), diagnostics_(&diagnostics) {}
+  static std::optional<std::vector<ReplayTransport>> parse(FileId file, SourceManager& sources,
+                                                           DiagnosticEngine& diagnostics, bool split);
   FileId file_;
   DiagnosticEngine* diagnostics_;
   nlohmann::json session_;

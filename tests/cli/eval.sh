@@ -183,7 +183,7 @@ expect_contains "$WORK/err" "is not a directory"
 expect_exit 2 "$HUMANAV" eval "$SUITE" --responses "$WORK/nowhere"
 expect_contains "$WORK/err" "does not exist"
 expect_exit 2 "$HUMANAV" eval "$SUITE"
-expect_contains "$WORK/err" "--responses DIR is required"
+expect_contains "$WORK/err" "give the replies: --responses DIR (recorded) or --llm URL --model NAME"
 # A suite with a broken line: every broken line named, nothing evaluated.
 printf 'ID0\tturn left\tleft\nthis line has no tab\nID2\tturn right\tsideways\n' >"$WORK/broken.tsv"
 expect_exit 2 "$HUMANAV" eval "$WORK/broken.tsv" --responses "$REPLIES"
@@ -202,9 +202,10 @@ expect_contains "$WORK/err" "holds no model directory"
 cp "$SUITE" "$WORK/s.tsv"
 expect_exit 2 "$HUMANAV" eval "$WORK/s.tsv" --responses "$REPLIES" -o "$WORK/s.tsv"
 cmp -s "$SUITE" "$WORK/s.tsv" || fail "-o over the suite changed it"
-# --help says that only recorded replies exist.
+# --help names both sources (asking models: tests/llm/run_llm_tests.py, the eval_* cases).
 expect_exit 0 "$HUMANAV" eval --help
-expect_contains "$WORK/out" "not"
-expect_contains "$WORK/out" "implemented for eval yet"
+expect_contains "$WORK/out" "--responses DIR"
+expect_contains "$WORK/out" "--llm URL --model NAME"
+expect_contains "$WORK/out" "--save-responses DIR"
 
 finish

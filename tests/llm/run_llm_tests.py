@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""`humanav translate --llm` end to end, over real sockets, with no network.
+"""`humanav translate --llm` and `humanav eval --llm` end to end, over real sockets, with no network.
 
 Usage: run_llm_tests.py HUMANAV [CASE...]        run the cases (default: all)
        run_llm_tests.py HUMANAV --list           print the case names (one ctest case each)
@@ -17,6 +17,7 @@ import http.server
 import json
 import os
 import pathlib
+import re
 import shutil
 import socket
 import subprocess
@@ -125,7 +126,7 @@ def make_handler(script):
 
 class Server:
     def __init__(self, steps):
-        self.script = Script(steps)
+        self.script = steps if isinstance(steps, Script) else Script(steps)
         self.httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), make_handler(self.script))
         self.httpd.daemon_threads = True
         self.thread = threading.Thread(target=self.httpd.serve_forever, daemon=True)
@@ -569,6 +570,287 @@ def case_usage():
         check(result.returncode == 2 and text in result.err, f"usage error for {args}", result)
 
 
+# ---------------------------------------------------------------- eval --llm
+
+DATA = HERE.parent / "data"
+EVAL_SUITE = ("# two of the paper's instructions (tests/data/paper-suite.tsv)\n"
+              "ID0\tGo straight at the first junction, then turn right.\tstraight,right\n"
+              f"ID1\t{ID1}\tleft,straight,right\n")
+EVAL_IDS = {"ID0": "Go straight at the first junction, then turn right.", "ID1": ID1}
+
+
+class RoutedScript(Script):
+    """Answers by (model, instruction id): eval's rows run in parallel, in no fixed order. `routes`
+    maps (model, id) to a list of steps (one per request of that row; the last repeats)."""
+
+    def __init__(self, routes):
+        super().__init__([])
+        self.routes = routes
+        self.seen = {}
+
+    def next(self, headers, body):
+        with self.lock:
+            self.requests.append((headers, body))
+            doc = json.loads(body)
+            prompt = doc["messages"][1]["content"]
+            ids = [i for i, text in EVAL_IDS.items() if text in prompt]
+            key = (doc["model"], ids[0] if len(ids) == 1 else "?")
+            n = self.seen.get(key, 0)
+            self.seen[key] = n + 1
+            steps = self.routes.get(key, [("status", 404, b'{"error":{"message":"no route in the test"}}')])
+            return steps[min(n, len(steps) - 1)]
+
+
+def eval_run(args, env=None, timeout=120):
+    result = subprocess.run([HUMANAV, "eval", *args], capture_output=True, env=environment(env), timeout=timeout)
+    result.out = result.stdout.decode("utf-8", "replace")
+    result.err = result.stderr.decode("utf-8", "replace")
+    common(result)
+    return result
+
+
+def eval_json(args, env=None):
+    result = eval_run([*args, "--format", "json"], env=env)
+    doc = None
+    if result.returncode == 0:
+        try:
+            doc = json.loads(result.out)
+        except json.JSONDecodeError:
+            check(False, "standard output is not JSON", result)
+    return result, doc
+
+
+def fixture(model, name):
+    """A reply of tests/data/replies (written for tests) as a step."""
+    return ("content", (DATA / "replies" / model / name).read_text())
+
+
+def rows_of(doc):
+    return {(r["model"], r["id"]): r for r in doc["rows"]}
+
+
+TABLE_COLUMNS = ("id", "model", "status", "syntax", "semantic", "verdict", "lines", "syntax_repaired",
+                 "semantic_repaired", "verdict_repaired", "lines_repaired", "changes", "diagnostics",
+                 "diagnostics_repaired")
+
+
+def table_of(csv_text):
+    import csv
+    import io
+    return [tuple(row[c] for c in TABLE_COLUMNS) for row in csv.DictReader(io.StringIO(csv_text))]
+
+
+TWO_MODELS = {
+    ("model-a", "ID0"): [fixture("fixture-good", "ID0.md")],
+    ("model-a", "ID1"): [("reply", "good-listing1.md")],
+    ("model-b", "ID0"): [fixture("fixture-fixable", "ID0.md")],  # a missing period: humanav repairs it
+    ("model-b", "ID1"): [("reply", "ordering-reversed.md"), ("reply", "good-listing1.md")],  # round 2
+}
+
+
+def case_eval_two_models():
+    """Two models, every row verified; the conversation is translate --llm's; --save-responses then
+    --responses gives the same table; --transcript then --replay gives it with no server."""
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = pathlib.Path(tmp)
+        suite = tmp / "suite.tsv"
+        suite.write_text(EVAL_SUITE)
+        saved, transcript = tmp / "saved", tmp / "eval.jsonl"
+        with Server(RoutedScript(TWO_MODELS)) as server:
+            result, doc = eval_json([str(suite), "--llm", server.url, "--model", "model-b", "--model", "model-a",
+                                     "--save-responses", str(saved), "--transcript", str(transcript), "--jobs", "2"])
+            check(result.returncode == 0, "exit status", result)
+            check(result.err == "", "standard error is empty (piped, no failed row)", result)
+            check(doc["source"] == "llm" and doc["models"] == ["model-a", "model-b"], "source and models", result)
+            check(doc["llm"]["url"] == server.url and doc["llm"]["rounds"] == 3, "the llm block", result)
+            rows = rows_of(doc)
+            check([(r["model"], r["id"]) for r in doc["rows"]] ==
+                  [("model-a", "ID0"), ("model-b", "ID0"), ("model-a", "ID1"), ("model-b", "ID1")], "row order")
+            for key, row in rows.items():
+                check(row["status"] == "assessed" and row["after"]["semantic_correct"], f"{key} verified", result)
+            check(rows[("model-a", "ID0")]["before"]["semantic_correct"] and rows[("model-a", "ID0")]["rounds"] == 1,
+                  "model-a ID0: correct as written, 1 round", result)
+            fixed = rows[("model-b", "ID0")]
+            check(not fixed["before"]["syntax_valid"] and fixed["after"]["syntax_valid"] and fixed["rounds"] == 1,
+                  "model-b ID0: repaired by humanav in round 1", result)
+            check("missing-period" in fixed["before"]["diagnostics"], "the diagnostic of the repaired row", result)
+            check(rows[("model-b", "ID1")]["rounds"] == 2, "model-b ID1: correct in round 2", result)
+            check(len(server.requests) == 5, f"5 requests, not {len(server.requests)}")
+            for headers, _ in server.requests:
+                auth = {k.lower(): v for k, v in headers.items()}.get("authorization")
+                check(auth == "Bearer " + KEY, "every request carries the key")
+            eval_bodies = [json.loads(b) for _, b in server.requests]
+        # The same question as translate --llm asks it (same prompt, model, temperature).
+        with Server([("reply", "good-listing1.md")]) as server:
+            run([ID1, "--llm", server.url, "--model", "model-a"])
+            translate_body = server.body(0)
+        check(translate_body in eval_bodies, "eval's request for ID1 is translate --llm's")
+        # The md table: where the replies came from, and the rounds (model-b's ID1: round 2).
+        md = eval_run([str(suite), "--replay", str(transcript)])
+        check(md.returncode == 0 and f"replies replayed from {transcript} (prompt v1, dlv, up to 3 rounds)" in md.out,
+              "the md header", md)
+        check(re.search(r"\| model-b \| ✓ \| ✓ \| \d+ \| ✓ \| ✓ \| \d+ \| 2 \| — \|", md.out), "the md row", md)
+        # Saved replies, one file per row, re-assessed offline: the same table.
+        check(sorted(str(p.relative_to(saved)) for p in saved.rglob("*.md")) ==
+              ["model-a/ID0.md", "model-a/ID1.md", "model-b/ID0.md", "model-b/ID1.md"], "the saved files")
+        check((saved / "model-b" / "ID1.md").read_text() == reply_text("good-listing1.md"), "the last reply saved")
+        live = eval_run([str(suite), "--replay", str(transcript), "--format", "csv"])
+        check(live.returncode == 0, "--replay with no server", live)
+        offline = eval_run([str(suite), "--responses", str(saved), "--to", "dlv", "--format", "csv"])
+        check(offline.returncode == 0, "--responses of the saved replies", offline)
+        check(table_of(live.out) == table_of(offline.out), "--responses gives the table of the live run:\n"
+              + live.out + "\n" + offline.out)
+        text = transcript.read_text()
+        check(KEY not in text, "the key is in the transcript")
+        sessions = [json.loads(l) for l in text.splitlines() if json.loads(l)["type"] == "session"]
+        check(sorted((r["model"], r["id"]) for r in sessions) == sorted(TWO_MODELS), "one session per row")
+        # The replay gives the JSON rows of the live run (with its rounds).
+        replayed, again = eval_json([str(suite), "--replay", str(transcript)])
+        check(replayed.returncode == 0 and again["source"] == "replay", "replay", replayed)
+        for key, row in rows_of(again).items():
+            for field in ("status", "rounds", "before", "after"):
+                check(row[field] == rows[key][field], f"the replay's {key} {field}", replayed)
+        # One model of the transcript; and a model it does not hold is a row that says so.
+        one = eval_run([str(suite), "--replay", str(transcript), "--model", "model-a", "--model", "model-c",
+                        "--format", "csv"])
+        check(one.returncode == 0 and "ID0,model-c,llm-error," in one.out, "an unrecorded model", one)
+        check("records no exchange for model 'model-c'" in one.out and "llm-replay-exhausted" in one.out,
+              "the message", one)
+        check("1 of" not in one.err and "2 of 4 rows got no reply" in one.err, "the note on stderr", one)
+        # A transcript of translate is not one of eval.
+        single = tmp / "translate.jsonl"
+        with Server([("reply", "good-listing1.md")]) as server:
+            run([ID1, "--llm", server.url, "--model", "model-a", "--transcript", str(single)])
+        wrong = eval_run([str(suite), "--replay", str(single)])
+        check(wrong.returncode == 2 and "not a transcript of eval" in wrong.err, "translate's transcript", wrong)
+
+
+def case_eval_retry_429():
+    with tempfile.TemporaryDirectory() as tmp:
+        suite = pathlib.Path(tmp) / "suite.tsv"
+        suite.write_text(EVAL_SUITE)
+        transcript = pathlib.Path(tmp) / "t.jsonl"
+        routes = {("m", "ID1"): [("status", 429, b'{"error":{"message":"rate limited"}}', {"Retry-After": "1"}),
+                                 ("reply", "good-listing1.md")],
+                  ("m", "ID0"): [fixture("fixture-good", "ID0.md")]}
+        with Server(RoutedScript(routes)) as server:
+            result, doc = eval_json([str(suite), "--llm", server.url, "--model", "m", "--transcript", str(transcript)])
+            check(result.returncode == 0, "exit status", result)
+            check(all(r["status"] == "assessed" and r["after"]["semantic_correct"] for r in doc["rows"]), "rows", result)
+            check(len(server.requests) == 3, "the 429 was retried once")
+        exchanges = [json.loads(l) for l in transcript.read_text().splitlines() if '"exchange"' in l]
+        id1 = [e["response"]["status"] for e in exchanges if ID1 in e["request"]["body"]["messages"][1]["content"]]
+        check(id1 == [429, 200], f"the transcript records the 429 and its retry: {id1}")
+        check(all(e["response"]["retry_after"] == 1 for e in exchanges if e["response"]["status"] == 429),
+              "Retry-After recorded")
+
+
+def case_eval_failures():
+    """Each failure is its row, with the reason; the other rows go on; exit 0 with a note."""
+    with tempfile.TemporaryDirectory() as tmp:
+        suite = pathlib.Path(tmp) / "suite.tsv"
+        suite.write_text(EVAL_SUITE)
+        routes = {
+            ("good", "ID1"): [("reply", "good-listing1.md")],
+            ("good", "ID0"): [fixture("fixture-good", "ID0.md")],
+            ("auth", "ID1"): [("status", 401, b'{"error":{"message":"invalid api key"}}')],
+            ("e500", "ID1"): [("status", 500, b"boom")],
+            ("drop", "ID1"): [("drop",)],
+            ("cut", "ID1"): [("raw", TRUNCATED)],
+            ("empty", "ID1"): [("content", "", "length")],
+        }
+        for model in ("auth", "e500", "drop", "cut", "empty"):
+            routes[(model, "ID0")] = [fixture("fixture-good", "ID0.md")]
+        models = [a for m in ("good", "auth", "e500", "drop", "cut", "empty") for a in ("--model", m)]
+        with Server(RoutedScript(routes)) as server:
+            result, doc = eval_json([str(suite), "--llm", server.url, *models, "--jobs", "6"])
+        check(result.returncode == 0, "exit 0: the table was written", result)
+        check("5 of 12 rows got no reply from the model" in result.err, "the note on stderr", result)
+        rows = rows_of(doc)
+        for model in ("good", "auth", "e500", "drop", "cut", "empty"):
+            check(rows[(model, "ID0")]["status"] == "assessed", f"{model} ID0 goes on", result)
+        check(rows[("good", "ID1")]["status"] == "assessed", "good ID1", result)
+        for model, text in (("auth", "[llm-auth-failed]"), ("e500", "HTTP 500 Internal Server Error (after 4 attempts)"),
+                            ("drop", "[llm-connection-failed]"), ("cut", "[llm-bad-response]"),
+                            ("empty", "[llm-empty-reply]")):
+            row = rows[(model, "ID1")]
+            check(row["status"] == "llm-error" and row["before"] is None, f"{model}: llm-error", result)
+            check(text in row["message"] and row["message"].startswith("round 1: "), f"{model}: {row['message']}",
+                  result)
+        summary = {s["model"]: s for s in doc["summary"]}
+        check(summary["auth"]["unavailable"] == 1 and summary["good"]["unavailable"] == 0, "the summary", result)
+        # Nothing listens: every row says so.
+        refused = eval_run([str(suite), "--llm", f"http://127.0.0.1:{closed_port()}/v1", "--model", "m",
+                            "--format", "csv"])
+        check(refused.returncode == 0 and refused.out.count(",llm-error,") == 2, "refused rows", refused)
+        check("refused the connection" in refused.out and "[llm-connection-failed]" in refused.out, "why", refused)
+
+
+def case_eval_time_limit_waits():
+    """--time-limit covers the checking, not the wait for the model's reply."""
+    with tempfile.TemporaryDirectory() as tmp:
+        suite = pathlib.Path(tmp) / "suite.tsv"
+        suite.write_text(f"ID1\t{ID1}\tleft,straight,right\n")
+        with Server([("slow", 3, "good-listing1.md")]) as server:
+            result = eval_run([str(suite), "--llm", server.url, "--model", "m", "--time-limit", "1",
+                               "--format", "csv"])
+        check(result.returncode == 0 and "ID1,m,assessed,1,1,correct," in result.out, "not timed out", result)
+
+
+def case_eval_hostile_model_names():
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = pathlib.Path(tmp)
+        suite = tmp / "suite.tsv"
+        suite.write_text(f"ID1\t{ID1}\tleft,straight,right\n")
+        saved = tmp / "deep" / "saved"
+        names = ["../../etc", "a/b", ".hidden", "..", "/abs", "ok"]
+        with Server([("reply", "good-listing1.md")]) as server:
+            result = eval_run([str(suite), "--llm", server.url, *[a for n in names for a in ("--model", n)],
+                               "--save-responses", str(saved), "--format", "csv"])
+            check(result.returncode == 0, "exit status", result)
+            check({json.loads(b)["model"] for _, b in server.requests} == set(names), "the names are sent as given")
+        check(result.out.count(",assessed,") == len(names), "every row assessed", result)
+        found = sorted(str(p.relative_to(tmp)) for p in tmp.rglob("*") if p.is_file() and p != suite)
+        check(found == sorted(f"deep/saved/{d}/ID1.md" for d in ("_.._.._etc", "a_b", "_.hidden", "_..", "_abs",
+                                                                  "ok")), f"files only inside DIR: {found}")
+        offline = eval_run([str(suite), "--responses", str(saved), "--format", "csv"])
+        check(offline.returncode == 0 and offline.out.count(",assessed,") == len(names), "re-assessed", offline)
+        for bad, text in ((["--model", "a/b", "--model", "a_b"], "would share the directory"),
+                          (["--model", "x\ny"], "control character"),
+                          (["--model", ""], "--model needs a name"),
+                          (["--model", "x" * 201], "at most 200 bytes"),
+                          (["--model", "m", "--model", "m"], "given twice")):
+            refused = eval_run([str(suite), "--llm", "http://127.0.0.1:9/v1", *bad, "--save-responses",
+                                str(tmp / "other")])
+            check(refused.returncode == 2 and text in refused.err, f"{bad!r} refused", refused)
+        check(not (tmp / "other").exists() or not any((tmp / "other").iterdir()), "nothing saved for a refused run")
+
+
+def case_eval_usage():
+    with tempfile.TemporaryDirectory() as tmp:
+        suite = pathlib.Path(tmp) / "suite.tsv"
+        suite.write_text(EVAL_SUITE)
+        url = "http://127.0.0.1:9/v1"
+        for args, text in (
+                (["--llm", url, "--model", "m", "--responses", str(DATA / "replies")], "two sources of replies"),
+                (["--replay", str(suite), "--responses", str(DATA / "replies")], "two sources of replies"),
+                (["--llm", url], "--llm needs --model NAME"),
+                (["--responses", str(DATA / "replies"), "--model", "m"], "--model needs --llm URL"),
+                (["--responses", str(DATA / "replies"), "--save-responses", tmp], "--save-responses needs --llm"),
+                (["--responses", str(DATA / "replies"), "--rounds", "2"], "--rounds needs --llm"),
+                (["--llm", url, "--model", "m", "--rounds", "0"], "--rounds needs a number from 1 to 20"),
+                (["--llm", url, "--model", "m", "--to", "dlv2"], "dlv or clingo"),
+                (["--llm", url, "--model", "m", "--from", "dlv"], "--from does not apply"),
+                (["--llm", "ftp://127.0.0.1/v1", "--model", "m"], "[llm-bad-url]"),
+                (["--llm", url, "--model", "m", "--transcript", tmp], "is a directory"),
+                (["--replay", str(suite)], "not a transcript record")):
+            result = eval_run([str(suite), *args])
+            check(result.returncode == 2 and text in result.err, f"usage error for {args}", result)
+        key = eval_run([str(suite), "--llm", url, "--model", "m"], env={"HUMANAV_LLM_API_KEY": "sk-a\nX: 1"})
+        check(key.returncode == 2 and "holds a space or a control character" in key.err and "sk-a" not in key.err,
+              "a key with a line break", key)
+
+
 # A body that is exactly its Content-Length long, but whose JSON stops in the middle.
 CUT = b'{"choices":[{"message":{"content":"tur'
 TRUNCATED = b"HTTP/1.1 200 OK\r\nContent-Type: application/json\r\nContent-Length: %d\r\n\r\n%s" % (len(CUT), CUT)
@@ -626,6 +908,12 @@ CASES = {
     "key_with_line_break": case_key_with_line_break,
     "redirect_not_followed": case_redirect_not_followed,
     "usage": case_usage,
+    "eval_two_models": case_eval_two_models,
+    "eval_retry_429": case_eval_retry_429,
+    "eval_failures": case_eval_failures,
+    "eval_time_limit_waits": case_eval_time_limit_waits,
+    "eval_hostile_model_names": case_eval_hostile_model_names,
+    "eval_usage": case_eval_usage,
 }
 
 

@@ -50,6 +50,21 @@ TEST(Suite, BrokenLinesAreNamedWithTheirNumbers) {
   EXPECT_EQ(suite.entries.size(), 1u);
 }
 
+TEST(ModelDirectoryName, NeverAPathNeverHidden) {
+  EXPECT_EQ(modelDirectoryName("gpt-4o"), "gpt-4o");
+  EXPECT_EQ(modelDirectoryName("meta-llama/llama-4-scout"), "meta-llama_llama-4-scout");
+  EXPECT_EQ(modelDirectoryName("../../etc"), "_.._.._etc");
+  EXPECT_EQ(modelDirectoryName(".."), "_..");
+  EXPECT_EQ(modelDirectoryName("."), "_.");
+  EXPECT_EQ(modelDirectoryName(".hidden"), "_.hidden");
+  EXPECT_EQ(modelDirectoryName("/abs"), "_abs");
+  EXPECT_EQ(modelDirectoryName("a\\b\nc d"), "a_b_c_d");
+  EXPECT_EQ(modelDirectoryName("qwen2.5:7b"), "qwen2.5_7b");
+  EXPECT_EQ(modelDirectoryName(""), "");
+  EXPECT_EQ(modelDirectoryName(std::string(201, 'x')), "");
+  EXPECT_EQ(modelDirectoryName(std::string(200, 'x')), std::string(200, 'x'));
+}
+
 TEST(Suite, CrlfEmptyAndBinary) {
   Suite crlf = parseSuite("ID0\tturn left\tleft\r\n");
   ASSERT_EQ(crlf.entries.size(), 1u);

@@ -137,6 +137,47 @@ TEST(Transcript, ReplayRefusesAnotherModel) {
   EXPECT_THAT(run.diagnostics()[0].message, HasSubstr("\"model\" was \"test-model\", now \"other-model\""));
 }
 
+TEST(Transcript, LoadSessionsSplitsAtEachSessionRecord) {
+  // eval's transcript: one session per row, each followed by its exchanges.
+  const std::string exchange = R"({"type":"exchange","round":1,"attempt":1,"request":{"url":"u","body":{"n":N}},)"
+                               R"("response":{"status":200,"body":"b"}})";
+  auto numbered = [&](int n) {
+    std::string line = exchange;
+    line.replace(line.find("N"), 1, std::to_string(n));
+    return line + "\n";
+  };
+  std::string text = R"({"type":"session","model":"a","id":"ID0"})"
+                     "\n" +
+                     numbered(1) + numbered(2) +
+                     R"({"type":"result"})"
+                     "\n"
+                     R"({"type":"session","model":"b","id":"ID0"})"
+                     "\n" +
+                     numbered(3);
+  Harness run;
+  FileId file = run.sources.addBuffer("eval.jsonl", text);
+  auto sessions = ReplayTransport::loadSessions(file, run.sources, run.engine);
+  ASSERT_TRUE(sessions);
+  ASSERT_EQ(sessions->size(), 2u);
+  EXPECT_EQ((*sessions)[0].session()["model"], "a");
+  EXPECT_EQ((*sessions)[0].size(), 2u);
+  EXPECT_EQ((*sessions)[1].session()["model"], "b");
+  EXPECT_EQ((*sessions)[1].size(), 1u);
+  // load() keeps translate's reading: every exchange, the last session record.
+  auto whole = ReplayTransport::load(file, run.sources, run.engine);
+  ASSERT_TRUE(whole);
+  EXPECT_EQ(whole->size(), 3u);
+  EXPECT_EQ(whole->session()["model"], "b");
+  // Exchanges before the first session record are a replay of their own, without a session.
+  FileId headless = run.sources.addBuffer("headless.jsonl", numbered(1) + R"({"type":"session","model":"a","id":"I"})"
+                                                                          "\n");
+  auto split = ReplayTransport::loadSessions(headless, run.sources, run.engine);
+  ASSERT_TRUE(split);
+  ASSERT_EQ(split->size(), 2u);
+  EXPECT_TRUE((*split)[0].session().is_null());
+  EXPECT_TRUE(run.diagnostics().empty());
+}
+
 TEST(Transcript, ReplaysTransportErrorsAndBinaryBodies) {
   std::string transcript;
   {

@@ -1,0 +1,79 @@
+#include "llm/Ask.h"
+
+#include <algorithm>
+#include <cstdlib>
+
+#include "kb/KnowledgeBase.h"
+#include "kb/Schema.h"
+#include "llm/Http.h"
+#include "llm/Prompt.h"
+
+namespace humanav::llm {
+
+std::optional<std::string> apiKeyFromEnvironment() {
+  std::string key;
+  if (const char* value = std::getenv(kApiKeyVariable)) key = value;
+  if (std::any_of(key.begin(), key.end(), [](unsigned char c) { return c <= 0x20 || c == 0x7F; })) return std::nullopt;
+  return key;
+}
+
+ClientOptions askClientOptions(const AskSettings& settings, std::string api_key, const nlohmann::json* replay_session) {
+  ClientOptions options;
+  options.base_url = !settings.base_url.empty() ? settings.base_url
+                     : replay_session && replay_session->contains("url") && (*replay_session)["url"].is_string()
+                         ? (*replay_session)["url"].get<std::string>()
+                         : "http://replay.invalid/v1";
+  options.model = settings.model;
+  if (!replay_session) options.api_key = std::move(api_key);
+  options.connect_timeout_seconds = settings.connect_timeout_seconds;
+  options.request_timeout_seconds = settings.request_timeout_seconds;
+  if (replay_session) {
+    options.sleep = [](double) {};  // nothing to wait for
+    if (replay_session->contains("key_sent") && (*replay_session)["key_sent"].is_boolean())
+      options.key_sent = (*replay_session)["key_sent"].get<bool>();
+  }
+  return options;
+}
+
+int questionHorizon(const Question& question) {
+  return std::max<int>(1, static_cast<int>(question.expected.steps.size()));
+}
+
+std::vector<ChatMessage> questionMessages(const Question& question) {
+  PromptInput prompt;
+  prompt.handbook = kb::handbookText();
+  prompt.schema = &kb::Schema::builtin();
+  prompt.target = question.target;
+  prompt.instruction = question.instruction;
+  prompt.horizon = questionHorizon(question);
+  return initialMessages(prompt);
+}
+
+LoopOptions questionLoopOptions(const Question& question) {
+  LoopOptions loop;
+  loop.rounds = question.rounds;
+  loop.target = question.target;
+  loop.assess.horizon = questionHorizon(question);
+  loop.assess.scenario = question.scenario;
+  loop.assess.max_reply_bytes = question.max_reply_bytes;
+  return loop;
+}
+
+std::string targetName(Dialect target) { return target == Dialect::Clingo ? "clingo" : "dlv"; }
+
+nlohmann::ordered_json sessionFields(const std::string& version, const ClientOptions& client, const Question& question,
+                                     const nlohmann::ordered_json& extra) {
+  nlohmann::ordered_json fields = {{"humanav", version},
+                                   {"prompt", std::string(kPromptVersion)},
+                                   {"model", client.model},
+                                   {"url", redactUrl(client.base_url)},
+                                   {"key_sent", client.key_sent.value_or(!client.api_key.empty())},
+                                   {"instruction", question.instruction},
+                                   {"expected", ir::formatManeuverSequence(question.expected)},
+                                   {"dialect", targetName(question.target)},
+                                   {"rounds", question.rounds}};
+  for (const auto& [key, value] : extra.items()) fields[key] = value;
+  return fields;
+}
+
+}  // namespace humanav::llm
