@@ -69,6 +69,33 @@ Json stepsToJson(const ir::ManeuverSequence& sequence) {
   return steps;
 }
 
+Json translateResult(const std::string& instruction, const ir::ManeuverSequence& sequence, Dialect target,
+                     Json constraints, const std::string& source, Json verdict) {
+  Json j;
+  j["instruction"] = instruction;
+  j["maneuvers"] = ir::formatManeuverSequence(sequence);
+  j["steps"] = stepsToJson(sequence);
+  j["dialect"] = llm::targetName(target);
+  j["constraints"] = std::move(constraints);
+  j["source"] = source;
+  j["verdict"] = std::move(verdict);
+  return j;
+}
+
+int writeTranslateOutput(const ArgParser& args, CommandContext& context, const std::string& out) {
+  if (!args.has("-o")) {
+    context.out << out;
+    return kExitOk;
+  }
+  std::ofstream file(args.value("-o"), std::ios::binary);
+  file << out;
+  if (!file) {
+    context.err << "humanav translate: cannot write '" << args.value("-o") << "'\n";
+    return kExitUsage;
+  }
+  return kExitOk;
+}
+
 void addLlmFlags(ArgParser& args) {
   args.option("--llm", "URL", "ask the model at this OpenAI-compatible base URL (https://.../v1) instead");
   args.option("--model", "NAME", "the model to ask (with --llm or --replay)");
@@ -273,14 +300,8 @@ int runTranslateLlm(const ArgParser& args, CommandContext& context) {
   llm::LoopResult result =
       llm::runRepairLoop(client, llm::questionMessages(question), *expected, loop, session.diagnostics());
 
-  Json j;
-  j["instruction"] = instruction;
-  j["maneuvers"] = expected_text;
-  j["steps"] = stepsToJson(*expected);
-  j["dialect"] = target == Dialect::Clingo ? "clingo" : "dlv";
-  j["constraints"] = result.correct ? Json(result.constraints) : Json(nullptr);
-  j["source"] = "llm";
-  j["verdict"] = result.verdict;
+  Json j = translateResult(instruction, *expected, target, result.correct ? Json(result.constraints) : Json(nullptr),
+                           "llm", result.verdict);
   j["expected_from"] = args.has("--expect") ? "expect" : "instruction";
   j["model"] = client_options.model;
   j["url"] = args.has("--llm") ? Json(shown_url) : Json(nullptr);
@@ -311,16 +332,7 @@ int runTranslateLlm(const ArgParser& args, CommandContext& context) {
       out += "% not correct: " + (result.reason.empty() ? result.verdict : result.reason) + "\n";
     }
   }
-  if (args.has("-o")) {
-    std::ofstream file(args.value("-o"), std::ios::binary);
-    file << out;
-    if (!file) {
-      context.err << "humanav translate: cannot write '" << args.value("-o") << "'\n";
-      return kExitUsage;
-    }
-  } else {
-    context.out << out;
-  }
+  if (int written = writeTranslateOutput(args, context, out); written != kExitOk) return written;
   if (transcript_file.is_open() && !transcript_file) {
     context.err << "humanav translate: the transcript '" << args.value("--transcript") << "' could not be written\n";
     return kExitUsage;

@@ -8,6 +8,7 @@
 
 #include "cli/Args.h"
 #include "cli/Command.h"
+#include "ir/Dialect.h"
 #include "ir/Maneuver.h"
 
 namespace humanav::cli {
@@ -39,5 +40,16 @@ int runTranslateLlm(const ArgParser& args, CommandContext& context);
 
 // The "steps" array of translate's JSON result.
 nlohmann::ordered_json stepsToJson(const ir::ManeuverSequence& sequence);
+
+// The fields every translate result starts with, built-in or LLM, in this order: "instruction",
+// "maneuvers" (`sequence` in --expect notation), "steps", "dialect", "constraints", "source",
+// "verdict".
+nlohmann::ordered_json translateResult(const std::string& instruction, const ir::ManeuverSequence& sequence,
+                                       Dialect target, nlohmann::ordered_json constraints, const std::string& source,
+                                       nlohmann::ordered_json verdict);
+
+// Writes translate's output to -o OUT, or to standard output: kExitOk, or kExitUsage after saying
+// that OUT cannot be written.
+int writeTranslateOutput(const ArgParser& args, CommandContext& context, const std::string& out);
 
 }  // namespace humanav::cli

@@ -106,15 +106,11 @@ int runTranslate(const std::vector<std::string>& argv, CommandContext& context) 
   std::string maneuvers = ir::formatManeuverSequence(placed ? *placed : *sequence);
   std::string out;
   if (args.value("--format") == "json") {
-    nlohmann::ordered_json j;
-    j["instruction"] = std::string(session.sources().text(sequence->range.file));
-    j["maneuvers"] = maneuvers;
-    j["steps"] = stepsToJson(placed ? *placed : *sequence);
-    j["dialect"] = target == Dialect::Dlv ? "dlv" : "clingo";
-    j["constraints"] = emitted.text;
-    j["source"] = "builtin";
-    j["verdict"] = verdict ? nlohmann::ordered_json(std::string(planner::verdictName(verdict->verdict)))
-                           : nlohmann::ordered_json(nullptr);
+    nlohmann::ordered_json j =
+        translateResult(std::string(session.sources().text(sequence->range.file)), placed ? *placed : *sequence, target,
+                        emitted.text, "builtin",
+                        verdict ? nlohmann::ordered_json(std::string(planner::verdictName(verdict->verdict)))
+                                : nlohmann::ordered_json(nullptr));
     if (!verdict) j["unverified"] = place_error.empty() ? "the verification failed" : place_error;
     j["rounds"] = nlohmann::ordered_json::array();
     out = planner::dumpJson(j) + "\n";
@@ -125,16 +121,7 @@ int runTranslate(const std::vector<std::string>& argv, CommandContext& context) 
     out += emitted.text;
     if (!out.empty() && out.back() != '\n') out += '\n';
   }
-  if (args.has("-o")) {
-    std::ofstream file(args.value("-o"), std::ios::binary);
-    file << out;
-    if (!file) {
-      context.err << "humanav translate: cannot write '" << args.value("-o") << "'\n";
-      return kExitUsage;
-    }
-  } else {
-    context.out << out;
-  }
+  if (int written = writeTranslateOutput(args, context, out); written != kExitOk) return written;
   if (verdict && verdict->verdict != planner::Verdict::Correct) {
     context.err << "humanav translate: the constraints are " << planner::verdictName(verdict->verdict) << " for "
                 << maneuvers << " (an internal error of the built-in compiler)\n";

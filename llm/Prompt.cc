@@ -3,19 +3,9 @@
 #include <set>
 
 #include "ir/Sort.h"
+#include "llm/PromptV1.h"
 
 namespace humanav::llm {
-namespace prompt_v1 {
-extern const std::string_view kSystem;
-extern const std::string_view kUser;
-extern const std::string_view kDlvRules;
-extern const std::string_view kClingoRules;
-extern const std::string_view kRepair;
-extern const std::string_view kNoDiagnostics;
-extern const std::string_view kNoCounterexample;
-extern const std::string_view kNoRepair;
-}  // namespace prompt_v1
-
 namespace {
 
 // Replaces every {{NAME}} of `values` in `text`, in one pass (a value is never re-scanned, so an
@@ -93,8 +83,8 @@ std::string repairMessage(const RepairFeedback& feedback, Dialect target) {
     diagnostics.pop_back();
   std::string repaired = feedback.repaired.empty()
                              ? std::string(prompt_v1::kNoRepair)
-                             : "After humanav's repairs that keep the meaning, the program reads:\n```\n" +
-                                   feedback.repaired + (feedback.repaired.back() == '\n' ? "" : "\n") + "```";
+                             : fill(prompt_v1::kRepairedProgram,
+                                    {{"PROGRAM", feedback.repaired + (feedback.repaired.back() == '\n' ? "" : "\n")}});
   std::vector<std::pair<std::string_view, std::string>> values = {
       {"DIALECT", std::string(promptDialectName(target))},
       {"VERDICT", feedback.verdict},

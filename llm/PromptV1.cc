@@ -4,19 +4,10 @@
 //
 // Placeholders, filled by llm/Prompt.cc: {{DIALECT}}, {{HANDBOOK}}, {{SCHEMA}}, {{SORTS}},
 // {{DIALECT_RULES}}, {{INSTRUCTION}}, {{HORIZON}}; in the repair message {{VERDICT}}, {{SUMMARY}},
-// {{DIAGNOSTICS}}, {{COUNTEREXAMPLE}}, {{REPAIRED}}.
-#include <string_view>
+// {{DIAGNOSTICS}}, {{COUNTEREXAMPLE}}, {{REPAIRED}} (kNoRepair, or kRepairedProgram with {{PROGRAM}}).
+#include "llm/PromptV1.h"
 
 namespace humanav::llm::prompt_v1 {
-
-extern const std::string_view kSystem;
-extern const std::string_view kUser;
-extern const std::string_view kDlvRules;
-extern const std::string_view kClingoRules;
-extern const std::string_view kRepair;
-extern const std::string_view kNoDiagnostics;
-extern const std::string_view kNoCounterexample;
-extern const std::string_view kNoRepair;
 
 const std::string_view kSystem =
     R"(You are a knowledge engineer for the navigation system of an autonomous car. You translate driving instructions given in plain English into Answer Set Programming (ASP) constraints in the {{DIALECT}} dialect. The constraints are added to a fixed handbook of driving rules and must keep exactly the plans in which the car follows the instruction. You answer with one fenced code block that holds only the constraints.)";
@@ -90,5 +81,8 @@ Write the whole corrected program again, in {{DIALECT}}, in one fenced code bloc
 const std::string_view kNoDiagnostics = "(none)";
 const std::string_view kNoCounterexample = "There is no counterexample plan to show.";
 const std::string_view kNoRepair = "humanav found nothing it could repair without changing the meaning.";
+// {{PROGRAM}} ends with a line break.
+const std::string_view kRepairedProgram =
+    "After humanav's repairs that keep the meaning, the program reads:\n```\n{{PROGRAM}}```";
 
 }  // namespace humanav::llm::prompt_v1
