@@ -57,6 +57,17 @@ class Script:
         self.steps = steps
         self.requests = []  # (headers dict, body bytes)
         self.lock = threading.Lock()
+        self.active = 0  # requests being answered now
+        self.max_active = 0  # the most at once
+
+    def enter(self):
+        with self.lock:
+            self.active += 1
+            self.max_active = max(self.max_active, self.active)
+
+    def leave(self):
+        with self.lock:
+            self.active -= 1
 
     def next(self, headers, body):
         with self.lock:
@@ -72,6 +83,13 @@ def make_handler(script):
             pass
 
         def do_POST(self):
+            script.enter()
+            try:
+                self.answer()
+            finally:
+                script.leave()
+
+        def answer(self):
             length = int(self.headers.get("Content-Length", "0"))
             body = self.rfile.read(length)
             step = script.next(dict(self.headers.items()), body)
@@ -786,15 +804,20 @@ def case_eval_failures():
         check("refused the connection" in refused.out and "[llm-connection-failed]" in refused.out, "why", refused)
 
 
-def case_eval_time_limit_waits():
-    """--time-limit covers the checking, not the wait for the model's reply."""
+def case_eval_parallel_and_time_limit():
+    """--jobs rows ask at once, never more; --time-limit covers the checking, not the wait for the model."""
     with tempfile.TemporaryDirectory() as tmp:
         suite = pathlib.Path(tmp) / "suite.tsv"
-        suite.write_text(f"ID1\t{ID1}\tleft,straight,right\n")
-        with Server([("slow", 3, "good-listing1.md")]) as server:
-            result = eval_run([str(suite), "--llm", server.url, "--model", "m", "--time-limit", "1",
-                               "--format", "csv"])
-        check(result.returncode == 0 and "ID1,m,assessed,1,1,correct," in result.out, "not timed out", result)
+        suite.write_text(EVAL_SUITE)
+        good_id0 = "../../data/replies/fixture-good/ID0.md"  # relative to tests/llm/replies
+        routes = {(model, "ID0"): [("slow", 1.5, good_id0)] for model in ("m", "n")}
+        routes.update({(model, "ID1"): [("slow", 1.5, "good-listing1.md")] for model in ("m", "n")})
+        with Server(RoutedScript(routes)) as server:
+            result = eval_run([str(suite), "--llm", server.url, "--model", "m", "--model", "n", "--jobs", "2",
+                               "--time-limit", "1", "--format", "csv"])
+            check(result.returncode == 0 and result.out.count(",assessed,1,1,correct,") == 4, "not timed out",
+                  result)
+            check(server.script.max_active == 2, f"{server.script.max_active} requests at once, not --jobs 2")
 
 
 def case_eval_hostile_model_names():
@@ -830,6 +853,9 @@ def case_eval_usage():
     with tempfile.TemporaryDirectory() as tmp:
         suite = pathlib.Path(tmp) / "suite.tsv"
         suite.write_text(EVAL_SUITE)
+        deep, binary = pathlib.Path(tmp) / "deep.jsonl", pathlib.Path(tmp) / "binary.jsonl"
+        deep.write_text("[" * 100000 + "]" * 100000 + "\n")
+        binary.write_bytes(b"\x00\x01\x02 not json\n")
         url = "http://127.0.0.1:9/v1"
         for args, text in (
                 (["--llm", url, "--model", "m", "--responses", str(DATA / "replies")], "two sources of replies"),
@@ -843,7 +869,10 @@ def case_eval_usage():
                 (["--llm", url, "--model", "m", "--from", "dlv"], "--from does not apply"),
                 (["--llm", "ftp://127.0.0.1/v1", "--model", "m"], "[llm-bad-url]"),
                 (["--llm", url, "--model", "m", "--transcript", tmp], "is a directory"),
-                (["--replay", str(suite)], "not a transcript record")):
+                (["--replay", str(suite)], "not a transcript record"),
+                (["--replay", tmp], "is a directory"),
+                (["--replay", str(deep)], "nested deeper than"),
+                (["--replay", str(binary)], "binary")):
             result = eval_run([str(suite), *args])
             check(result.returncode == 2 and text in result.err, f"usage error for {args}", result)
         key = eval_run([str(suite), "--llm", url, "--model", "m"], env={"HUMANAV_LLM_API_KEY": "sk-a\nX: 1"})
@@ -911,7 +940,7 @@ CASES = {
     "eval_two_models": case_eval_two_models,
     "eval_retry_429": case_eval_retry_429,
     "eval_failures": case_eval_failures,
-    "eval_time_limit_waits": case_eval_time_limit_waits,
+    "eval_parallel_and_time_limit": case_eval_parallel_and_time_limit,
     "eval_hostile_model_names": case_eval_hostile_model_names,
     "eval_usage": case_eval_usage,
 }
