@@ -783,6 +783,9 @@ int runEval(const std::vector<std::string>& argv, CommandContext& context) {
         return kExitUsage;
       }
       if (asked->models().empty()) return fail("--replay: '" + path + "' records no row");
+      for (const auto& model : asked->models())  // the transcript's names, when no --model chose them
+        if (std::string problem = modelNameProblem(model); !problem.empty())
+          return fail("--replay: '" + path + "' records a model that cannot be one: " + problem);
       origin.kind = "replay";
       origin.where = path;
     } else {
@@ -824,6 +827,13 @@ int runEval(const std::vector<std::string>& argv, CommandContext& context) {
   }
   std::ofstream transcript_file;
   if (args.has("--transcript")) {
+    std::vector<std::string> inputs = {suite_path};
+    if (args.has("--replay")) inputs.push_back(args.value("--replay"));
+    if (auto same = outputIsInput(args.value("--transcript"), inputs)) return fail("--transcript: " + *same);
+    std::error_code ec;
+    if (args.has("-o") && args.value("-o") != "-" &&
+        fs::weakly_canonical(args.value("-o"), ec) == fs::weakly_canonical(args.value("--transcript"), ec))
+      return fail("-o and --transcript name the same file '" + args.value("-o") + "'");
     transcript_file.open(args.value("--transcript"), std::ios::binary | std::ios::trunc);
     if (!transcript_file) return fail("cannot write the transcript '" + args.value("--transcript") + "'");
   }

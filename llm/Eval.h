@@ -1,6 +1,7 @@
 // The paper's experiment as data: a suite of instructions with their expected sequences, a source
 // of replies per (instruction, model), and one evaluation row per pair (llm/Assess.h before and
 // after humanav's repairs). `humanav eval` runs the rows (in child processes) and prints the table.
+// The replies are recorded ones (RecordedReplies) or asked of models (llm/ModelReplies.h).
 //
 // Suite format (tests/data/instructions.tsv's, with an optional id in front), one row a line:
 //   [id <TAB>] instruction <TAB> expected (--expect notation) [<TAB> scenario: JSON lines joined by ' | ']

@@ -6,6 +6,9 @@
 //    "response":{"status":200,"error":null,"detail":null,"retry_after":null,"content_type":...,"body":"..."}}
 //   {"type":"result", ...the JSON result of translate...}
 //
+// `eval --llm ... --transcript FILE` writes the same records, one session (naming the row's
+// instruction: "id") per row, each followed by that row's exchanges and result (loadSessions).
+//
 // The API key is never written: it travels in a request header, which is not recorded, and any
 // occurrence of it in a body (a server that echoes it) is replaced by "[redacted]". A body that is
 // not valid UTF-8 is kept byte for byte as "body_base64".

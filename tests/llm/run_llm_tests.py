@@ -872,7 +872,9 @@ def case_eval_usage():
                 (["--replay", str(suite)], "not a transcript record"),
                 (["--replay", tmp], "is a directory"),
                 (["--replay", str(deep)], "nested deeper than"),
-                (["--replay", str(binary)], "binary")):
+                (["--replay", str(binary)], "binary"),
+                (["--llm", url, "--model", "m", "--transcript", str(suite)], "is the input"),
+                (["--llm", url, "--model", "m", "--transcript", f"{tmp}/t", "-o", f"{tmp}/./t"], "the same file")):
             result = eval_run([str(suite), *args])
             check(result.returncode == 2 and text in result.err, f"usage error for {args}", result)
         key = eval_run([str(suite), "--llm", url, "--model", "m"], env={"HUMANAV_LLM_API_KEY": "sk-a\nX: 1"})
