@@ -714,6 +714,8 @@ def case_eval_two_models():
         check((saved / "model-b" / "ID1.md").read_text() == reply_text("good-listing1.md"), "the last reply saved")
         live = eval_run([str(suite), "--replay", str(transcript), "--format", "csv"])
         check(live.returncode == 0, "--replay with no server", live)
+        in_process = eval_run([str(suite), "--replay", str(transcript), "--format", "csv", "--no-isolation"])
+        check(in_process.out == live.out, "--no-isolation gives the same rows", in_process)
         offline = eval_run([str(suite), "--responses", str(saved), "--to", "dlv", "--format", "csv"])
         check(offline.returncode == 0, "--responses of the saved replies", offline)
         check(table_of(live.out) == table_of(offline.out), "--responses gives the table of the live run:\n"
