@@ -36,7 +36,7 @@ Literal noLandmark(const std::string& landmark, int after) {
   return l;
 }
 
-Statement constraint(std::vector<Literal> body, SourceRange range, std::string comment) {
+Statement constraint(std::vector<Literal> body, SourceRange range, const std::string& comment) {
   Rule rule;
   rule.head.kind = HeadKind::None;
   rule.body = std::move(body);
@@ -65,14 +65,14 @@ std::string actionWords(const ManeuverStep& step) {
 // The literals that fail when `step` is not done at junction `at` (a term: a number or T / T1).
 std::vector<std::pair<Literal, std::string>> requirements(const ManeuverStep& step, const Term& at) {
   std::vector<std::pair<Literal, std::string>> out;
-  if (auto predicate = maneuverPredicate(step.action)) out.push_back({atom(*predicate, {at}, NafSign::Not), ""});
+  if (auto predicate = maneuverPredicate(step.action)) out.emplace_back(atom(*predicate, {at}, NafSign::Not), "");
   if (step.action == Action::Exit && step.exit)
-    out.push_back({atom("take_exit", {at, Term::integer(*step.exit)}, NafSign::Not), ""});
+    out.emplace_back(atom("take_exit", {at, Term::integer(*step.exit)}, NafSign::Not), "");
   bool implied = step.action == Action::Exit && step.junction == JunctionKind::Roundabout;
   if (step.junction != JunctionKind::Unknown && !implied)
-    out.push_back(
-        {atom("junction", {at, constant(junctionKindName(step.junction))}, NafSign::Not),
-         fmt::format("is {}", step.junction == JunctionKind::Intersection ? "an intersection" : "a roundabout")});
+    out.emplace_back(
+        atom("junction", {at, constant(junctionKindName(step.junction))}, NafSign::Not),
+        fmt::format("is {}", step.junction == JunctionKind::Intersection ? "an intersection" : "a roundabout"));
   return out;
 }
 

@@ -153,6 +153,7 @@ bool StrictLowering::projectAggregate(Literal& l, std::size_t index, VariableNam
     Rule aux;
     aux.head.kind = HeadKind::Disjunction;
     std::vector<Term> args;
+    args.reserve(globals.size() + 1 + std::max(width, e.tuple.size()));
     for (Symbol g : globals) args.push_back(varTerm(g));
     if (tag) args.push_back(intTerm(static_cast<std::int64_t>(e.tuple.size())));
     for (const Term& t : e.tuple) args.push_back(t);
@@ -181,6 +182,7 @@ bool StrictLowering::projectAggregate(Literal& l, std::size_t index, VariableNam
   std::optional<Term> tag_var;
   if (tag) tag_var = vars.fresh("N");
   std::vector<Term> atom_args;
+  atom_args.reserve(globals.size() + 1 + tuple_vars.size());
   for (Symbol g : globals) atom_args.push_back(varTerm(g));
   if (tag_var) atom_args.push_back(*tag_var);
   for (const Term& t : tuple_vars) atom_args.push_back(t);

@@ -66,15 +66,13 @@ void StrictLowering::statement(const Statement& s) {
   switch (s.kind) {
     case StatementKind::Rule: rule(s); break;
     case StatementKind::WeakConstraint:
-      if (s.as<WeakConstraint>().dlv_style && dlv_) {
+      if (s.as<WeakConstraint>().dlv_style == dlv_) {  // already in the target's own form
         weakAsWritten(s);
       } else if (s.as<WeakConstraint>().dlv_style) {
         ++dlv_weak_seen_;
         Statement w = weakFromDlv(s, context_, maxint_,
                                   dlv_weak_count_ > 1 ? std::optional(std::int64_t(dlv_weak_seen_)) : std::nullopt);
         weakAsWritten(w);
-      } else if (!dlv_) {
-        weakAsWritten(s);
       } else {
         costSource(s);
       }

@@ -164,6 +164,7 @@ class Printer {
   // Terms separated by ',' (tuples, aggregate element tuples): every pool in its parentheses.
   std::string terms(const std::vector<Term>& ts) {
     std::vector<std::string> parts;
+    parts.reserve(ts.size());
     for (const Term& t : ts) parts.push_back(term(t));
     return fmt::format("{}", fmt::join(parts, ","));
   }
@@ -222,6 +223,7 @@ class Printer {
   // Literals joined by ',' (conditions: no conditional literal can occur inside them).
   std::string conjunction(const std::vector<Literal>& ls) {
     std::vector<std::string> parts;
+    parts.reserve(ls.size());
     for (const Literal& l : ls) parts.push_back(literal(l));
     return fmt::format("{}", fmt::join(parts, ", "));
   }

@@ -323,7 +323,7 @@ int supervise(pid_t child, int progress_fd, CommandContext& context) {
         }
       }
       if (ready > 0 && (fds[1].revents & POLLIN)) {
-        char signal = 0;
+        unsigned char signal = 0;  // a signal number, written as one byte by the handler
         while (::read(g_signal_pipe[0], &signal, 1) == 1) {
           if (watch.interrupt_signal != 0) continue;
           watch.interrupt_signal = signal;

@@ -168,6 +168,7 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
   };
   auto report = [&](const std::vector<kb::ScenarioFact>& facts) {
     std::vector<planner::SensorFact> sensor;
+    sensor.reserve(facts.size());
     for (const auto& fact : facts) sensor.push_back({fact.text(), fact.statement.range});
     print(drive.apply(sensor));
   };

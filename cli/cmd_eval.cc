@@ -243,6 +243,7 @@ std::optional<std::vector<Json>> runPool(const std::vector<Task>& tasks, const l
   for (auto& w : workers) dispatch(w);
   while (done < tasks.size()) {
     std::vector<pollfd> fds;
+    fds.reserve(workers.size());
     for (auto& w : workers) fds.push_back({w.results, POLLIN, 0});
     int ready = ::poll(fds.data(), fds.size(), 100);
     if (ready < 0 && errno != EINTR) {
@@ -396,7 +397,7 @@ Json summaryJson(const std::map<std::string, ModelSummary>& by_model) {
 std::string mark(bool ok) { return ok ? "✓" : "✗"; }
 
 // A markdown table cell: no line break, no unescaped bar.
-std::string cell(std::string text) {
+std::string cell(const std::string& text) {
   std::string out;
   for (char c : text) {
     if (c == '|')

@@ -128,7 +128,7 @@ Stage meaningStage(KbSetup& setup, Session& session, const ir::ManeuverSequence&
     Json verdict = planner::verifyResultToJson(*result);
     for (auto& [key, value] : verdict.items()) entry[key] = value;
     stage.detail.push_back(entry);
-    verdicts.push_back(std::string(planner::verdictName(result->verdict)));
+    verdicts.emplace_back(planner::verdictName(result->verdict));
     if (result->verdict != planner::Verdict::Correct) {
       stage.passed = false;
       std::string report = planner::verifyResultToText(*result);

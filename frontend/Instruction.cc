@@ -195,10 +195,8 @@ class Parser {
   }
   void skipSeparators() {
     for (;;) {
-      if (at(Tok::Comma) || at(Tok::Semicolon) || at(Tok::Period))
-        ++pos_;
-      else if (word("then") || word("finally") || word("afterwards") || word("afterward") || word("and") ||
-               word("lastly"))
+      if (at(Tok::Comma) || at(Tok::Semicolon) || at(Tok::Period) || word("then") || word("finally") ||
+          word("afterwards") || word("afterward") || word("and") || word("lastly"))
         ++pos_;
       else if (word("after") && (word("that", 1) || word("this", 1) || word("which", 1)))
         pos_ += 2;

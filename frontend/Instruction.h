@@ -31,8 +31,8 @@
 namespace humanav::frontend {
 
 struct InstructionLimits {
-  std::size_t max_bytes = 16 * 1024;  // longer text is refused ([limit-exceeded])
-  int max_junctions = 50;             // no step beyond this junction
+  std::size_t max_bytes = std::size_t{16} * 1024;  // longer text is refused ([limit-exceeded])
+  int max_junctions = 50;                          // no step beyond this junction
 };
 
 // Compiles the whole buffer `file` (lines starting with '%' are comments). Returns nullopt after

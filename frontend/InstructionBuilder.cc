@@ -60,7 +60,7 @@ void Builder::pushStraight(SourceRange range) {
   step.anchor = ir::AnchorKind::Next;
   step.range = range;
   steps_.push_back(step);
-  words_.push_back("go straight");
+  words_.emplace_back("go straight");
   ++cur_;
 }
 
@@ -108,7 +108,7 @@ bool Builder::pass(const Target& target, SourceRange range) {
       step.landmark = target.landmark;
       step.range = range;
       steps_.push_back(step);
-      words_.push_back("go straight");
+      words_.emplace_back("go straight");
       landmark_mode_ = true;
       landmark_ = target.landmark;
       cur_ = 0;
@@ -348,8 +348,7 @@ std::optional<ir::ManeuverSequence> resolveLandmarks(const ir::ManeuverSequence&
                                                      std::string* error) {
   ir::ManeuverSequence out;
   out.range = sequence.range;
-  for (std::size_t i = 0; i < sequence.steps.size(); ++i) {
-    const ir::ManeuverStep& step = sequence.steps[i];
+  for (const ir::ManeuverStep& step : sequence.steps) {
     if (step.anchor != ir::AnchorKind::Landmark) {
       out.steps.push_back(step);
       continue;

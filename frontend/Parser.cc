@@ -24,7 +24,7 @@ constexpr std::size_t kMaxIncludeDepth = 32;
 // Recovery tries to cut a failed statement at this many line breaks at most, and only in
 // statements up to this size (each try parses the statement again; keeps errors cheap).
 constexpr std::size_t kMaxRecoveryCuts = 16;
-constexpr std::size_t kMaxRecoveryBytes = 64 * 1024;
+constexpr std::size_t kMaxRecoveryBytes = std::size_t{64} * 1024;
 
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
 

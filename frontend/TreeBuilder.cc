@@ -20,7 +20,7 @@ BuiltStatement TreeBuilder::run(P::SingleStatementContext* tree, SourceRange sta
     if (argument_pools_.empty())
       result.statements.push_back(std::move(statement));
     else
-      result.statements = expandArgumentPools(std::move(statement));
+      result.statements = expandArgumentPools(statement);
   } catch (const StatementDropped&) {
   }
   result.uses = std::move(uses_);
@@ -289,7 +289,7 @@ ir::HeadAggregateElement TreeBuilder::buildHeadAggregateElement(P::HeadAggregate
   return element;
 }
 
-std::vector<ir::Statement> TreeBuilder::expandArgumentPools(ir::Statement statement) {
+std::vector<ir::Statement> TreeBuilder::expandArgumentPools(const ir::Statement& statement) {
   auto marked = [&](const ir::Term& pool, bool whole_arguments) {
     if (whole_arguments)
       for (const SourceRange& r : argument_pools_)

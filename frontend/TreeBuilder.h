@@ -94,7 +94,7 @@ class TreeBuilder {
   // clingo reads `p(1,2;3,4)` as "p(1,2) or p(3,4)" wherever the atom stands. The IR pools single
   // argument positions only, so the builder marks these pools and ir::unpool expands them, exactly
   // as gringo does.
-  std::vector<ir::Statement> expandArgumentPools(ir::Statement statement);
+  std::vector<ir::Statement> expandArgumentPools(const ir::Statement& statement);
   const StatementParser::Impl& p_;
   DiagnosticEngine& diagnostics_;
   bool in_atom_arguments_ = false;

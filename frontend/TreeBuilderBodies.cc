@@ -370,7 +370,8 @@ void TreeBuilder::reportGringo3Weighted(std::string_view function, P::Gringo3Ele
       std::string weight = e->term() ? std::string(sourceText(range(e->term()))) : "1";
       if (e->naf() || !dynamic_cast<P::AtomLiteralContext*>(e->literal())) mechanical = false;
       replacement += first ? "" : "; ";
-      replacement += weighted ? weight + "," + literal + " : " + literal : literal + " : " + literal;
+      if (weighted) replacement.append(weight).append(",");
+      replacement.append(literal).append(" : ").append(literal);
       first = false;
     }
   }

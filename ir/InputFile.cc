@@ -13,7 +13,7 @@ namespace humanav {
 namespace {
 
 std::atomic<std::size_t> g_max_input_bytes{kDefaultMaxInputBytes};
-constexpr std::size_t kChunk = 64 * 1024;
+constexpr std::size_t kChunk = std::size_t{64} * 1024;
 
 std::string quoted(std::string_view text) { return "'" + std::string(text) + "'"; }
 std::string subject(std::string_view what, std::string_view name) {

@@ -52,7 +52,7 @@ std::optional<IntegerRange> sortIntegerRange(Sort sort, std::int64_t horizon) {
   switch (sort) {
     case Sort::Step: return IntegerRange{1, horizon_bound};
     case Sort::Stage: return IntegerRange{0, horizon_bound};
-    case Sort::Exit: return IntegerRange{1, 4};
+    case Sort::Exit:
     case Sort::TurnIndex: return IntegerRange{1, 4};
     case Sort::Coordinate: return IntegerRange{0, std::nullopt};
     default: return std::nullopt;

@@ -308,7 +308,7 @@ std::vector<ScenarioFact> ScenarioReader::feedAsp(FileId file) {
   return out;
 }
 
-std::vector<ScenarioFact> ScenarioReader::feedText(std::string name, std::uint32_t line, std::string text,
+std::vector<ScenarioFact> ScenarioReader::feedText(std::string name, std::uint32_t line, const std::string& text,
                                                    ScenarioFormat format) {
   // Leading newlines put the event on its own line number, so diagnostics say name:line:column.
   std::uint32_t padding = line > 1 ? line - 1 : 0;

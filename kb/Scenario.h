@@ -68,7 +68,7 @@ class ScenarioReader {
   std::vector<ScenarioFact> feedAsp(FileId file);
   // One event that arrives as text from a stream (`drive --events -`): `name` and the 1-based
   // `line` it had there are kept so that diagnostics point at name:line:column.
-  std::vector<ScenarioFact> feedText(std::string name, std::uint32_t line, std::string text,
+  std::vector<ScenarioFact> feedText(std::string name, std::uint32_t line, const std::string& text,
                                      ScenarioFormat format = ScenarioFormat::Auto);
 
   const std::vector<ScenarioFact>& facts() const { return facts_; }  // all accepted so far

@@ -13,7 +13,7 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 // A reply longer than this is not sent back whole in the next round's conversation.
-constexpr std::size_t kMaxEchoedReplyBytes = 64 * 1024;
+constexpr std::size_t kMaxEchoedReplyBytes = std::size_t{64} * 1024;
 constexpr std::size_t kMaxFeedbackDiagnostics = 20;
 
 // The stage whose verdict counts: the repaired one when it holds code, else the reply as written.

@@ -85,7 +85,7 @@ std::optional<std::string> base64Decode(std::string_view text) {
 
 TranscriptWriter::TranscriptWriter(std::ostream& out, std::string secret) : out_(out), secret_(std::move(secret)) {}
 
-void TranscriptWriter::line(OrderedJson record) {
+void TranscriptWriter::line(const OrderedJson& record) {
   std::string text = record.dump(-1, ' ', false, OrderedJson::error_handler_t::replace);
   // Belt and braces: the key never reaches the file, even inside an escaped string.
   out_ << redact(text, secret_) << '\n';
@@ -97,7 +97,7 @@ void TranscriptWriter::session(const OrderedJson& fields) {
   record["type"] = "session";
   record["format"] = kTranscriptFormat;
   for (const auto& [key, value] : fields.items()) record[key] = value;
-  line(std::move(record));
+  line(record);
 }
 
 void TranscriptWriter::exchange(int round, int attempt, const HttpRequest& request, const HttpResponse& response) {
@@ -130,14 +130,14 @@ void TranscriptWriter::exchange(int round, int attempt, const HttpRequest& reque
   else
     res["body_base64"] = base64Encode(body_text);
   record["response"] = std::move(res);
-  line(std::move(record));
+  line(record);
 }
 
 void TranscriptWriter::result(const OrderedJson& fields) {
   OrderedJson record;
   record["type"] = "result";
   for (const auto& [key, value] : fields.items()) record[key] = value;
-  line(std::move(record));
+  line(record);
 }
 
 std::optional<ReplayTransport> ReplayTransport::load(FileId file, SourceManager& sources,

@@ -41,7 +41,7 @@ class TranscriptWriter {
   bool good() const { return out_.good(); }
 
  private:
-  void line(nlohmann::ordered_json record);
+  void line(const nlohmann::ordered_json& record);
   std::ostream& out_;
   std::string secret_;
 };

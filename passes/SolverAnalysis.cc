@@ -65,7 +65,7 @@ bool probeable(const ir::Literal& literal) {
          std::all_of(literal.atom.args.begin(), literal.atom.args.end(), simpleTerm);
 }
 
-ir::Literal probeAtom(const char* name, std::vector<std::int64_t> args) {
+ir::Literal probeAtom(const char* name, const std::vector<std::int64_t>& args) {
   ir::Atom atom;
   atom.predicate = Symbol::intern(name);
   for (std::int64_t a : args) atom.args.push_back(ir::Term::integer(a));
@@ -165,7 +165,7 @@ class Probe {
 
 // The smallest (subset-minimal) set of guards in `candidates` that keeps `unsat(on)` true.
 template <class Unsat>
-std::optional<std::vector<std::size_t>> shrink(std::vector<std::size_t> candidates, std::size_t n, Unsat unsat) {
+std::optional<std::vector<std::size_t>> shrink(const std::vector<std::size_t>& candidates, std::size_t n, Unsat unsat) {
   std::vector<std::size_t> kept = candidates;
   for (std::size_t c : candidates) {
     std::vector<bool> on(n, false);

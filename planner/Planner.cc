@@ -37,7 +37,7 @@ std::string inputDefinitions() {
   return text;
 }
 
-GroundProblem::GroundProblem(const Problem& problem, DiagnosticEngine& diagnostics, solver::SolveOptions options)
+GroundProblem::GroundProblem(const Problem& problem, DiagnosticEngine& diagnostics, const solver::SolveOptions& options)
     : problem_(problem), solver_(std::make_unique<solver::Solver>(diagnostics, options)) {
   solver_->setStats(problem.stats());
 }

@@ -25,7 +25,7 @@ std::string inputDefinitions();
 // Solving chooses which guards are on through assumptions, so the same grounding is reused.
 class GroundProblem {
  public:
-  GroundProblem(const Problem& problem, DiagnosticEngine& diagnostics, solver::SolveOptions options = {});
+  GroundProblem(const Problem& problem, DiagnosticEngine& diagnostics, const solver::SolveOptions& options = {});
   // Adds clingo text to the base part before grounding (e.g. "#external hv_expect.").
   void addText(std::string text) { extra_.push_back(std::move(text)); }
   // Leaves the scenario facts out of the base (drive declares them as externals instead).

@@ -89,7 +89,7 @@ struct Solver::Impl {
   };
 
   Impl(DiagnosticEngine& engine, SolveOptions options)
-      : diagnostics(engine), defaults(options), control({}, logger(), kMessageLimit) {
+      : diagnostics(engine), defaults(std::move(options)), control({}, logger(), kMessageLimit) {
     registerControl(control.to_c());
   }
   ~Impl() { unregisterControl(control.to_c()); }
@@ -476,7 +476,7 @@ struct Solver::Impl {
 };
 
 Solver::Solver(DiagnosticEngine& diagnostics, SolveOptions options)
-    : impl_(std::make_unique<Impl>(diagnostics, options)) {}
+    : impl_(std::make_unique<Impl>(diagnostics, std::move(options))) {}
 
 Solver::~Solver() = default;
 

@@ -37,7 +37,7 @@ struct PredicateKey {
 
 struct PredicateKeyHash {
   std::size_t operator()(const PredicateKey& k) const noexcept {
-    return k.name.hash() * 31 + k.arity * 2 + (k.negated ? 1 : 0);
+    return k.name.hash() * 31 + static_cast<std::size_t>(k.arity * 2) + (k.negated ? 1 : 0);
   }
 };
 

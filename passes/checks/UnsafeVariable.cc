@@ -68,7 +68,7 @@ std::int64_t evalBinary(ir::BinaryOp op, std::int64_t l, std::int64_t r) {
   switch (op) {
     case ir::BinaryOp::Add: return wrap32(u(l) + u(r));
     case ir::BinaryOp::Sub: return wrap32(u(l) - u(r));
-    case ir::BinaryOp::Mul: return wrap32(u(l) * u(r));
+    case ir::BinaryOp::Mul: return wrap32(static_cast<std::uint32_t>(u(l) * u(r)));  // wraps in 32 bits
     case ir::BinaryOp::Div: return wrap32(l / r);
     case ir::BinaryOp::Mod: return wrap32(l % r);
     case ir::BinaryOp::Pow: {
@@ -88,9 +88,9 @@ std::int64_t evalBinary(ir::BinaryOp op, std::int64_t l, std::int64_t r) {
 Simplified simplify(const Term& t, bool arithmetic, const ConstNames& numeric_consts) {
   using S = Simplified;
   switch (t.kind) {
-    case TermKind::Integer: return {S::Number, wrap32(t.value)};
+    case TermKind::Integer:
     case TermKind::MaxInt: return {S::Number, wrap32(t.value)};
-    case TermKind::String: return {S::Symbolic, 0, true, true};
+    case TermKind::String:
     case TermKind::Supremum:
     case TermKind::Infimum: return {S::Symbolic, 0, true, true};
     case TermKind::Constant:

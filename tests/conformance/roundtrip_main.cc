@@ -220,7 +220,7 @@ std::vector<Unit> readCases(const fs::path& path) {
       else if (args)
         unit.args.push_back(w);
       else
-        unit.files.push_back(w);
+        unit.files.emplace_back(w);
     }
     if (!unit.files.empty()) units.push_back(std::move(unit));
   }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "frontend/Parser.h"
@@ -61,7 +62,7 @@ inline Parsed parse(const std::string& text, Dialect dialect = Dialect::Auto, Pa
 
 // Parses, expects no error, and checks the IR verifier.
 inline Parsed parseOk(const std::string& text, Dialect dialect = Dialect::Auto, ParseOptions options = {}) {
-  Parsed parsed = parse(text, dialect, options);
+  Parsed parsed = parse(text, dialect, std::move(options));
   EXPECT_EQ(parsed.errors(), 0u) << text << "\n" << parsed.describe();
   auto problems = ir::verifyProgram(parsed.program, *parsed.sources);
   EXPECT_TRUE(problems.empty()) << text << "\n" << (problems.empty() ? "" : problems.front());

@@ -25,8 +25,8 @@ Result compile(const std::string& text, const InstructionLimits& limits = {}) {
   engine.flush();
   r.diagnostics = collected.diagnostics;
   for (const auto& d : r.diagnostics) {
-    r.columns.push_back({d.range.begin + 1, d.range.end + 1});
-    r.underlined.push_back(std::string(sources.text(d.range)));
+    r.columns.emplace_back(d.range.begin + 1, d.range.end + 1);
+    r.underlined.emplace_back(sources.text(d.range));
   }
   return r;
 }

@@ -117,6 +117,7 @@ TEST(Unpool, ConditionalLiteralAlternativesStayAConjunction) {
 
 TEST(Unpool, TooManyAlternativesAreRefusedNotExpanded) {
   std::vector<Literal> body;
+  body.reserve(13);
   for (int i = 0; i < 13; ++i) body.push_back(atom("q", {pool({Term::integer(0), Term::integer(1)})}));  // 2^13
   UnpoolResult r = unpool(rule({}, body), kEvery);
   EXPECT_EQ(r.status, UnpoolResult::Status::TooLarge);

@@ -215,7 +215,7 @@ const std::vector<RuleCase>& ruleCases() {
   return cases;
 }
 
-std::string trim(std::string text) {
+std::string trim(const std::string& text) {
   std::size_t a = text.find_first_not_of(" \t\r");
   std::size_t b = text.find_last_not_of(" \t\r");
   return a == std::string::npos ? std::string() : text.substr(a, b - a + 1);

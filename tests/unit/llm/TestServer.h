@@ -11,12 +11,14 @@
 
 #include <atomic>
 #include <cctype>
+#include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <functional>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -75,7 +77,8 @@ inline std::string completion(const std::string& content, const std::string& fin
 }
 
 inline Handler reply(int status, std::string body, std::string extra_headers = "") {
-  return [=](Connection& c, const ReceivedRequest&) { c.respond(status, body, extra_headers); };
+  return [status, body = std::move(body), extra_headers = std::move(extra_headers)](
+             Connection& c, const ReceivedRequest&) { c.respond(status, body, extra_headers); };
 }
 
 class TestServer {
@@ -88,8 +91,8 @@ class TestServer {
     address.sin_family = AF_INET;
     address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
     address.sin_port = 0;  // the kernel picks a free port
-    ::bind(listen_fd_, reinterpret_cast<sockaddr*>(&address), sizeof address);
-    ::listen(listen_fd_, 16);
+    if (::bind(listen_fd_, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 || ::listen(listen_fd_, 16) != 0)
+      throw std::system_error(errno, std::generic_category(), "TestServer: cannot listen on 127.0.0.1");
     socklen_t length = sizeof address;
     ::getsockname(listen_fd_, reinterpret_cast<sockaddr*>(&address), &length);
     port_ = ntohs(address.sin_port);
@@ -183,7 +186,8 @@ inline int closedPort() {
   sockaddr_in address{};
   address.sin_family = AF_INET;
   address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address);
+  if (::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0)
+    throw std::system_error(errno, std::generic_category(), "closedPort: cannot bind on 127.0.0.1");
   socklen_t length = sizeof address;
   ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length);
   ::close(fd);

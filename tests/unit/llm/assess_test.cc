@@ -115,7 +115,7 @@ TEST(Assess, BinaryIsASyntaxErrorNotACrash) {
   std::string binary(
       "\x7f"
       "ELF\0\0\x01\x02:- \xff\xfe",
-      14);
+      13);
   Assessment a = assessReply(binary, "r.bin", expect("left"));
   EXPECT_FALSE(a.reply.syntax_valid);
   EXPECT_GT(a.reply.errors, 0u);

@@ -55,7 +55,7 @@ TEST(Suite, CrlfEmptyAndBinary) {
   ASSERT_EQ(crlf.entries.size(), 1u);
   EXPECT_EQ(crlf.entries[0].expected, "left");
   EXPECT_EQ(parseSuite("# only a comment\n").errors.size(), 1u);
-  EXPECT_EQ(parseSuite(std::string("ID0\tturn\0left\tleft\n", 20)).errors.size(), 1u);
+  EXPECT_EQ(parseSuite(std::string("ID0\tturn\0left\tleft\n", 19)).errors.size(), 1u);
 }
 
 TEST(RecordedReplies, ModelsAreTheSubdirectoriesSorted) {

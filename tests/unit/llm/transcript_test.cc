@@ -175,8 +175,8 @@ TEST(Transcript, MalformedLinesAreReportedAtTheirLine) {
 }
 
 TEST(Transcript, Base64RoundTrips) {
-  for (std::string s : {std::string(), std::string("a"), std::string("ab"), std::string("abc"),
-                        std::string("\x00\xff\x10", 3), std::string(1000, '\x80')})
+  for (const std::string& s : {std::string(), std::string("a"), std::string("ab"), std::string("abc"),
+                               std::string("\x00\xff\x10", 3), std::string(1000, '\x80')})
     EXPECT_EQ(base64Decode(base64Encode(s)), s);
   EXPECT_FALSE(base64Decode("abc"));
   EXPECT_FALSE(base64Decode("a=bc"));

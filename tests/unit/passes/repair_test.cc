@@ -14,7 +14,7 @@ struct Repaired {
   RepairResult result;
   std::size_t errors_left = 0;
 
-  Repaired(const std::string& name, const std::string& text, RepairOptions options = {}) {
+  Repaired(const std::string& name, const std::string& text, const RepairOptions& options = {}) {
     engine.addConsumer(&collect);
     FileId file = sources.addBuffer(name, text);
     result = repair(file, sources, engine, options);

@@ -45,8 +45,8 @@ TEST(CompiledKb, CompiledFromTheEmbeddedHandbook) {
 TEST(CompiledKb, ByteIdenticalToTheRuntimePath) {
   for (int horizon : {0, 1, 2, 3, 7, 20, 50, 100, 10000})
     for (Traffic traffic : {Traffic::Right, Traffic::Left})
-      for (std::string constraints : {std::string(), std::string(":- cross_left(1).\n#maxint = 100000.\n"),
-                                      std::string("#maxint = 3.\n:- u_turn(T).\n")}) {
+      for (const std::string& constraints : {std::string(), std::string(":- cross_left(1).\n#maxint = 100000.\n"),
+                                             std::string("#maxint = 3.\n:- u_turn(T).\n")}) {
         SCOPED_TRACE("horizon " + std::to_string(horizon) + (traffic == Traffic::Left ? " left " : " right ") +
                      constraints);
         auto runtime = build(false, horizon, traffic, constraints);

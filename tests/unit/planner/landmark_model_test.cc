@@ -124,7 +124,7 @@ TEST(LandmarkModel, SameDriveUpdatesAsTheOldRule) {
   std::string old_kb = oldHandbookFile();
   for (const char* events :
        {"drive-roundabout.jsonl", "drive-detour.jsonl", "drive-impossible.jsonl", "drive-landmark.jsonl"})
-    for (Case c : {Case{"ID0.dl", 2, {}}, Case{"landmark.dl", 3, {}}}) {
+    for (const Case& c : {Case{"ID0.dl", 2, {}}, Case{"landmark.dl", 3, {}}}) {
       SCOPED_TRACE(std::string(events) + " " + c.constraints);
       auto now = loadWith(c, "");
       auto before = loadWith(c, old_kb);
