@@ -4,22 +4,21 @@
 
 #include <filesystem>
 #include <ostream>
-#include <sstream>
+#include <string_view>
 
 #include "cli/KbFlags.h"
+#include "ir/Split.h"
 #include "kb/KnowledgeBase.h"
 #include "passes/Registry.h"
 
 namespace humanav::cli {
 
 namespace {
+// "a,b" and "--passes a --passes b" alike; empty items ("a,,b", "a,") are dropped.
 std::vector<std::string> splitCommas(const std::vector<std::string>& values) {
   std::vector<std::string> result;
-  for (const auto& value : values) {
-    std::stringstream in(value);
-    for (std::string item; std::getline(in, item, ',');)
-      if (!item.empty()) result.push_back(item);
-  }
+  for (const auto& value : values)
+    for (std::string_view item : ir::splitSkipEmpty(value, ',')) result.emplace_back(item);
   return result;
 }
 }  // namespace

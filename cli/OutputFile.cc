@@ -57,7 +57,7 @@ bool writeAll(int fd, const std::string& text) {
 
 }  // namespace
 
-std::optional<std::string> outputIsInput(const std::string& out, const std::vector<std::string>& inputs) {
+std::optional<std::string> outputIsInput(const std::string& out, absl::Span<const std::string> inputs) {
   if (out == "-") return std::nullopt;
   struct stat out_info {};
   if (::stat(out.c_str(), &out_info) != 0) return std::nullopt;  // does not exist yet: no input

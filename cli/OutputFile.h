@@ -6,14 +6,16 @@
 // is written. `-` is standard output; a device or FIFO (/dev/null) is written into as it is.
 #pragma once
 
+#include <absl/types/span.h>
+
 #include <optional>
 #include <string>
-#include <vector>
 
 namespace humanav::cli {
 
-// An error message (for [io-error]) when OUT is one of `inputs` ('-' entries are skipped).
-std::optional<std::string> outputIsInput(const std::string& out, const std::vector<std::string>& inputs);
+// An error message (for [io-error]) when OUT is one of `inputs` ('-' entries are skipped); a
+// vector of paths or a braced list ({path}).
+std::optional<std::string> outputIsInput(const std::string& out, absl::Span<const std::string> inputs);
 
 // Writes `text` to `path` atomically; an error message on failure (OUT unchanged).
 std::optional<std::string> writeFileAtomically(const std::string& path, const std::string& text);

@@ -12,6 +12,7 @@
 #include "cli/Supervisor.h"
 #include "frontend/Instruction.h"
 #include "ir/ProgramText.h"
+#include "ir/Split.h"
 #include "kb/KnowledgeBase.h"
 #include "kb/Schema.h"
 #include "llm/ChatClient.h"
@@ -38,12 +39,7 @@ std::optional<double> positiveSeconds(const std::string& text) {
 // The instruction as the model should read it: a file's lines without its '%' comments.
 std::string instructionText(std::string_view text) {
   std::string out;
-  std::size_t begin = 0;
-  while (begin <= text.size()) {
-    std::size_t end = text.find('\n', begin);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(begin, end - begin);
-    begin = end + 1;
+  for (std::string_view line : ir::split(text, '\n')) {
     std::size_t first = line.find_first_not_of(" \t\r");
     if (first == std::string_view::npos || line[first] == '%') continue;
     while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.remove_suffix(1);

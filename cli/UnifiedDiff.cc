@@ -2,20 +2,17 @@
 
 #include <vector>
 
+#include "ir/Split.h"
+
 namespace humanav::cli {
 
 namespace {
 
+// The lines without their '\n'; a final '\n' ends the last line and starts no empty one.
 std::vector<std::string_view> splitLines(std::string_view text) {
-  std::vector<std::string_view> lines;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    lines.push_back(text.substr(start, end - start));
-    start = end + 1;
-  }
-  return lines;
+  if (text.empty()) return {};
+  if (text.back() == '\n') text.remove_suffix(1);
+  return ir::split(text, '\n');
 }
 
 struct Edit {

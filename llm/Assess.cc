@@ -5,6 +5,7 @@
 
 #include "frontend/Parser.h"
 #include "frontend/Reply.h"
+#include "ir/Split.h"
 #include "kb/Scenario.h"
 #include "passes/KbSetup.h"
 #include "planner/Plan.h"
@@ -145,12 +146,9 @@ std::size_t codeLines(std::string_view code) {
     open = end;
   }
   std::size_t lines = 0;
-  std::size_t at = 0;
-  while (at < text.size()) {
-    std::size_t end = std::min(text.find('\n', at), text.size());
-    std::size_t first = text.find_first_not_of(" \t\r\f\v", at);
-    if (first != std::string::npos && first < end && text[first] != '%') ++lines;
-    at = end + 1;
+  for (std::string_view line : ir::split(text, '\n')) {
+    std::size_t first = line.find_first_not_of(" \t\r\f\v");
+    if (first != std::string_view::npos && line[first] != '%') ++lines;
   }
   return lines;
 }
@@ -231,11 +229,7 @@ Assessment assessReply(std::string_view reply, std::string_view name, const ir::
 Dialect claimedDialect(std::string_view reply) {
   std::optional<Dialect> claim;
   bool unnamed = false;
-  std::size_t at = 0;
-  while (at < reply.size()) {
-    std::size_t end = std::min(reply.find('\n', at), reply.size());
-    std::string_view line = reply.substr(at, end - at);
-    at = end + 1;
+  for (std::string_view line : ir::split(reply, '\n')) {
     std::size_t first = line.find_first_not_of(" \t");
     if (first == std::string_view::npos || (line.substr(first, 3) != "```" && line.substr(first, 3) != "~~~")) continue;
     std::string_view info = line.substr(first + 3);

@@ -7,6 +7,7 @@
 
 #include "ir/InputFile.h"
 #include "ir/Maneuver.h"
+#include "ir/Split.h"
 
 namespace humanav::llm {
 namespace {
@@ -15,13 +16,7 @@ using Json = nlohmann::ordered_json;
 
 std::vector<std::string> splitTabs(std::string_view line) {
   std::vector<std::string> fields;
-  std::size_t at = 0;
-  while (true) {
-    std::size_t tab = line.find('\t', at);
-    fields.emplace_back(line.substr(at, tab == std::string_view::npos ? std::string_view::npos : tab - at));
-    if (tab == std::string_view::npos) break;
-    at = tab + 1;
-  }
+  for (std::string_view field : ir::split(line, '\t')) fields.emplace_back(field);
   return fields;
 }
 
@@ -76,15 +71,12 @@ Json stageSummary(const Stage& s) {
 Suite parseSuite(std::string_view text) {
   Suite suite;
   std::set<std::string> ids;
-  std::size_t number = 0, at = 0;
+  std::size_t number = 0;
   if (text.find('\0') != std::string_view::npos) {
     suite.errors.push_back({0, "the suite is binary (it holds NUL bytes), not a tab-separated text file"});
     return suite;
   }
-  while (at < text.size()) {
-    std::size_t end = std::min(text.find('\n', at), text.size());
-    std::string_view line = text.substr(at, end - at);
-    at = end + 1;
+  for (std::string_view line : ir::split(text, '\n')) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (trimmed(line).empty() || trimmed(line)[0] == '#') continue;

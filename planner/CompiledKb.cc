@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "ir/Split.h"
+
 namespace humanav::planner {
 
 std::string horizonClingoText(int steps, std::int64_t maxint, kb::TrafficSide traffic) {
@@ -20,16 +22,11 @@ namespace {
 // Maps the emitted lines of the synthesised facts `dlv` (one statement per line, comments skipped)
 // to their statements, as the parser's ranges do: from the first character to the final '.'.
 void mapFacts(FileId file, std::string_view dlv, std::uint32_t& line, backend::SourceMap& map) {
-  std::size_t begin = 0;
-  while (begin < dlv.size()) {
-    std::size_t newline = dlv.find('\n', begin);
-    std::size_t end = newline == std::string_view::npos ? dlv.size() : newline;
-    std::string_view statement = dlv.substr(begin, end - begin);
-    if (!statement.empty() && statement.front() != '%') {
-      map.add(line, line, SourceRange{file, static_cast<std::uint32_t>(begin), static_cast<std::uint32_t>(end)});
-      ++line;
-    }
-    begin = end + 1;
+  for (std::string_view statement : ir::split(dlv, '\n')) {
+    if (statement.empty() || statement.front() == '%') continue;
+    auto begin = static_cast<std::uint32_t>(statement.data() - dlv.data());
+    map.add(line, line, SourceRange{file, begin, begin + static_cast<std::uint32_t>(statement.size())});
+    ++line;
   }
 }
 
