@@ -4,6 +4,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "ir/JsonDepth.h"
 #include "ir/ProgramText.h"
 #include "kb/Scenario.h"
 
@@ -30,39 +31,6 @@ constexpr std::string_view kIgnoredFields[] = {"step", "comment"};
 // parsing, and invalid UTF-8 is replaced instead of throwing).
 std::string shortJson(const nlohmann::json& value) {
   return programtext::displayValue(value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), 60);
-}
-
-// JSON nesting deeper than this is refused before parsing (a report is one flat object).
-constexpr int kMaxJsonDepth = 64;
-
-// The deepest nesting of [ and { outside strings, stopping early once past kMaxJsonDepth; the
-// offset where the limit was passed is stored in `at`.
-int jsonDepth(std::string_view text, std::size_t& at) {
-  int depth = 0;
-  int deepest = 0;
-  bool in_string = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    char c = text[i];
-    if (in_string) {
-      if (c == '\\')
-        ++i;
-      else if (c == '"')
-        in_string = false;
-      continue;
-    }
-    if (c == '"')
-      in_string = true;
-    else if (c == '{' || c == '[') {
-      deepest = std::max(deepest, ++depth);
-      if (deepest > kMaxJsonDepth) {
-        at = i;
-        return deepest;
-      }
-    } else if (c == '}' || c == ']') {
-      --depth;
-    }
-  }
-  return deepest;
 }
 
 // Thrown by the parser callback when an object repeats a key.
@@ -134,10 +102,10 @@ std::vector<ScenarioFact> ScenarioReader::feedJsonLine(FileId file, std::uint32_
     ~Reset() { flag = false; }
   } reset{in_json_};
   std::size_t too_deep = 0;
-  if (jsonDepth(line, too_deep) > kMaxJsonDepth) {
+  if (ir::jsonDepth(line, ir::kMaxJsonDepth, &too_deep) > ir::kMaxJsonDepth) {
     std::uint32_t at = begin + static_cast<std::uint32_t>(too_deep);
     error(DiagId::LimitExceeded, {file, at, at + 1},
-          "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels; a report is one flat object");
+          "JSON nested deeper than " + std::to_string(ir::kMaxJsonDepth) + " levels; a report is one flat object");
     return out;
   }
   nlohmann::json object;

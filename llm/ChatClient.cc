@@ -9,8 +9,8 @@
 #include <thread>
 
 #include "ir/InputFile.h"
+#include "ir/JsonDepth.h"
 #include "ir/ProgramText.h"
-#include "llm/JsonLimits.h"
 
 namespace humanav::llm {
 namespace {
@@ -90,7 +90,7 @@ double ChatClient::backoffSeconds(int retry, std::optional<double> retry_after) 
 std::string ChatClient::serverMessage(const std::string& body) const {
   // An error body is often {"error": {"message": "..."}} (OpenAI and most others) or {"error": "..."}.
   std::string message;
-  if (jsonDepth(body) <= kMaxJsonDepth) {
+  if (ir::jsonDepth(body) <= ir::kMaxJsonDepth) {
     Json j = Json::parse(body, nullptr, false);
     if (j.is_object() && j.contains("error")) {
       const Json& e = j["error"];
@@ -236,8 +236,8 @@ std::optional<ChatReply> ChatClient::interpret(const HttpResponse& response, Dia
     return std::nullopt;
   };
   if (response.body.empty()) return bad("the body is empty");
-  if (jsonDepth(response.body) > kMaxJsonDepth)
-    return bad("JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+  if (ir::jsonDepth(response.body) > ir::kMaxJsonDepth)
+    return bad("JSON nested deeper than " + std::to_string(ir::kMaxJsonDepth) + " levels");
   Json j;
   try {
     j = Json::parse(response.body);

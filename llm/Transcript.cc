@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 
+#include "ir/JsonDepth.h"
 #include "ir/ProgramText.h"
-#include "llm/JsonLimits.h"
 
 namespace humanav::llm {
 namespace {
@@ -159,8 +159,8 @@ std::optional<ReplayTransport> ReplayTransport::load(FileId file, SourceManager&
           .note("a transcript is what `humanav translate --llm ... --transcript FILE` wrote: one JSON object a line");
       ok = false;
     };
-    if (jsonDepth(line) > kMaxJsonDepth) {
-      bad("JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+    if (ir::jsonDepth(line) > ir::kMaxJsonDepth) {
+      bad("JSON nested deeper than " + std::to_string(ir::kMaxJsonDepth) + " levels");
       continue;
     }
     Json record = Json::parse(line, nullptr, false);

@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include "llm/ChatClient.h"
-#include "llm/JsonLimits.h"
 #include "llm/Transcript.h"
 #include "tests/unit/llm/TestServer.h"
 
@@ -424,12 +423,6 @@ TEST(Http, UrlChecks) {
   EXPECT_FALSE(isLoopbackUrl("http://127.0.0.1.example.invalid/v1"));
   EXPECT_EQ(redactUrl("https://a:b@h/v1"), "https://[credentials]@h/v1");
   EXPECT_EQ(redactUrl("https://h/v1?x=@"), "https://h/v1?x=@");
-}
-
-TEST(JsonLimits, DepthIgnoresBracketsInStrings) {
-  EXPECT_EQ(jsonDepth(R"({"a":[1,{"b":"[[[["}]})"), 3u);
-  EXPECT_EQ(jsonDepth(R"("\"[")"), 0u);
-  EXPECT_EQ(jsonDepth(std::string(1000, '['), 64), 65u);
 }
 
 }  // namespace

@@ -1,8 +1,8 @@
-#include "llm/JsonLimits.h"
+#include "ir/JsonDepth.h"
 
-namespace humanav::llm {
+namespace humanav::ir {
 
-std::size_t jsonDepth(std::string_view text, std::size_t limit) {
+std::size_t jsonDepth(std::string_view text, std::size_t limit, std::size_t* passed_at) {
   std::size_t depth = 0;
   std::size_t deepest = 0;
   bool in_string = false;
@@ -10,7 +10,7 @@ std::size_t jsonDepth(std::string_view text, std::size_t limit) {
     char c = text[i];
     if (in_string) {
       if (c == '\\')
-        ++i;
+        ++i;  // the escaped character, a quote say, does not end the string
       else if (c == '"')
         in_string = false;
       continue;
@@ -19,12 +19,16 @@ std::size_t jsonDepth(std::string_view text, std::size_t limit) {
       in_string = true;
     } else if (c == '[' || c == '{') {
       if (++depth > deepest) deepest = depth;
-      if (deepest > limit) return limit + 1;
-    } else if ((c == ']' || c == '}') && depth > 0) {
+      if (deepest > limit) {
+        if (passed_at) *passed_at = i;
+        return limit + 1;
+      }
+    } else if (c == ']' || c == '}') {
+      if (depth == 0) break;
       --depth;
     }
   }
   return deepest;
 }
 
-}  // namespace humanav::llm
+}  // namespace humanav::ir
