@@ -22,6 +22,10 @@
 // worker creates and cleans up its own easy handle, so no handle, connection or resolver thread is
 // ever shared across a fork. The parent writes the transcript and the saved replies from the rows'
 // lines, so that workers never write the same file.
+//
+// Why one file of about 900 lines: the pool, the row protocol and the tables changed together with
+// --llm; a split into EvalPool/EvalReport was made on the file before --llm and has to be redone on
+// this one (issue 8).
 #ifdef HUMANAV_HAVE_PLANNER
 #include <fcntl.h>
 #include <fmt/format.h>
