@@ -209,12 +209,7 @@ void stopWorker(Worker& worker, bool kill) {
 
 // A row that no worker could deliver.
 Json failedRow(const Task& task, const llm::ReplySource& source, std::string status, std::string message) {
-  llm::EvalRow row;
-  row.id = task.entry->id;
-  row.model = task.model;
-  row.instruction = task.entry->instruction;
-  row.expected = task.entry->expected;
-  row.file = source.locate(task.model, *task.entry);
+  llm::EvalRow row = llm::rowHeader(*task.entry, task.model, source.locate(task.model, *task.entry));
   row.status = std::move(status);
   row.message = std::move(message);
   return llm::evalRowToJson(row);

@@ -231,26 +231,36 @@ EvalRow evaluate(const SuiteEntry& entry, const std::string& model, const ReplyS
   return source.row(entry, model, options);
 }
 
-EvalRow assessRow(const SuiteEntry& entry, const std::string& model, const ReplyText& reply,
-                  const AssessOptions& options) {
+EvalRow rowHeader(const SuiteEntry& entry, const std::string& model, std::string file) {
   EvalRow row;
   row.id = entry.id;
   row.model = model;
   row.instruction = entry.instruction;
   row.expected = entry.expected;
-  row.file = reply.file;
-  if (reply.status != ReplyText::Status::Ok) {
-    row.status = std::string(replyStatusName(reply.status));
-    row.message = reply.message;
-    return row;
-  }
+  row.file = std::move(file);
+  return row;
+}
+
+std::optional<ir::ManeuverSequence> expectedSequence(const SuiteEntry& entry, EvalRow& row) {
   std::string error;
   auto expected = ir::parseManeuverList(entry.expected, &error);
   if (!expected) {
     row.status = "bad-suite-row";
     row.message = error;
+  }
+  return expected;
+}
+
+EvalRow assessRow(const SuiteEntry& entry, const std::string& model, const ReplyText& reply,
+                  const AssessOptions& options) {
+  EvalRow row = rowHeader(entry, model, reply.file);
+  if (reply.status != ReplyText::Status::Ok) {
+    row.status = std::string(replyStatusName(reply.status));
+    row.message = reply.message;
     return row;
   }
+  auto expected = expectedSequence(entry, row);
+  if (!expected) return row;
   AssessOptions assess = options;
   assess.scenario = entry.scenario;
   row.assessment = assessReply(reply.text, reply.file, *expected, assess);

@@ -111,6 +111,11 @@ struct EvalRow {
 // source.row(entry, model, options).
 EvalRow evaluate(const SuiteEntry& entry, const std::string& model, const ReplySource& source,
                  const AssessOptions& options);
+// A row that names (model, entry) and `file`, before anything is assessed.
+EvalRow rowHeader(const SuiteEntry& entry, const std::string& model, std::string file);
+// The suite row's expected sequence; nullopt when it does not parse, and `row` then says
+// "bad-suite-row" with the reason.
+std::optional<ir::ManeuverSequence> expectedSequence(const SuiteEntry& entry, EvalRow& row);
 // The row of a reply that `source` found (or did not find): assessed when it is Ok.
 EvalRow assessRow(const SuiteEntry& entry, const std::string& model, const ReplyText& reply,
                   const AssessOptions& options);

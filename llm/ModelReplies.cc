@@ -100,19 +100,9 @@ ReplyText ModelReplies::reply(const std::string& model, const SuiteEntry& entry)
 }
 
 EvalRow ModelReplies::row(const SuiteEntry& entry, const std::string& model, const AssessOptions& options) const {
-  EvalRow row;
-  row.id = entry.id;
-  row.model = model;
-  row.instruction = entry.instruction;
-  row.expected = entry.expected;
-  row.file = locate(model, entry);
-  std::string error;
-  auto expected = ir::parseManeuverList(entry.expected, &error);
-  if (!expected) {
-    row.status = "bad-suite-row";
-    row.message = error;
-    return row;
-  }
+  EvalRow row = rowHeader(entry, model, locate(model, entry));
+  auto expected = expectedSequence(entry, row);
+  if (!expected) return row;
   Question question;
   question.instruction = entry.instruction;
   question.expected = *expected;
