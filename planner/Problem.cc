@@ -80,18 +80,17 @@ bool refuseReservedNames(const ir::Statement& statement, DiagnosticEngine& diagn
   return ok;
 }
 
-// Emits one program for clingo; false when something could not be expressed (already diagnosed).
-// `kb_maxint`: the program is emitted beside the handbook, whose `#const maxint` bounds its #int
-// and DLV arithmetic (the handbook and the user's #maxint merged), so it must not declare its own.
-bool emitClingo(const ir::Program& program, DiagnosticEngine& diagnostics, backend::EmitResult& out,
-                std::optional<std::int64_t> kb_maxint = std::nullopt) {
+// What every program of the problem is emitted with, for clingo.
+backend::EmitOptions clingoOptions() {
   backend::EmitOptions options;
   options.target = Dialect::Clingo;
   options.keep_comments = false;
-  if (kb_maxint) {
-    options.maxint = kb_maxint;
-    options.maxint_declared_elsewhere = true;
-  }
+  return options;
+}
+
+// Emits one program; false when something could not be expressed (already diagnosed).
+bool emitClingo(const ir::Program& program, const backend::EmitOptions& options, DiagnosticEngine& diagnostics,
+                backend::EmitResult& out) {
   out = backend::emit(program, options, diagnostics);
   return out.ok;
 }
@@ -143,9 +142,10 @@ std::optional<Problem> Problem::load(const ProblemOptions& options, SourceManage
     programs.push_back(std::move(*parsed));
   }
   for (const auto& parsed : programs) constraint_maxint = std::max(constraint_maxint, maxIntOf(parsed));
-  // The bound that the handbook declares for the whole program (see assembleKb and horizonFacts).
-  const std::int64_t kb_maxint = std::max(kb::horizonLayout(problem.horizon_).maxint, constraint_maxint);
-  problem.maxint_ = kb_maxint;
+  // The bound that the handbook declares for the whole program (see assembleKb and horizonFacts):
+  // the constraints are emitted beside it.
+  problem.maxint_ = std::max(kb::horizonLayout(problem.horizon_).maxint, constraint_maxint);
+  const backend::EmitOptions beside_kb = problem.besideKbEmitOptions();
   {
     solver::ScopedStat stat(options.stats, "emit", "the constraints, statement by statement");
     for (auto& parsed : programs) {
@@ -165,14 +165,14 @@ std::optional<Problem> Problem::load(const ProblemOptions& options, SourceManage
         single.dialect = program->dialect;
         single.statements.push_back(statement);
         backend::EmitResult emitted;
-        if (!emitClingo(single, diagnostics, emitted, kb_maxint)) return std::nullopt;
+        if (!emitClingo(single, beside_kb, diagnostics, emitted)) return std::nullopt;
         constraint.clingo = emitted.text;
         guarded_program.statements.push_back(withGuard(statement, "hv_on", static_cast<std::int64_t>(index)));
         constraint.statement = std::move(statement);
         problem.constraints_.push_back(std::move(constraint));
       }
     }
-    if (!emitClingo(guarded_program, diagnostics, problem.guarded_, kb_maxint)) return std::nullopt;
+    if (!emitClingo(guarded_program, beside_kb, diagnostics, problem.guarded_)) return std::nullopt;
   }
 
   if (compiled) {
@@ -197,7 +197,7 @@ std::optional<Problem> Problem::load(const ProblemOptions& options, SourceManage
     // One program with the handbook, so that #int and the #maxint constant are emitted together.
     kb::appendProgram(problem.kb_program_, std::move(*facts_program));
     solver::ScopedStat stat(options.stats, "emit", "the knowledge base and the horizon facts");
-    if (!emitClingo(problem.kb_program_, diagnostics, problem.kb_emitted_)) return std::nullopt;
+    if (!emitClingo(problem.kb_program_, clingoOptions(), diagnostics, problem.kb_emitted_)) return std::nullopt;
   }
 
   problem.scenario_facts_ = options.scenario;
@@ -212,9 +212,7 @@ std::string Problem::scenarioText() const {
 }
 
 backend::EmitOptions Problem::besideKbEmitOptions() const {
-  backend::EmitOptions options;
-  options.target = Dialect::Clingo;
-  options.keep_comments = false;
+  backend::EmitOptions options = clingoOptions();
   options.maxint = maxint_;
   options.maxint_declared_elsewhere = true;
   return options;

@@ -178,7 +178,8 @@ void DialectMixingCheck::finish(PassContext& context) {
     return;
   }
   if (context.requested != Dialect::Auto || features_.empty()) return;
-  for (Use& use : uses_[Feature::IntBuiltin]) dropIntFixWithoutBound(use, context);
+  if (auto ints = uses_.find(Feature::IntBuiltin); ints != uses_.end())
+    for (Use& use : ints->second) dropIntFixWithoutBound(use, context);
   // The dialect that reads the most of the program, and what it lacks.
   const Dialect order[] = {Dialect::Clingo, Dialect::Dlv, Dialect::Dlv2, Dialect::Core2};
   Dialect best = Dialect::Clingo;
