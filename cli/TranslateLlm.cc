@@ -8,6 +8,7 @@
 #include <ostream>
 
 #include "cli/InstructionInput.h"
+#include "cli/OutputFile.h"
 #include "cli/Session.h"
 #include "cli/Supervisor.h"
 #include "frontend/Instruction.h"
@@ -83,10 +84,9 @@ int writeTranslateOutput(const ArgParser& args, CommandContext& context, const s
     context.out << out;
     return kExitOk;
   }
-  std::ofstream file(args.value("-o"), std::ios::binary);
-  file << out;
-  if (!file) {
-    context.err << "humanav translate: cannot write '" << args.value("-o") << "'\n";
+  // As every command's -o: all of the new text or the old file, never half of either.
+  if (auto failed = writeFileAtomically(args.value("-o"), out)) {
+    context.err << "humanav translate: " << *failed << "\n";
     return kExitUsage;
   }
   return kExitOk;

@@ -29,6 +29,13 @@ expect_exit 2 "$HUMANAV" solve --brave --cautious "$WORK/a.lp"
 expect_exit 2 "$HUMANAV" solve "$WORK/does-not-exist.lp"
 expect_exit 2 "$HUMANAV" emit --to clingo -o "$WORK/no/such/dir/out.lp" "$WORK/a.lp"
 expect_contains "$WORK/err" "cannot write"
+# translate -o writes atomically like every other command: a directory is refused, a file replaced.
+expect_exit 2 "$HUMANAV" translate "turn left" -o "$WORK"
+expect_contains "$WORK/err" "it is a directory"
+printf 'stale content\n' > "$WORK/translated.dl"
+expect_exit 0 "$HUMANAV" translate "turn left" -o "$WORK/translated.dl"
+expect_contains "$WORK/translated.dl" "verified: correct"
+expect_lacks "$WORK/translated.dl" "stale content"
 
 expect_exit 2 "$HUMANAV" check --passes=no-such-check "$WORK/a.lp"
 expect_contains "$WORK/err" "unknown check(s): no-such-check"
