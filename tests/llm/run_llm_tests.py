@@ -812,11 +812,13 @@ def case_eval_parallel_and_time_limit():
         suite = pathlib.Path(tmp) / "suite.tsv"
         suite.write_text(EVAL_SUITE)
         good_id0 = "../../data/replies/fixture-good/ID0.md"  # relative to tests/llm/replies
-        routes = {(model, "ID0"): [("slow", 1.5, good_id0)] for model in ("m", "n")}
-        routes.update({(model, "ID1"): [("slow", 1.5, "good-listing1.md")] for model in ("m", "n")})
+        # Each reply takes longer than --time-limit; the checking takes about 50 ms here, and the margin
+        # is wide because CI ran a row's checking past 1 s under load (ctest -j beside the corpora).
+        routes = {(model, "ID0"): [("slow", 5, good_id0)] for model in ("m", "n")}
+        routes.update({(model, "ID1"): [("slow", 5, "good-listing1.md")] for model in ("m", "n")})
         with Server(RoutedScript(routes)) as server:
             result = eval_run([str(suite), "--llm", server.url, "--model", "m", "--model", "n", "--jobs", "2",
-                               "--time-limit", "1", "--format", "csv"])
+                               "--time-limit", "4", "--format", "csv"])
             check(result.returncode == 0 and result.out.count(",assessed,1,1,correct,") == 4, "not timed out",
                   result)
             check(server.script.max_active == 2, f"{server.script.max_active} requests at once, not --jobs 2")
