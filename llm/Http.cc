@@ -1,7 +1,5 @@
 #include "llm/Http.h"
 
-#include <curl/curl.h>
-
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -9,6 +7,8 @@
 #include <cmath>
 #include <ctime>
 #include <mutex>
+
+#include "llm/CurlLibrary.h"
 
 namespace humanav::llm {
 namespace {
@@ -115,9 +115,12 @@ TransportError classify(CURLcode code) {
   }
 }
 
-void globalInit() {
+// libcurl, loaded and initialised once per process; nullptr (and *why) when it cannot be loaded.
+const CurlLibrary* globalInit(std::string* why = nullptr) {
+  const CurlLibrary* curl = curlLibrary(why);
   static std::once_flag once;
-  std::call_once(once, [] { curl_global_init(CURL_GLOBAL_DEFAULT); });
+  if (curl) std::call_once(once, [curl] { curl->global_init(CURL_GLOBAL_DEFAULT); });
+  return curl;
 }
 
 }  // namespace
@@ -185,15 +188,24 @@ std::optional<double> parseRetryAfter(std::string_view value, std::int64_t now_u
     for (char c : value) seconds = seconds * 10 + (c - '0');
     return seconds;
   }
+  // An HTTP-date: only a reply that came over libcurl carries one, so the library is loaded.
+  const CurlLibrary* curl = globalInit();
+  if (!curl) return std::nullopt;
   std::string date(value.substr(0, 100));
-  time_t when = curl_getdate(date.c_str(), nullptr);
+  time_t when = curl->getdate(date.c_str(), nullptr);
   if (when == -1) return std::nullopt;
   return std::max<double>(0, static_cast<double>(when - now_unix_seconds));
 }
 
 HttpResponse CurlTransport::post(const HttpRequest& request) {
-  globalInit();
   HttpResponse response;
+  std::string unavailable;
+  const CurlLibrary* lib = globalInit(&unavailable);
+  if (!lib) {
+    response.error = TransportError::Other;
+    response.detail = "libcurl could not be loaded (" + unavailable + "); install the package libcurl4";
+    return response;
+  }
   if (std::string why = checkBaseUrl(request.url); !why.empty()) {
     response.error = TransportError::BadUrl;
     response.detail = why;
@@ -205,7 +217,7 @@ HttpResponse CurlTransport::post(const HttpRequest& request) {
     response.detail = "the API key holds a space or a control character, so it was not sent";
     return response;
   }
-  CURL* curl = curl_easy_init();
+  CURL* curl = lib->easy_init();
   if (!curl) {
     response.error = TransportError::Other;
     response.detail = "libcurl could not start a transfer";
@@ -215,51 +227,51 @@ HttpResponse CurlTransport::post(const HttpRequest& request) {
   Body body{&response.body, request.max_response_bytes};
   Headers headers{&response};
   curl_slist* header_list = nullptr;
-  header_list = curl_slist_append(header_list, "Content-Type: application/json");
-  header_list = curl_slist_append(header_list, "Accept: application/json");
-  header_list = curl_slist_append(header_list, "Expect:");  // no 100-continue round trip
+  header_list = lib->slist_append(header_list, "Content-Type: application/json");
+  header_list = lib->slist_append(header_list, "Accept: application/json");
+  header_list = lib->slist_append(header_list, "Expect:");  // no 100-continue round trip
   std::string authorization;
   if (!request.bearer.empty()) {
     authorization = "Authorization: Bearer " + request.bearer;
-    header_list = curl_slist_append(header_list, authorization.c_str());
+    header_list = lib->slist_append(header_list, authorization.c_str());
   }
   auto millis = [](double seconds) { return static_cast<long>(std::max(1.0, std::ceil(seconds * 1000))); };
-  curl_easy_setopt(curl, CURLOPT_URL, request.url.c_str());
-  curl_easy_setopt(curl, CURLOPT_PROTOCOLS_STR, "http,https");
-  curl_easy_setopt(curl, CURLOPT_FOLLOWLOCATION, 0L);  // a redirect never carries the key elsewhere
-  curl_easy_setopt(curl, CURLOPT_NOSIGNAL, 1L);
-  curl_easy_setopt(curl, CURLOPT_POST, 1L);
-  curl_easy_setopt(curl, CURLOPT_POSTFIELDS, request.body.data());
-  curl_easy_setopt(curl, CURLOPT_POSTFIELDSIZE_LARGE, static_cast<curl_off_t>(request.body.size()));
-  curl_easy_setopt(curl, CURLOPT_HTTPHEADER, header_list);
-  curl_easy_setopt(curl, CURLOPT_USERAGENT, "humanav");
-  curl_easy_setopt(curl, CURLOPT_CONNECTTIMEOUT_MS, millis(request.connect_timeout_seconds));
+  lib->easy_setopt(curl, CURLOPT_URL, request.url.c_str());
+  lib->easy_setopt(curl, CURLOPT_PROTOCOLS_STR, "http,https");
+  lib->easy_setopt(curl, CURLOPT_FOLLOWLOCATION, 0L);  // a redirect never carries the key elsewhere
+  lib->easy_setopt(curl, CURLOPT_NOSIGNAL, 1L);
+  lib->easy_setopt(curl, CURLOPT_POST, 1L);
+  lib->easy_setopt(curl, CURLOPT_POSTFIELDS, request.body.data());
+  lib->easy_setopt(curl, CURLOPT_POSTFIELDSIZE_LARGE, static_cast<curl_off_t>(request.body.size()));
+  lib->easy_setopt(curl, CURLOPT_HTTPHEADER, header_list);
+  lib->easy_setopt(curl, CURLOPT_USERAGENT, "humanav");
+  lib->easy_setopt(curl, CURLOPT_CONNECTTIMEOUT_MS, millis(request.connect_timeout_seconds));
   if (request.total_timeout_seconds > 0)
-    curl_easy_setopt(curl, CURLOPT_TIMEOUT_MS, millis(request.total_timeout_seconds));
-  curl_easy_setopt(curl, CURLOPT_MAXFILESIZE_LARGE, static_cast<curl_off_t>(request.max_response_bytes));
-  curl_easy_setopt(curl, CURLOPT_WRITEFUNCTION, writeBody);
-  curl_easy_setopt(curl, CURLOPT_WRITEDATA, &body);
-  curl_easy_setopt(curl, CURLOPT_HEADERFUNCTION, readHeader);
-  curl_easy_setopt(curl, CURLOPT_HEADERDATA, &headers);
-  curl_easy_setopt(curl, CURLOPT_ERRORBUFFER, error_buffer);
-  if (isLoopbackUrl(request.url)) curl_easy_setopt(curl, CURLOPT_NOPROXY, "*");
+    lib->easy_setopt(curl, CURLOPT_TIMEOUT_MS, millis(request.total_timeout_seconds));
+  lib->easy_setopt(curl, CURLOPT_MAXFILESIZE_LARGE, static_cast<curl_off_t>(request.max_response_bytes));
+  lib->easy_setopt(curl, CURLOPT_WRITEFUNCTION, writeBody);
+  lib->easy_setopt(curl, CURLOPT_WRITEDATA, &body);
+  lib->easy_setopt(curl, CURLOPT_HEADERFUNCTION, readHeader);
+  lib->easy_setopt(curl, CURLOPT_HEADERDATA, &headers);
+  lib->easy_setopt(curl, CURLOPT_ERRORBUFFER, error_buffer);
+  if (isLoopbackUrl(request.url)) lib->easy_setopt(curl, CURLOPT_NOPROXY, "*");
 
-  CURLcode code = curl_easy_perform(curl);
+  CURLcode code = lib->easy_perform(curl);
   long status = 0;
-  curl_easy_getinfo(curl, CURLINFO_RESPONSE_CODE, &status);
+  lib->easy_getinfo(curl, CURLINFO_RESPONSE_CODE, &status);
   response.status = status;
   if (code != CURLE_OK) {
     response.error = body.over ? TransportError::TooLarge : classify(code);
     if (response.error == TransportError::Timeout && status == 0) {
       curl_off_t connected = 0;
-      curl_easy_getinfo(curl, CURLINFO_CONNECT_TIME_T, &connected);
+      lib->easy_getinfo(curl, CURLINFO_CONNECT_TIME_T, &connected);
       if (connected <= 0) response.error = TransportError::ConnectTimeout;
     }
-    response.detail = error_buffer[0] ? std::string(error_buffer) : std::string(curl_easy_strerror(code));
+    response.detail = error_buffer[0] ? std::string(error_buffer) : std::string(lib->easy_strerror(code));
     while (!response.detail.empty() && response.detail.back() == '\n') response.detail.pop_back();
   }
-  curl_slist_free_all(header_list);
-  curl_easy_cleanup(curl);
+  lib->slist_free_all(header_list);
+  lib->easy_cleanup(curl);
   // The header string held the key; overwrite it before it is freed.
   std::fill(authorization.begin(), authorization.end(), '\0');
   return response;
