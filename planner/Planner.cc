@@ -44,15 +44,17 @@ GroundProblem::GroundProblem(const Problem& problem, DiagnosticEngine& diagnosti
 
 bool GroundProblem::ground() {
   const backend::EmitResult& kb = kb_ ? *kb_ : problem_.kbEmitted();
-  bool ok = solver_->add(kb.text, &kb.map);
-  ok = ok && solver_->add(problem_.horizonText());
-  if (include_scenario_) ok = ok && solver_->add(problem_.scenarioText());
-  ok = ok && solver_->add(problem_.guardedConstraints().text, &problem_.guardedConstraints().map);
+  // Every text here was written by humanav's emitter or the problem's own builders, and a rejection
+  // ends this problem: clingo parses each once (addEmitted), not once to check and once to add.
+  bool ok = solver_->addEmitted(kb.text, &kb.map);
+  ok = ok && solver_->addEmitted(problem_.horizonText());
+  if (include_scenario_) ok = ok && solver_->addEmitted(problem_.scenarioText());
+  ok = ok && solver_->addEmitted(problem_.guardedConstraints().text, &problem_.guardedConstraints().map);
   std::string shows = problem_.guardExternals();
   for (const auto& signature : planSignatures()) shows += "#show " + signature + ".\n";
   shows += inputDefinitions();
-  ok = ok && solver_->add(shows);
-  for (const auto& text : extra_) ok = ok && solver_->add(text);
+  ok = ok && solver_->addEmitted(shows);
+  for (const auto& text : extra_) ok = ok && solver_->addEmitted(text);
   return ok && solver_->ground();
 }
 

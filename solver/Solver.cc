@@ -482,13 +482,23 @@ Solver::~Solver() = default;
 
 bool Solver::add(const std::string& text, const backend::SourceMap* map, const std::string& part,
                  const std::vector<std::string>& params) {
+  return addText(text, map, part, params, /*check_first=*/true);
+}
+
+bool Solver::addEmitted(const std::string& text, const backend::SourceMap* map, const std::string& part,
+                        const std::vector<std::string>& params) {
+  return addText(text, map, part, params, /*check_first=*/false);
+}
+
+bool Solver::addText(const std::string& text, const backend::SourceMap* map, const std::string& part,
+                     const std::vector<std::string>& params, bool check_first) {
   Impl& impl = *impl_;
   if (!impl.usable()) return false;
   ScopedStat stat(impl.stats, "add", fmt::format("part '{}', {} bytes", part, text.size()));
   if (!impl.refuseUnsafeDirectives(text, map)) return false;
   const std::string padded = impl.placeBlock(text, map, part);
-  if (!impl.parses(
-          padded, [](Clingo::AST::Statement&&) {}, /*parsed_again=*/true))
+  if (check_first && !impl.parses(
+                         padded, [](Clingo::AST::Statement&&) {}, /*parsed_again=*/true))
     return false;
   std::vector<char const*> names;
   names.reserve(params.size());

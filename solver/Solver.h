@@ -88,6 +88,13 @@ class Solver {
   // original sources for clingo's messages. Returns false when clingo rejects the text.
   bool add(const std::string& text, const backend::SourceMap* map = nullptr, const std::string& part = "base",
            const std::vector<std::string>& params = {});
+  // The same for text that humanav's own emitter wrote (the handbook, the constraints as lowered,
+  // facts and #show lines), when a rejection ends the solver's use anyway: clingo parses it once,
+  // not twice. add() parses first without side effects so that a rejected text leaves the program
+  // untouched and the solver usable; here a rejection (a bug of the emitter) makes the solver
+  // unusable, with clingo's messages reported as by add(). #script and #include are refused alike.
+  bool addEmitted(const std::string& text, const backend::SourceMap* map = nullptr, const std::string& part = "base",
+                  const std::vector<std::string>& params = {});
   // Grounds the given parts (default: base).
   bool ground(const std::vector<std::pair<std::string, std::vector<std::string>>>& parts = {{"base", {}}});
   // Sets an external atom given as clingo text, e.g. "junction(2,roundabout)"; value true/false/free.
@@ -104,6 +111,8 @@ class Solver {
   void setStats(Stats* stats);
 
  private:
+  bool addText(const std::string& text, const backend::SourceMap* map, const std::string& part,
+               const std::vector<std::string>& params, bool check_first);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -111,6 +111,36 @@ TEST_F(SolverMultiShotTest, AFailedAddLeavesTheProgramUsable) {
   EXPECT_EQ(result.models[0].atoms, (std::vector<std::string>{"a", "e"}));
 }
 
+// addEmitted parses once: text that clingo rejects (a bug of the emitter) is reported like add()'s
+// and ends the solver's use, since part of it may already be in the program.
+TEST_F(SolverMultiShotTest, AnEmittedTextIsAddedOnceAndARejectionEndsTheSolver) {
+  Solver solver(diagnostics);
+  ASSERT_TRUE(solver.addEmitted("a. b :- a."));
+  EXPECT_FALSE(solver.addEmitted("c :- d e."));
+  EXPECT_EQ(count(DiagId::SolverError), 1u) << allMessages();
+  EXPECT_FALSE(solver.add("e."));
+  EXPECT_FALSE(solver.ground());
+}
+
+TEST_F(SolverMultiShotTest, AnEmittedTextSolvesAsAddedText) {
+  Solver checked(diagnostics), emitted(diagnostics);
+  const std::string text = "{ p(1..3) }. :- p(1), p(2). #show p/1.";
+  ASSERT_TRUE(checked.add(text));
+  ASSERT_TRUE(emitted.addEmitted(text));
+  ASSERT_TRUE(checked.ground());
+  ASSERT_TRUE(emitted.ground());
+  SolveResult a = checked.solve(), b = emitted.solve();
+  ASSERT_EQ(a.models.size(), 6u);
+  ASSERT_EQ(a.models.size(), b.models.size());
+  for (std::size_t i = 0; i < a.models.size(); ++i) EXPECT_EQ(a.models[i].atoms, b.models[i].atoms);
+}
+
+TEST_F(SolverMultiShotTest, AnEmittedTextStillCannotRunScripts) {
+  Solver solver(diagnostics);
+  EXPECT_FALSE(solver.addEmitted("#script (python) import os #end."));
+  EXPECT_EQ(count(DiagId::ScriptRefused), 1u) << allMessages();
+}
+
 TEST_F(SolverMultiShotTest, AGroundingErrorMakesLaterCallsFail) {
   Solver solver(diagnostics);
   ASSERT_TRUE(solver.add("p(X) :- not q(X)."));
