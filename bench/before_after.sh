@@ -24,7 +24,8 @@ instructions() {
   local log
   log=$(mktemp)
   valgrind --tool=callgrind --callgrind-out-file=/dev/null "$@" >/dev/null 2>"$log"
-  awk '/Collected/ { print $NF }' "$log"
+  # verify runs in a supervised child (a fork, which callgrind follows): the sum over the processes.
+  awk '/Collected/ { sum += $NF } END { print sum }' "$log"
   rm -f "$log"
 }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3fx", b / a }'; }
@@ -40,5 +41,5 @@ ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.3fx", b / a }'; }
   b=$(median_seconds "$json_verify" 0); a=$(median_seconds "$json_verify" 1)
   echo "| \`verify\` ID1, median wall | ${b} s | ${a} s | $(ratio "$b" "$a") |"
   b=$(instructions "$base" $verify_args); a=$(instructions "$humanav" $verify_args)
-  echo "| \`verify\` ID1, instructions | $b | $a | $(ratio "$b" "$a") |"
+  echo "| \`verify\` ID1, instructions (supervisor and child) | $b | $a | $(ratio "$b" "$a") |"
 } | tee "$out_dir/before_after.md"
