@@ -118,18 +118,8 @@ CheckRun runChecks(Session& session, const CheckFlags& flags, const std::vector<
   }
 
   passes::AnalysisManager analyses;
-  passes::PassContext context{session.sources(),
-                              session.diagnostics(),
-                              analyses,
-                              Dialect::Auto,
-                              Dialect::Auto,
-                              std::nullopt,
-                              nullptr,
-                              0,
-                              false,
-                              nullptr};
-  context.requested = session.options().parse.dialect;
-  context.dialect = context.requested;
+  passes::PassContext context(session.sources(), session.diagnostics(), analyses);
+  context.dialect = context.requested = session.options().parse.dialect;
   context.target = flags.target;
   context.knowledge = run.knowledge ? &*run.knowledge : nullptr;
   context.horizon = flags.horizon;

@@ -74,16 +74,7 @@ std::size_t runAllChecks(ir::Program& program, const CheckEnvironment& environme
   auto manager = PassManager::create(options);
   if (!manager) return 0;
   AnalysisManager analyses;
-  PassContext context{environment.sources,
-                      environment.diagnostics,
-                      analyses,
-                      Dialect::Auto,
-                      Dialect::Auto,
-                      std::nullopt,
-                      nullptr,
-                      0,
-                      false,
-                      nullptr};
+  PassContext context(environment.sources, environment.diagnostics, analyses);
   context.dialect = program.dialect;
   context.requested = environment.requested;
   context.target = target;

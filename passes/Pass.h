@@ -19,6 +19,10 @@ struct SolverContext;  // passes/SolverAnalysis.h
 
 // What every check may read. Filled by the caller (cmd_check.cc, fix, gate) once per run.
 struct PassContext {
+  // Every option at its default; the caller sets those it has.
+  PassContext(const SourceManager& sources_in, DiagnosticEngine& diagnostics_in, AnalysisManager& analyses_in)
+      : sources(sources_in), diagnostics(diagnostics_in), analyses(analyses_in) {}
+
   const SourceManager& sources;
   DiagnosticEngine& diagnostics;
   AnalysisManager& analyses;

@@ -54,8 +54,7 @@ Round parseRound(FileId code, SourceManager& sources, const frontend::ParseOptio
   if (summary.ok) {
     auto manager = PassManager::create({});
     AnalysisManager analyses;
-    PassContext context{sources,      engine,  analyses, Dialect::Auto, Dialect::Auto,
-                        std::nullopt, nullptr, 0,        false,         nullptr};
+    PassContext context(sources, engine, analyses);
     context.dialect = round.program.dialect;
     context.requested = options.dialect;
     context.target = target;

@@ -142,8 +142,9 @@ std::optional<Problem> Problem::load(const ProblemOptions& options, SourceManage
     programs.push_back(std::move(*parsed));
   }
   for (const auto& parsed : programs) constraint_maxint = std::max(constraint_maxint, maxIntOf(parsed));
-  // The bound that the handbook declares for the whole program (see assembleKb and horizonFacts):
-  // the constraints are emitted beside it.
+  // The one bound of the whole program, computed here only: the horizon's (the pose grid) or the
+  // constraints' own #maxint when larger. The handbook's horizon facts declare it (both paths
+  // below), and the constraints are emitted beside it (besideKbEmitOptions).
   problem.maxint_ = std::max(kb::horizonLayout(problem.horizon_).maxint, constraint_maxint);
   const backend::EmitOptions beside_kb = problem.besideKbEmitOptions();
   {
@@ -179,16 +180,13 @@ std::optional<Problem> Problem::load(const ProblemOptions& options, SourceManage
     // The handbook as compiled by the build, with the horizon and traffic facts printed directly.
     solver::ScopedStat stat(options.stats, "emit", "the compiled handbook and the horizon facts");
     problem.kb_emitted_ =
-        assembleKb(builtinCompiledKb(), handbook_file, problem.horizon_, constraint_maxint, problem.traffic_, sources);
+        assembleKb(builtinCompiledKb(), handbook_file, problem.horizon_, problem.maxint_, problem.traffic_, sources);
   } else {
     // Horizon and traffic facts, emitted for clingo like the handbook (they carry DLV's #maxint).
     auto facts_program = kb::horizonFacts(problem.horizon_, sources, diagnostics);
     if (!facts_program) return std::nullopt;
     for (auto& statement : facts_program->statements)
-      if (statement.kind == ir::StatementKind::MaxInt) {
-        auto& value = statement.as<ir::MaxIntDecl>().value;
-        value = std::max(value, constraint_maxint);
-      }
+      if (statement.kind == ir::StatementKind::MaxInt) statement.as<ir::MaxIntDecl>().value = problem.maxint_;
     if (problem.traffic_ == Traffic::Left) {
       auto traffic = kb::trafficFacts(Traffic::Left, sources, diagnostics);
       if (!traffic) return std::nullopt;

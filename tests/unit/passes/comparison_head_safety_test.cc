@@ -26,8 +26,8 @@ std::vector<std::string> unsafeNames(const std::string& text) {
   auto manager = passes::PassManager::create(pass_options);
   EXPECT_TRUE(manager.has_value());
   passes::AnalysisManager analyses;
-  passes::PassContext context{sources,      diagnostics, analyses, program.dialect, program.dialect,
-                              std::nullopt, nullptr,     0,        false,           nullptr};
+  passes::PassContext context(sources, diagnostics, analyses);
+  context.dialect = context.requested = program.dialect;
   EXPECT_TRUE(manager->run(program, context).empty());
   diagnostics.finish();
   std::vector<std::string> out;
