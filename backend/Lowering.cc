@@ -48,6 +48,18 @@ Statement factStatement(const std::string& predicate, std::vector<Term> args, So
   return s;
 }
 
+Statement signatureShow(const std::string& name, std::size_t arity) {
+  Show show;
+  show.kind = ShowKind::Signature;
+  show.classical_negation = !name.empty() && name[0] == '-';
+  show.predicate = Symbol::intern(show.classical_negation ? name.substr(1) : name);
+  show.arity = arity;
+  Statement s;
+  s.kind = StatementKind::Show;
+  s.data = std::move(show);
+  return s;
+}
+
 // ---------------------------------------------------------------- DLV built-ins -> arithmetic
 
 std::vector<Literal> lowerBuiltin(const Literal& l, EmitContext& context, const Term& maxint) {
@@ -279,17 +291,8 @@ std::vector<Lowered> lowerForClingo(EmitContext& context, EmitResult& result) {
         return s.kind == StatementKind::Query || (s.kind == StatementKind::Show && s.as<Show>().kind != ShowKind::Term);
       });
   if (auxiliary && !hides)
-    for (const auto& [name, arity] : context.names.signatures()) {
-      Show show;
-      show.kind = ShowKind::Signature;
-      show.classical_negation = name[0] == '-';
-      show.predicate = Symbol::intern(show.classical_negation ? name.substr(1) : name);
-      show.arity = arity;
-      Statement s;
-      s.kind = StatementKind::Show;
-      s.data = std::move(show);
-      out.push_back(Lowered{std::move(s), {}, {}});
-    }
+    for (const auto& [name, arity] : context.names.signatures())
+      out.push_back(Lowered{signatureShow(name, arity), {}, {}});
   return out;
 }
 

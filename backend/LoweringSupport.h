@@ -23,6 +23,8 @@ inline Term varTerm(Symbol s) { return Term::variable(s); }
 inline bool isSimpleVariable(const Term& t) { return t.kind == TermKind::Variable; }
 Statement ruleStatement(Rule rule, const Statement& like);
 Statement factStatement(const std::string& predicate, std::vector<Term> args, SourceRange range);
+// `#show name/arity.`, where a leading '-' in `name` (as the name table keeps it) is classical negation.
+Statement signatureShow(const std::string& name, std::size_t arity);
 // `#succ(X,Y)` and friends are relations over 0..#maxint; clingo's infix arithmetic is unbounded,
 // so each argument gets an interval guard that binds it (and bounds it) exactly as DLV does.
 std::vector<Literal> lowerBuiltin(const Literal& l, EmitContext& context, const Term& maxint);

@@ -113,17 +113,7 @@ void StrictLowering::finishShows() {
     return;
   }
   if (shown_.empty()) shown_.insert({context_.names.freshPredicate("hv_nothing"), 0});
-  for (const auto& [name, arity] : shown_) {
-    Show show;
-    show.kind = ShowKind::Signature;
-    show.classical_negation = name[0] == '-';
-    show.predicate = Symbol::intern(show.classical_negation ? name.substr(1) : name);
-    show.arity = arity;
-    Statement s;
-    s.kind = StatementKind::Show;
-    s.data = std::move(show);
-    push(std::move(s), context_.current);
-  }
+  for (const auto& [name, arity] : shown_) push(signatureShow(name, arity), context_.current);
 }
 
 }  // namespace humanav::backend::detail
