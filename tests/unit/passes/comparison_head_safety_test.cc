@@ -3,41 +3,13 @@
 // own element (clingo 5.4.1 accepts `{Y = 1; a} = 1 :- p.` and rejects `{Y < 1; a} = 1 :- p.`).
 #include <gtest/gtest.h>
 
-#include "frontend/Parser.h"
-#include "passes/PassManager.h"
+#include "tests/unit/passes/UnsafeVariables.h"
 
 using namespace humanav;
 
 namespace {
 
-std::vector<std::string> unsafeNames(const std::string& text) {
-  SourceManager sources;
-  FileId file = sources.addBuffer("t.lp", text);
-  DiagnosticEngine diagnostics(sources);
-  CollectingDiagnosticConsumer collect;
-  diagnostics.addConsumer(&collect);
-  frontend::ParseOptions options;
-  options.dialect = Dialect::Clingo;
-  ir::Program program = frontend::parseProgram(file, sources, diagnostics, options);
-  EXPECT_FALSE(diagnostics.hasErrors()) << "parse failed: " << text;
-  passes::PassManagerOptions pass_options;
-  pass_options.only = {"unsafe-variable"};
-  pass_options.verify_after_each = true;
-  auto manager = passes::PassManager::create(pass_options);
-  EXPECT_TRUE(manager.has_value());
-  passes::AnalysisManager analyses;
-  passes::PassContext context(sources, diagnostics, analyses);
-  context.dialect = context.requested = program.dialect;
-  EXPECT_TRUE(manager->run(program, context).empty());
-  diagnostics.finish();
-  std::vector<std::string> out;
-  for (const Diagnostic& d : collect.diagnostics) {
-    if (d.diag != DiagId::UnsafeVariable) continue;
-    std::string name = d.message.substr(d.message.find('\'') + 1);
-    out.push_back(name.substr(0, name.find('\'')));
-  }
-  return out;
-}
+std::vector<std::string> unsafeNames(const std::string& text) { return test_support::unsafeVariableNames(text); }
 
 using Names = std::vector<std::string>;
 

@@ -1,44 +1,14 @@
 #include <gtest/gtest.h>
 
-#include "frontend/Parser.h"
-#include "passes/PassManager.h"
+#include "tests/unit/passes/UnsafeVariables.h"
 
 using namespace humanav;
 
 namespace {
 
-// Parses `text` as `dialect`, runs the unsafe-variable pass, returns the unsafe variables' names
-// in report order ("X@line:col").
+// The unsafe variables' names in report order ("X@line:col").
 std::vector<std::string> unsafe(const std::string& text, Dialect dialect = Dialect::Clingo) {
-  SourceManager sources;
-  FileId file = sources.addBuffer("t.lp", text);
-  DiagnosticEngine diagnostics(sources);
-  CollectingDiagnosticConsumer collect;
-  diagnostics.addConsumer(&collect);
-  frontend::ParseOptions options;
-  options.dialect = dialect;
-  ir::Program program = frontend::parseProgram(file, sources, diagnostics, options);
-  EXPECT_FALSE(diagnostics.hasErrors()) << "parse failed: " << text;
-  passes::PassManagerOptions pass_options;
-  pass_options.only = {"unsafe-variable"};
-  pass_options.verify_after_each = true;
-  auto manager = passes::PassManager::create(pass_options);
-  EXPECT_TRUE(manager.has_value());
-  passes::AnalysisManager analyses;
-  passes::PassContext context(sources, diagnostics, analyses);
-  context.dialect = context.requested = program.dialect;
-  EXPECT_TRUE(manager->run(program, context).empty());
-  diagnostics.finish();
-  std::vector<std::string> out;
-  for (const Diagnostic& d : collect.diagnostics) {
-    if (d.diag != DiagId::UnsafeVariable) continue;
-    PresumedLocation at = sources.presumedBegin(d.range);
-    std::string message = d.message;
-    std::string name = message.substr(message.find('\'') + 1);
-    name = name.substr(0, name.find('\''));
-    out.push_back(name + "@" + std::to_string(at.line) + ":" + std::to_string(at.column));
-  }
-  return out;
+  return test_support::unsafeVariables(text, dialect);
 }
 
 }  // namespace
