@@ -2,15 +2,9 @@
 
 #include <fmt/format.h>
 
-#include "passes/SolverAnalysis.h"
-
 namespace humanav::passes {
 
-void NoEffectCheck::initialize(PassContext& context) { with_kb_ = context.knowledge != nullptr; }
-
-void NoEffectCheck::runOnProgram(ir::Program& program, PassContext& context) {
-  if (!context.solver) return;
-  const SolverFindings& findings = context.solver->findings(program.dialect, context.diagnostics);
+void NoEffectCheck::report(const SolverFindings& findings, PassContext& context) {
   for (const StatementFinding& f : findings.no_effect) {
     auto& d = context.diagnostics.report(
         DiagId::NoEffect, f.range,

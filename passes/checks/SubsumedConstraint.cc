@@ -2,15 +2,9 @@
 
 #include <fmt/format.h>
 
-#include "passes/SolverAnalysis.h"
-
 namespace humanav::passes {
 
-void SubsumedConstraintCheck::initialize(PassContext& context) { with_kb_ = context.knowledge != nullptr; }
-
-void SubsumedConstraintCheck::runOnProgram(ir::Program& program, PassContext& context) {
-  if (!context.solver) return;
-  const SolverFindings& findings = context.solver->findings(program.dialect, context.diagnostics);
+void SubsumedConstraintCheck::report(const SolverFindings& findings, PassContext& context) {
   for (const StatementFinding& f : findings.subsumed) {
     bool by_kb = f.because.empty();
     auto& d = context.diagnostics.report(

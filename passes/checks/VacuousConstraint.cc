@@ -2,15 +2,9 @@
 
 #include <fmt/format.h>
 
-#include "passes/SolverAnalysis.h"
-
 namespace humanav::passes {
 
-void VacuousConstraintCheck::initialize(PassContext& context) { with_kb_ = context.knowledge != nullptr; }
-
-void VacuousConstraintCheck::runOnProgram(ir::Program& program, PassContext& context) {
-  if (!context.solver) return;
-  const SolverFindings& findings = context.solver->findings(program.dialect, context.diagnostics);
+void VacuousConstraintCheck::report(const SolverFindings& findings, PassContext& context) {
   for (const StatementFinding& f : findings.vacuous) {
     auto& d = context.diagnostics.report(
         DiagId::VacuousConstraint, f.range,
