@@ -26,6 +26,27 @@ foreach(layer IN LISTS HUMANAV_TEST_LAYERS)
   endif()
 endforeach()
 
+# The clingo binary, the oracle of the suite's comparisons. When it is not installed the runners
+# are given the bare name "clingo", find no such file and skip their comparisons, saying so.
+find_program(HUMANAV_CLINGO_BIN clingo)
+if(NOT HUMANAV_CLINGO_BIN)
+  set(HUMANAV_CLINGO_BIN clingo)
+endif()
+
+# One ctest case per script: humanav_add_script_tests(PREFIX LABEL TIMEOUT SCRIPT...) registers
+# PREFIX/<script name> as `bash SCRIPT humanav clingo`. Scripts named *lib.sh are helpers, not tests.
+function(humanav_add_script_tests prefix label timeout)
+  find_program(HUMANAV_BASH bash REQUIRED)
+  foreach(script IN LISTS ARGN)
+    get_filename_component(name "${script}" NAME_WE)
+    if(name MATCHES "lib$")
+      continue()
+    endif()
+    add_test(NAME "${prefix}/${name}" COMMAND ${HUMANAV_BASH} "${script}" $<TARGET_FILE:humanav> ${HUMANAV_CLINGO_BIN})
+    set_tests_properties("${prefix}/${name}" PROPERTIES LABELS "${label}" TIMEOUT ${timeout})
+  endforeach()
+endfunction()
+
 # Golden, conformance and CLI tests register themselves in these files (owned by their authors).
 foreach(extra golden conformance cli security security/limits style llm)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${extra}.cmake")

@@ -44,19 +44,15 @@ if(TARGET humanav_backend AND TARGET humanav_frontend)
   add_executable(humanav_roundtrip "${CMAKE_CURRENT_SOURCE_DIR}/conformance/roundtrip_main.cc")
   target_compile_options(humanav_roundtrip PRIVATE ${HUMANAV_WARNINGS})
   target_link_libraries(humanav_roundtrip PRIVATE humanav_backend humanav_frontend nlohmann_json::nlohmann_json fmt::fmt)
-  find_program(HUMANAV_ROUNDTRIP_CLINGO clingo)
-  if(NOT HUMANAV_ROUNDTRIP_CLINGO)
-    set(HUMANAV_ROUNDTRIP_CLINGO /usr/bin/clingo)
-  endif()
   add_test(NAME conformance.roundtrip
     COMMAND humanav_roundtrip --examples /usr/share/doc/gringo/examples
             --cases "${CMAKE_CURRENT_SOURCE_DIR}/conformance/roundtrip_cases.txt"
-            --clingo "${HUMANAV_ROUNDTRIP_CLINGO}" --work "${CMAKE_CURRENT_BINARY_DIR}/roundtrip" --timeout 10)
+            --clingo "${HUMANAV_CLINGO_BIN}" --work "${CMAKE_CURRENT_BINARY_DIR}/roundtrip" --timeout 10)
   set_tests_properties(conformance.roundtrip PROPERTIES LABELS "conformance" SKIP_RETURN_CODE 77 TIMEOUT 3000)
   # DLV2's parser tests read as DLV2, emitted for clingo and through DLV; skipped when ../shared is absent.
   add_test(NAME conformance.roundtrip_dlv2
     COMMAND humanav_roundtrip --dlv2-corpus "${PROJECT_SOURCE_DIR}/../shared/corpora/dlv2-parser"
-            --clingo "${HUMANAV_ROUNDTRIP_CLINGO}" --work "${CMAKE_CURRENT_BINARY_DIR}/roundtrip_dlv2" --timeout 10)
+            --clingo "${HUMANAV_CLINGO_BIN}" --work "${CMAKE_CURRENT_BINARY_DIR}/roundtrip_dlv2" --timeout 10)
   set_tests_properties(conformance.roundtrip_dlv2 PROPERTIES LABELS "conformance" SKIP_RETURN_CODE 77 TIMEOUT 3000)
 endif()
 # ------------------------------------------------------------------------- end of block (be)
@@ -68,13 +64,9 @@ endif()
 # when the clingo binary is absent; each corpus is skipped on its own when absent.
 if(TARGET humanav)
   find_package(Python3 COMPONENTS Interpreter REQUIRED)
-  find_program(HUMANAV_LINT_CLINGO clingo)
-  if(NOT HUMANAV_LINT_CLINGO)
-    set(HUMANAV_LINT_CLINGO /usr/bin/clingo)
-  endif()
   add_test(NAME conformance.lint_no_false_alarms
     COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/conformance/lint_corpus_test.py"
-            --humanav $<TARGET_FILE:humanav> --clingo "${HUMANAV_LINT_CLINGO}"
+            --humanav $<TARGET_FILE:humanav> --clingo "${HUMANAV_CLINGO_BIN}"
             --cases "${CMAKE_CURRENT_SOURCE_DIR}/conformance/roundtrip_cases.txt"
             --corpus "${PROJECT_SOURCE_DIR}/../shared/corpora/dlv2-parser" --jobs 2)
   set_tests_properties(conformance.lint_no_false_alarms PROPERTIES LABELS "conformance" SKIP_RETURN_CODE 77
@@ -89,13 +81,9 @@ endif()
 # scripts/fuzz-roundtrip.sh.
 if(TARGET humanav)
   find_package(Python3 COMPONENTS Interpreter REQUIRED)
-  find_program(HUMANAV_FUZZ_CLINGO clingo)
-  if(NOT HUMANAV_FUZZ_CLINGO)
-    set(HUMANAV_FUZZ_CLINGO /usr/bin/clingo)
-  endif()
   add_test(NAME conformance.roundtrip_fuzz
     COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/conformance/roundtrip_fuzz.py"
-            --humanav $<TARGET_FILE:humanav> --clingo "${HUMANAV_FUZZ_CLINGO}" --seeds 0:300 --jobs 2
+            --humanav $<TARGET_FILE:humanav> --clingo "${HUMANAV_CLINGO_BIN}" --seeds 0:300 --jobs 2
             --work "${CMAKE_CURRENT_BINARY_DIR}/roundtrip_fuzz")
   set_tests_properties(conformance.roundtrip_fuzz PROPERTIES LABELS "conformance" SKIP_RETURN_CODE 77
     TIMEOUT 900 PROCESSORS 2)
@@ -103,7 +91,7 @@ if(TARGET humanav)
   # clingo's own "'X' is unsafe".
   add_test(NAME conformance.safety_fuzz
     COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/conformance/safety_fuzz.py"
-            --humanav $<TARGET_FILE:humanav> --clingo "${HUMANAV_FUZZ_CLINGO}" --seeds 0:300 --jobs 2)
+            --humanav $<TARGET_FILE:humanav> --clingo "${HUMANAV_CLINGO_BIN}" --seeds 0:300 --jobs 2)
   set_tests_properties(conformance.safety_fuzz PROPERTIES LABELS "conformance" SKIP_RETURN_CODE 77
     TIMEOUT 900 PROCESSORS 2)
 endif()

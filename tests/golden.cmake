@@ -13,10 +13,9 @@ target_link_libraries(golden_runner PRIVATE nlohmann_json::nlohmann_json)
 
 set(golden_dir "${CMAKE_CURRENT_SOURCE_DIR}/golden")
 # The clingo binary, when installed, is the oracle for the answer-set sidecars (NAME.sol).
-find_program(HUMANAV_GOLDEN_CLINGO clingo)
 set(golden_oracle "")
-if(HUMANAV_GOLDEN_CLINGO)
-  set(golden_oracle "${HUMANAV_GOLDEN_CLINGO}")
+if(IS_ABSOLUTE "${HUMANAV_CLINGO_BIN}")  # found (tests/CMakeLists.txt)
+  set(golden_oracle "${HUMANAV_CLINGO_BIN}")
 endif()
 file(GLOB_RECURSE golden_candidates CONFIGURE_DEPENDS RELATIVE "${golden_dir}"
      "${golden_dir}/*.lp" "${golden_dir}/*.dl" "${golden_dir}/*.md")
