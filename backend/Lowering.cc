@@ -18,12 +18,12 @@ Literal comparisonLiteral(CompareOp op, Term lhs, Term rhs, SourceRange range) {
   return l;
 }
 
-Literal atomLiteral(const std::string& predicate, std::vector<Term> args, SourceRange range) {
+Literal atomLiteral(const std::string& predicate, std::vector<Term> args, SourceRange range, NafSign sign) {
   Atom a;
   a.predicate = Symbol::intern(predicate);
   a.args = std::move(args);
   a.range = range;
-  Literal l = Literal::ofAtom(std::move(a));
+  Literal l = Literal::ofAtom(std::move(a), sign);
   l.range = range;
   return l;
 }

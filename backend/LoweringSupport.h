@@ -17,7 +17,8 @@ using namespace ir;
 inline constexpr std::size_t kMaxPoolExpansion = 4096;     // rules one statement may expand into
 inline constexpr std::int64_t kMaxExplicitRange = 100000;  // ASP-Core-2 has no intervals: facts are listed
 Literal comparisonLiteral(CompareOp op, Term lhs, Term rhs, SourceRange range = {});
-Literal atomLiteral(const std::string& predicate, std::vector<Term> args, SourceRange range = {});
+Literal atomLiteral(const std::string& predicate, std::vector<Term> args, SourceRange range = {},
+                    NafSign sign = NafSign::None);
 inline Term intTerm(std::int64_t v) { return Term::integer(v); }
 inline Term varTerm(Symbol s) { return Term::variable(s); }
 inline bool isSimpleVariable(const Term& t) { return t.kind == TermKind::Variable; }

@@ -15,28 +15,13 @@
 #include <algorithm>
 
 #include "backend/EmitContext.h"
+#include "backend/LoweringSupport.h"
 
 namespace humanav::backend::detail {
 
 using namespace ir;
 
 namespace {
-
-Literal atomLit(const std::string& predicate, std::vector<Term> args, SourceRange range, NafSign sign = NafSign::None) {
-  Atom a;
-  a.predicate = Symbol::intern(predicate);
-  a.args = std::move(args);
-  a.range = range;
-  Literal l = Literal::ofAtom(std::move(a), sign);
-  l.range = range;
-  return l;
-}
-
-Literal cmp(CompareOp op, Term lhs, Term rhs, SourceRange range) {
-  Literal l = Literal::ofComparison(Comparison{op, std::move(lhs), std::move(rhs)});
-  l.range = range;
-  return l;
-}
 
 std::vector<Term> with(const std::vector<Term>& globals, std::initializer_list<Term> more) {
   std::vector<Term> out = globals;
@@ -56,15 +41,6 @@ Literal countIsZero(const Term& var, std::vector<Literal> condition, SourceRange
   l.aggregate.elements.push_back(std::move(e));
   l.aggregate.right = Guard{CompareOp::Eq, Term::integer(0)};
   return l;
-}
-
-Statement ruleOf(Rule r, const Statement& like) {
-  Statement s;
-  s.kind = StatementKind::Rule;
-  s.data = std::move(r);
-  s.range = like.range;
-  s.features = like.features;
-  return s;
 }
 
 Rule makeRule(Literal head, std::vector<Literal> body) {
@@ -154,51 +130,58 @@ std::vector<Statement> lowerTimes(const Statement& s, EmitContext& context) {
     }
     std::vector<Literal> set_body = element.condition;
     for (const Literal& d : domain) set_body.push_back(d);
-    out.push_back(ruleOf(makeRule(atomLit(e, with(globals, {element.tuple[0], tuple}), where), set_body), s));
-    out.push_back(ruleOf(
+    out.push_back(
+        ruleStatement(makeRule(atomLiteral(e, with(globals, {element.tuple[0], tuple}), where), set_body), s));
+    out.push_back(ruleStatement(makeRule(atomLiteral(first, with(globals, {T}), where),
+                                         {atomLiteral(e, with(globals, {anon, T}), where),
+                                          countIsZero(U,
+                                                      {atomLiteral(e, with(globals, {anon, U}), where),
+                                                       comparisonLiteral(CompareOp::Lt, U, T, where)},
+                                                      where)}),
+                                s));
+    out.push_back(ruleStatement(
         makeRule(
-            atomLit(first, with(globals, {T}), where),
-            {atomLit(e, with(globals, {anon, T}), where),
-             countIsZero(U, {atomLit(e, with(globals, {anon, U}), where), cmp(CompareOp::Lt, U, T, where)}, where)}),
+            atomLiteral(next, with(globals, {T, U}), where),
+            {atomLiteral(e, with(globals, {anon, T}), where), atomLiteral(e, with(globals, {anon, U}), where),
+             comparisonLiteral(CompareOp::Lt, T, U, where),
+             countIsZero(V,
+                         {atomLiteral(e, with(globals, {anon, V}), where),
+                          comparisonLiteral(CompareOp::Lt, T, V, where), comparisonLiteral(CompareOp::Lt, V, U, where)},
+                         where)}),
         s));
-    out.push_back(ruleOf(makeRule(atomLit(next, with(globals, {T, U}), where),
-                                  {atomLit(e, with(globals, {anon, T}), where),
-                                   atomLit(e, with(globals, {anon, U}), where), cmp(CompareOp::Lt, T, U, where),
-                                   countIsZero(V,
-                                               {atomLit(e, with(globals, {anon, V}), where),
-                                                cmp(CompareOp::Lt, T, V, where), cmp(CompareOp::Lt, V, U, where)},
-                                               where)}),
-                         s));
-    out.push_back(
-        ruleOf(makeRule(atomLit(acc, with(globals, {T, W}), where),
-                        {atomLit(first, with(globals, {T}), where), atomLit(e, with(globals, {W, T}), where)}),
-               s));
-    out.push_back(
-        ruleOf(makeRule(atomLit(acc, with(globals, {U, Term::binary(BinaryOp::Mul, P, W)}), where),
-                        {atomLit(acc, with(globals, {T, P}), where), atomLit(next, with(globals, {T, U}), where),
-                         atomLit(e, with(globals, {W, U}), where)}),
-               s));
-    out.push_back(ruleOf(
-        makeRule(atomLit(has_next, with(globals, {T}), where), {atomLit(next, with(globals, {T, anon}), where)}), s));
-    out.push_back(ruleOf(
-        makeRule(atomLit(res, with(globals, {P}), where), {atomLit(acc, with(globals, {T, P}), where),
-                                                           atomLit(has_next, with(globals, {T}), where, NafSign::Not)}),
+    out.push_back(ruleStatement(
+        makeRule(atomLiteral(acc, with(globals, {T, W}), where),
+                 {atomLiteral(first, with(globals, {T}), where), atomLiteral(e, with(globals, {W, T}), where)}),
         s));
-    out.push_back(ruleOf(makeRule(atomLit(any, globals, where), {atomLit(e, with(globals, {anon, anon}), where)}), s));
+    out.push_back(ruleStatement(
+        makeRule(atomLiteral(acc, with(globals, {U, Term::binary(BinaryOp::Mul, P, W)}), where),
+                 {atomLiteral(acc, with(globals, {T, P}), where), atomLiteral(next, with(globals, {T, U}), where),
+                  atomLiteral(e, with(globals, {W, U}), where)}),
+        s));
+    out.push_back(ruleStatement(makeRule(atomLiteral(has_next, with(globals, {T}), where),
+                                         {atomLiteral(next, with(globals, {T, anon}), where)}),
+                                s));
+    out.push_back(ruleStatement(makeRule(atomLiteral(res, with(globals, {P}), where),
+                                         {atomLiteral(acc, with(globals, {T, P}), where),
+                                          atomLiteral(has_next, with(globals, {T}), where, NafSign::Not)}),
+                                s));
+    out.push_back(ruleStatement(
+        makeRule(atomLiteral(any, globals, where), {atomLiteral(e, with(globals, {anon, anon}), where)}), s));
     std::vector<Literal> empty_body = domain;
-    empty_body.push_back(atomLit(any, globals, where, NafSign::Not));
-    out.push_back(ruleOf(makeRule(atomLit(res, with(globals, {Term::integer(1)}), where), std::move(empty_body)), s));
+    empty_body.push_back(atomLiteral(any, globals, where, NafSign::Not));
+    out.push_back(
+        ruleStatement(makeRule(atomLiteral(res, with(globals, {Term::integer(1)}), where), std::move(empty_body)), s));
 
     // The aggregate becomes its result and the guards on it.
     const Term value = vars.fresh("Prod");
-    std::vector<Literal> replacement{atomLit(res, with(globals, {value}), where)};
-    if (a.left) replacement.push_back(cmp(a.left->op, a.left->term, value, where));
-    if (a.right) replacement.push_back(cmp(a.right->op, value, a.right->term, where));
+    std::vector<Literal> replacement{atomLiteral(res, with(globals, {value}), where)};
+    if (a.left) replacement.push_back(comparisonLiteral(a.left->op, a.left->term, value, where));
+    if (a.right) replacement.push_back(comparisonLiteral(a.right->op, value, a.right->term, where));
     rule.body.erase(rule.body.begin() + static_cast<std::ptrdiff_t>(index));
     rule.body.insert(rule.body.begin() + static_cast<std::ptrdiff_t>(index), replacement.begin(), replacement.end());
     index += replacement.size() - 1;
   }
-  out.push_back(ruleOf(std::move(rule), s));
+  out.push_back(ruleStatement(std::move(rule), s));
   return out;
 }
 
