@@ -10,20 +10,16 @@
 #include <string>
 
 #include "ir/Diagnostic.h"
+#include "tests/unit/TestFiles.h"
 
 namespace fs = std::filesystem;
 
 namespace humanav {
 namespace {
 
-const fs::path kSource = HUMANAV_SOURCE_DIR;
+using test_support::readFile;
 
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream all;
-  all << in.rdbuf();
-  return all.str();
-}
+const fs::path kSource = HUMANAV_SOURCE_DIR;
 
 // The ids that some golden case expects, from its expected-* comments.
 std::set<std::string> idsExpectedByGoldenCases() {

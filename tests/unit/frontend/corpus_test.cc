@@ -5,18 +5,14 @@
 #include <sstream>
 
 #include "ParseTestSupport.h"
+#include "tests/unit/TestFiles.h"
 
 namespace humanav::frontend::testing {
 namespace {
 
-namespace fs = std::filesystem;
+using test_support::readFile;
 
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream content;
-  content << in.rdbuf();
-  return content.str();
-}
+namespace fs = std::filesystem;
 
 // A refusal names the construct: these ids do, a bare syntax error does not.
 bool namesTheConstruct(DiagId id) {

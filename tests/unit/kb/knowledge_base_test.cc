@@ -8,14 +8,12 @@
 
 #include "KbTestSupport.h"
 #include "kb/KnowledgeBase.h"
+#include "tests/unit/TestFiles.h"
 
 namespace humanav::kb::test {
 namespace {
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using test_support::readFile;
 
 // The paper's Listing 1 ("DLV constraints generated for Experiment ID1"), cut verbatim out of the
 // paper source at run time; empty when the paper is not next to the repository.

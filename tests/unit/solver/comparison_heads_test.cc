@@ -16,6 +16,7 @@
 #include "SolverTestSupport.h"
 #include "backend/Emitter.h"
 #include "frontend/Parser.h"
+#include "tests/unit/TestFiles.h"
 
 namespace humanav::solver {
 namespace {
@@ -24,21 +25,8 @@ namespace fs = std::filesystem;
 
 fs::path casesDirectory() { return fs::path(HUMANAV_SOURCE_DIR) / "tests" / "conformance" / "heads"; }
 
-std::vector<std::string> caseNames() {
-  std::vector<std::string> names;
-  if (!fs::is_directory(casesDirectory())) return names;
-  for (const auto& entry : fs::directory_iterator(casesDirectory()))
-    if (entry.path().extension() == ".lp") names.push_back(entry.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test_support::readFile;
+std::vector<std::string> caseNames() { return test_support::fileStems(casesDirectory(), ".lp"); }
 
 // Models without the auxiliary atoms, as a set of sorted lines.
 std::set<std::string> projected(const std::multiset<std::string>& lines) {

@@ -21,6 +21,7 @@
 #include "SolverTestSupport.h"
 #include "backend/Emitter.h"
 #include "frontend/Parser.h"
+#include "tests/unit/TestFiles.h"
 
 namespace humanav::solver {
 namespace {
@@ -29,22 +30,8 @@ namespace fs = std::filesystem;
 
 fs::path dlvDirectory() { return fs::path(HUMANAV_SOURCE_DIR) / "tests" / "dlv"; }
 
-std::vector<std::string> caseNames() {
-  std::vector<std::string> names;
-  if (!fs::is_directory(dlvDirectory())) return names;
-  for (const auto& entry : fs::directory_iterator(dlvDirectory())) {
-    if (entry.path().extension() == ".dl") names.push_back(entry.path().stem().string());
-  }
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test_support::readFile;
+std::vector<std::string> caseNames() { return test_support::fileStems(dlvDirectory(), ".dl"); }
 
 std::multiset<std::string> readSolution(const fs::path& path) {
   std::multiset<std::string> lines;
