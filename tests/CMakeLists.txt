@@ -22,7 +22,9 @@ foreach(layer IN LISTS HUMANAV_TEST_LAYERS)
     target_compile_definitions(humanav_${layer}_tests PRIVATE
       HUMANAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" HUMANAV_BINARY_DIR="${PROJECT_BINARY_DIR}")
     target_link_libraries(humanav_${layer}_tests PRIVATE ${HUMANAV_TEST_DEPS_${layer}} GTest::gtest GTest::gtest_main GTest::gmock)
-    gtest_discover_tests(humanav_${layer}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${layer})
+    # NO_PRETTY_VALUES: a case is named by its index (or its name generator), never by its printed
+    # value, which for a struct is its raw bytes, pointers included: the names changed with every build.
+    gtest_discover_tests(humanav_${layer}_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS ${layer})
   endif()
 endforeach()
 
