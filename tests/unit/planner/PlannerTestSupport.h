@@ -69,6 +69,26 @@ inline std::unique_ptr<Loaded> load(const std::vector<std::string>& constraint_f
   return loaded;
 }
 
+// The facts of each non-empty line of a JSON-lines event file, one vector per event, read as drive
+// reads them (kb::ScenarioReader::feedJsonLine).
+inline std::vector<std::vector<SensorFact>> eventFacts(kb::ScenarioReader& reader, const SourceManager& sources,
+                                                       FileId file) {
+  std::vector<std::vector<SensorFact>> events;
+  std::string_view text = sources.text(file);
+  std::uint32_t begin = 0;
+  while (begin < text.size()) {
+    std::size_t newline = text.find('\n', begin);
+    auto end = static_cast<std::uint32_t>(newline == std::string_view::npos ? text.size() : newline);
+    if (end > begin) {
+      std::vector<SensorFact>& facts = events.emplace_back();
+      for (const auto& fact : reader.feedJsonLine(file, begin, end))
+        facts.push_back({fact.text(), fact.statement.range});
+    }
+    begin = end + 1;
+  }
+  return events;
+}
+
 // Runs a command and returns its standard output (empty when it cannot be started).
 inline std::string runCommand(const std::string& command) {
   std::string out;

@@ -23,19 +23,7 @@ std::vector<DriveUpdate> driveThrough(testing::Loaded& loaded, const std::string
   std::vector<DriveUpdate> updates;
   updates.push_back(session.initial());
   kb::ScenarioReader reader(loaded.sources, loaded.diagnostics, scenario_options);
-  std::string_view text = loaded.sources.text(file);
-  std::uint32_t begin = 0;
-  while (begin < text.size()) {
-    std::size_t newline = text.find('\n', begin);
-    auto end = static_cast<std::uint32_t>(newline == std::string_view::npos ? text.size() : newline);
-    if (end > begin) {
-      std::vector<SensorFact> facts;
-      for (const auto& fact : reader.feedJsonLine(file, begin, end))
-        facts.push_back({fact.text(), fact.statement.range});
-      updates.push_back(session.apply(facts));
-    }
-    begin = end + 1;
-  }
+  for (const auto& facts : testing::eventFacts(reader, loaded.sources, file)) updates.push_back(session.apply(facts));
   return updates;
 }
 
