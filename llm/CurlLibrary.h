@@ -1,6 +1,6 @@
 // libcurl, loaded on the first request instead of linked (issue 8 / issue 10).
 //
-// Linking libcurl4-openssl made every run of humanav load its ~40 dependencies (OpenSSL, nghttp2,
+// Linking libcurl4-openssl made every run of humanav load about 30 more shared objects (OpenSSL, nghttp2,
 // LDAP, Kerberos, ...) and relocate them: callgrind put the dynamic loader at 28% of a `verify`
 // that never touches the network. Only llm/Http.cc talks to libcurl, and only when a model is
 // asked, so it reaches libcurl through this table, filled by dlopen("libcurl.so.4") the first time
