@@ -24,7 +24,6 @@
 #include <cstring>
 #include <iostream>
 
-#include "llm/ModelReplies.h"
 
 namespace humanav::cli {
 namespace {
@@ -55,6 +54,14 @@ bool writeAll(int fd, std::string_view text) {
   return true;
 }
 
+// A row that no assessment delivered (the worker died, timed out or ran out of memory).
+Json failedRow(const EvalTask& task, const llm::ReplySource& source, std::string status, std::string message) {
+  llm::EvalRow row = llm::rowHeader(*task.entry, task.model, source.locate(task.model, *task.entry));
+  row.status = std::move(status);
+  row.message = std::move(message);
+  return llm::evalRowToJson(row);
+}
+
 std::string evaluateToLine(const EvalTask& task, const llm::ReplySource& source, const llm::AssessOptions& options) {
   Json line;
   try {
@@ -63,16 +70,8 @@ std::string evaluateToLine(const EvalTask& task, const llm::ReplySource& source,
     if (!row.reply.empty()) line["reply"] = row.reply;
     if (!row.transcript.empty()) line["transcript"] = row.transcript;
   } catch (const std::bad_alloc&) {
-    llm::EvalRow failed;
-    failed.id = task.entry->id;
-    failed.model = task.model;
-    failed.instruction = task.entry->instruction;
-    failed.expected = task.entry->expected;
-    failed.file = source.locate(task.model, *task.entry);
-    failed.status = "crashed";
-    failed.message = "out of memory (--memory-limit)";
     line = Json::object();
-    line["row"] = llm::evalRowToJson(failed);
+    line["row"] = failedRow(task, source, "crashed", "out of memory (--memory-limit)");
   }
   return line.dump(-1, ' ', false, Json::error_handler_t::replace) + "\n";
 }
@@ -160,14 +159,6 @@ void stopWorker(Worker& worker, bool kill) {
     }
   }
   worker = Worker{};
-}
-
-// A row that no worker could deliver.
-Json failedRow(const EvalTask& task, const llm::ReplySource& source, std::string status, std::string message) {
-  llm::EvalRow row = llm::rowHeader(*task.entry, task.model, source.locate(task.model, *task.entry));
-  row.status = std::move(status);
-  row.message = std::move(message);
-  return llm::evalRowToJson(row);
 }
 
 }  // namespace
