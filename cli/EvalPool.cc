@@ -24,7 +24,6 @@
 #include <cstring>
 #include <iostream>
 
-
 namespace humanav::cli {
 namespace {
 
