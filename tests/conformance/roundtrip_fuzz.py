@@ -14,16 +14,15 @@ error with exit status 1; a crash, a hang or different answer sets are failures.
 
 Exit status: 0 all agree, 1 a mismatch or crash, 77 when clingo or humanav is missing.
 """
-import argparse
-import re
 import json
 import os
 import random
+import re
 import shutil
-import subprocess
 import sys
 import tempfile
-from concurrent.futures import ThreadPoolExecutor
+
+from fuzz_support import SKIP, missing_tools, parser, run, run_seeds, summary
 
 EDGE_INTS = [0, 1, 2, 3, -1, -2, 2147483647, -2147483648, 2147483646, 65536, 46340, 46341]
 CONSTANTS = ["a", "b", "c"]
@@ -198,14 +197,6 @@ class Gen:
         return "\n".join(lines) + "\n"
 
 
-def run(cmd, timeout):
-    try:
-        p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
-        return p.returncode, p.stdout, p.stderr
-    except subprocess.TimeoutExpired:
-        return None, "", "timeout"
-
-
 def answer_sets(clingo, path, optimising, timeout):
     """The answer sets clingo finds (optimal ones when optimising) as a sorted list, or None."""
     cmd = [clingo, "0", "--outf=2", "-W", "none", path]
@@ -282,12 +273,7 @@ def check_seed(seed, args, work):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--humanav", required=True)
-    ap.add_argument("--clingo", default="/usr/bin/clingo")
-    ap.add_argument("--seeds", default="0:300", help="FIRST:COUNT")
-    ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--timeout", type=float, default=20)
+    ap = parser(__doc__)
     ap.add_argument("--work", default=None)
     ap.add_argument("--no-dlv", dest="dlv", action="store_false", help="skip the DLV round trip")
     ap.add_argument("--keep-going", action="store_true", help="report every failure, not only the first ten")
@@ -296,17 +282,13 @@ def main():
     if args.print is not None:
         sys.stdout.write(Gen(args.print).program())
         return 0
-    if not (os.access(args.humanav, os.X_OK) and shutil.which(args.clingo)):
-        print(f"SKIP: needs {args.humanav} and the clingo binary ({args.clingo})")
-        return 77
-    first, count = (int(x) for x in args.seeds.split(":"))
+    skip = missing_tools(args)
+    if skip:
+        print(skip)
+        return SKIP
     work = args.work or tempfile.mkdtemp(prefix="humanav-rtfuzz-")
     os.makedirs(work, exist_ok=True)
-    with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-        results = list(pool.map(lambda s: check_seed(s, args, work), range(first, first + count)))
-    counts = {}
-    for r in results:
-        counts[r["status"]] = counts.get(r["status"], 0) + 1
+    results = run_seeds(lambda s: check_seed(s, args, work), args)
     failures = [r for r in results if r["status"] in ("crash", "mismatch")]
     for r in failures[: None if args.keep_going else 10]:
         print(f"=== seed {r['seed']}: {r['status']} ({r.get('path')})")
@@ -316,8 +298,7 @@ def main():
         if "emitted" in r:
             print("--- emitted:\n" + r["emitted"], end="")
             print(f"--- clingo on the original: {r['expected']}\n--- clingo on the emitted: {r['got']}")
-    print(f"round-trip fuzz, seeds {first}..{first + count - 1}: " +
-          ", ".join(f"{k} {v}" for k, v in sorted(counts.items())))
+    print(summary("round-trip fuzz", args, (r["status"] for r in results)))
     return 1 if failures else 0
 
 

@@ -7,15 +7,14 @@ rule by rule: no false alarm, no missed unsafety.
 
 Exit status: 0 all agree, 1 a disagreement, 77 when clingo or humanav is missing.
 """
-import argparse
-import json
 import os
 import random
 import shutil
 import subprocess
 import sys
 import tempfile
-from concurrent.futures import ThreadPoolExecutor
+
+from fuzz_support import SKIP, missing_tools, parser, run_seeds, summary
 
 
 def term(r, depth=0):
@@ -84,31 +83,18 @@ def check(seed, args, work):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--humanav", required=True)
-    ap.add_argument("--clingo", default="/usr/bin/clingo")
-    ap.add_argument("--seeds", default="0:300", help="FIRST:COUNT")
-    ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--timeout", type=float, default=20)
-    args = ap.parse_args()
-    if not (os.access(args.humanav, os.X_OK) and shutil.which(args.clingo)):
-        print(f"SKIP: needs {args.humanav} and the clingo binary ({args.clingo})")
-        return 77
-    first, count = (int(x) for x in args.seeds.split(":"))
+    args = parser(__doc__).parse_args()
+    skip = missing_tools(args)
+    if skip:
+        print(skip)
+        return SKIP
     work = tempfile.mkdtemp(prefix="humanav-safety-")
-    with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-        results = list(pool.map(lambda s: check(s, args, work), range(first, first + count)))
+    results = run_seeds(lambda s: check(s, args, work), args)
     shutil.rmtree(work, ignore_errors=True)
-    counts = {}
-    bad = []
-    for seed, text, status, theirs in results:
-        counts[status] = counts.get(status, 0) + 1
-        if status not in ("ok", "skipped"):
-            bad.append((seed, text, status, theirs))
+    bad = [r for r in results if r[2] not in ("ok", "skipped")]
     for seed, text, status, theirs in bad[:20]:
         print(f"seed {seed}: {status} (clingo: {'unsafe' if theirs else 'safe'}): {text}")
-    print(f"safety fuzz, seeds {first}..{first + count - 1}: " +
-          ", ".join(f"{k} {v}" for k, v in sorted(counts.items())))
+    print(summary("safety fuzz", args, (r[2] for r in results)))
     return 1 if bad else 0
 
 
