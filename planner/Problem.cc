@@ -7,6 +7,7 @@
 #include "frontend/Parser.h"
 #include "frontend/Reply.h"
 #include "kb/KnowledgeBase.h"
+#include "kb/Schema.h"
 #include "planner/CompiledKb.h"
 
 namespace humanav::planner {
@@ -80,6 +81,49 @@ bool refuseReservedNames(const ir::Statement& statement, DiagnosticEngine& diagn
   return ok;
 }
 
+// Constraints say which plans are allowed; the horizon, the road and the handbook's own machinery
+// come from elsewhere. A constraint file that defines `step(4).` adds a junction past the one the
+// expected sequence covers (so verify says "correct" about constraints that demand a U-turn there),
+// one that defines `sensed(2,roundabout).` tells the car a roundabout is there, and one that defines
+// `stage/1` rewires the pose. Refused at the head atom; false when a statement does. The horizon
+// predicates are the planner's own facts whatever the KB; the rest is the built-in handbook's schema.
+bool refuseKbDefinitions(const ir::Statement& statement, bool builtin_kb, DiagnosticEngine& diagnostics) {
+  bool ok = true;
+  ir::forEachAtom(statement, [&](const ir::Atom& atom, bool in_head, bool) {
+    if (!in_head) return;
+    std::string_view name = atom.predicate.str();
+    const bool horizon = (name == "step" && atom.arity() == 1) || (name == "start" && atom.arity() == 3);
+    const ir::PredicateSignature* signature = builtin_kb ? kb::Schema::builtin().lookup(name, atom.arity()) : nullptr;
+    if (!horizon && (!signature || signature->role == ir::PredicateRole::Output)) return;
+    ok = false;
+    std::string what = fmt::format("{}/{}", name, atom.arity());
+    if (horizon) {
+      diagnostics
+          .report(DiagId::KbInputDefined, atom.range,
+                  fmt::format("the constraints define '{}', which the planner gives the knowledge base from the "
+                              "horizon",
+                              what))
+          .note(
+              "constraints say which plans are allowed and cannot add junctions or move the start: choose "
+              "the horizon with --horizon N and write requirements on the junctions 1..N");
+    } else if (signature->role == ir::PredicateRole::Input) {
+      diagnostics
+          .report(
+              DiagId::KbInputDefined, atom.range,
+              fmt::format("the constraints state a fact about the road, '{}', that only the scenario reports", what))
+          .note("move the fact to a --scenario file (drive: an event); constraints say which plans are allowed");
+    } else {
+      diagnostics
+          .report(DiagId::KbInputDefined, atom.range,
+                  fmt::format("the constraints define '{}', one of the knowledge base's internal predicates", what))
+          .note(
+              "constraints may read the knowledge base's outputs (cross_left/1, junction/2, take_exit/2, ...) "
+              "but not define its inputs or internals");
+    }
+  });
+  return ok;
+}
+
 // What every program of the problem is emitted with, for clingo.
 backend::EmitOptions clingoOptions() {
   backend::EmitOptions options;
@@ -112,7 +156,8 @@ std::optional<Problem> Problem::load(const ProblemOptions& options, SourceManage
   problem.traffic_ = options.traffic;
   problem.stats_ = options.stats;
   std::size_t errors_before = diagnostics.errorCount();
-  const bool compiled = options.compiled_kb && options.kb_file.empty() && options.kb_buffer == kInvalidFile;
+  const bool builtin_kb = options.kb_file.empty() && options.kb_buffer == kInvalidFile;
+  const bool compiled = options.compiled_kb && builtin_kb;
 
   // The intrinsic knowledge base (unless it was compiled at build time: then only its buffer, for
   // the file:line of notes and explanations).
@@ -153,8 +198,10 @@ std::optional<Problem> Problem::load(const ProblemOptions& options, SourceManage
       ir::Program* program = &parsed;
       guarded_program.dialect = program->dialect;
       bool reserved_ok = true;
-      for (const auto& statement : program->statements)
+      for (const auto& statement : program->statements) {
         reserved_ok = refuseReservedNames(statement, diagnostics) && reserved_ok;
+        reserved_ok = refuseKbDefinitions(statement, builtin_kb, diagnostics) && reserved_ok;
+      }
       if (!reserved_ok) return std::nullopt;
       for (auto& statement : program->statements) {
         if (statement.kind == ir::StatementKind::MaxInt) continue;
