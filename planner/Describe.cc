@@ -136,7 +136,12 @@ std::optional<DescribeResult> describe(const Problem& problem, SourceManager& so
   }
   std::stable_sort(all.begin(), all.end(), [](const Reading& a, const Reading& b) { return a.plans > b.plans; });
   out.readings = all.size();
-  if (all.size() == 1) {
+  if (all.size() == 1 && !out.exhausted) {
+    // The plans seen agree, but those not enumerated may not: no reading is claimed.
+    out.reading = "the " + std::to_string(out.answer_sets) + " answer sets enumerated follow " +
+                  frontend::sequenceToWords(all.front().maneuvers) +
+                  ", but not every answer set was enumerated: raise -n to prove a reading";
+  } else if (all.size() == 1) {
     // One sequence of maneuvers, but only for some combinations of junction kinds.
     out.maneuvers = with_kinds;
     trimFree(*out.maneuvers);

@@ -208,6 +208,24 @@ TEST(Describe, ThePapersWrongConstraintsAreReportedAsTheyAre) {
   }
 }
 
+// -n below the number of answer sets: the plans seen all follow one sequence, but the unseen ones
+// may not, so no reading is claimed (the CLI exits 1).
+TEST(Describe, AnEnumerationCutShortClaimsNoReading) {
+  auto loaded = testing::load({"ID1.dl"}, 3);
+  ASSERT_TRUE(loaded->problem);
+  DescribeOptions options;
+  options.model_limit = 1;
+  auto d = describe(*loaded->problem, loaded->sources, loaded->diagnostics, options);
+  ASSERT_TRUE(d);
+  EXPECT_FALSE(d->exhausted);
+  EXPECT_FALSE(d->maneuvers) << d->reading;
+  EXPECT_NE(d->reading.find("raise -n"), std::string::npos) << d->reading;
+  options.model_limit = 100;  // all 8 of them: proven again
+  auto all = describe(*loaded->problem, loaded->sources, loaded->diagnostics, options);
+  ASSERT_TRUE(all && all->maneuvers);
+  EXPECT_EQ(ir::formatManeuverSequence(*all->maneuvers), "left,straight,right");
+}
+
 // The compiled constraints count the same answer sets as the paper's own constraints, and the
 // clingo binary agrees on the text the embedded solver gets.
 TEST(InstructionTable, ThePapersInstructionsMatchThePapersConstraints) {
