@@ -32,7 +32,9 @@ namespace humanav::frontend {
 
 struct InstructionLimits {
   std::size_t max_bytes = std::size_t{16} * 1024;  // longer text is refused ([limit-exceeded])
-  int max_junctions = 50;                          // no step beyond this junction
+  // No step beyond this junction: verifying an instruction enumerates its realisations, 2^N for N
+  // junctions of unknown kind (4 096 at 12: about a second; 2^20 at 20: 46 s and 2.5 GB).
+  int max_junctions = 12;
 };
 
 // Compiles the whole buffer `file` (lines starting with '%' are comments). Returns nullopt after

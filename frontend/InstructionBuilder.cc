@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "frontend/InstructionLexer.h"
 #include "ir/Sort.h"
 
 namespace humanav::frontend {
@@ -47,8 +48,17 @@ bool Builder::checkJunction(int n, SourceRange range) {
     return false;
   }
   if (n > limits_.max_junctions) {
-    refuse(range, fmt::format("junction {} is too far ahead: instructions reach at most {} junctions", n,
-                              limits_.max_junctions));
+    // Numbers of a million and more were capped by the lexer: never echo the cap as if written.
+    std::string which =
+        n >= kNumberCap ? std::string("a junction a million or more ahead") : fmt::format("junction {}", n);
+    failed_ = true;
+    diagnostics_
+        .report(DiagId::InstructionRefused, range,
+                fmt::format("refused: {} is too far ahead: instructions reach at most {} junctions", which,
+                            limits_.max_junctions))
+        .note(
+            "each junction ahead may be an intersection or a roundabout, so verifying an instruction over N "
+            "junctions checks 2^N plans; give a longer route as several instructions");
     return false;
   }
   return true;
@@ -222,8 +232,8 @@ bool Builder::add(const Phrase& p, const std::vector<Anchor>& anchors) {
       return false;
     }
     if (exit > 4) {
-      refuse(p.exit_range,
-             fmt::format("the roundabouts of the knowledge base have four exits; there is no exit {}", exit));
+      refuse(p.exit_range, fmt::format("the roundabouts of the knowledge base have four exits; there is no exit {}",
+                                       exit >= kNumberCap ? std::string("a million or more") : std::to_string(exit)));
       return false;
     }
   }

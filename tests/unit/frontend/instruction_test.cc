@@ -171,6 +171,22 @@ TEST(Instruction, LimitsAreEnforced) {
   EXPECT_NE(r.diagnostics.at(0).message.find("too far ahead"), std::string::npos);
 }
 
+// The lexer caps numbers at a million; a message never shows the cap as the number written, and
+// the limit is one that verification can meet (2^N plans for N junctions).
+TEST(Instruction, HugeNumbersAreNotEchoedAsTheCap) {
+  Result r = compile("turn left at junction 2147483648");
+  ASSERT_FALSE(r.sequence);
+  EXPECT_NE(r.diagnostics.at(0).message.find("a million or more"), std::string::npos) << r.diagnostics.at(0).message;
+  EXPECT_EQ(r.diagnostics.at(0).message.find("1000000"), std::string::npos) << r.diagnostics.at(0).message;
+  r = compile("take exit 4294967297 at the roundabout");
+  ASSERT_FALSE(r.sequence);
+  EXPECT_EQ(r.diagnostics.at(0).message.find("1000000"), std::string::npos) << r.diagnostics.at(0).message;
+  EXPECT_TRUE(compile("turn left at junction 12").sequence);
+  r = compile("turn left at junction 13");
+  ASSERT_FALSE(r.sequence);
+  EXPECT_NE(r.diagnostics.at(0).message.find("junction 13 is too far ahead"), std::string::npos);
+}
+
 TEST(Instruction, WordsRoundTrip) {
   for (const char* list : {"left,straight,right", "straight,exit 2,intersection:left", "u_turn,roundabout:any",
                            "roundabout:right,intersection:straight"}) {
