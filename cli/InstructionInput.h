@@ -18,12 +18,14 @@ std::optional<ir::ManeuverSequence> compileInstructionArgument(Session& session,
                                                                bool is_file = false);
 
 // Where the scenario files put each landmark (their first junction), read quietly (the planner
-// reads and diagnoses the same files again).
-std::map<std::string, int> scenarioLandmarks(const std::vector<std::string>& paths);
+// reads and diagnoses the same files again). `unusable` gets why the first file that cannot be read
+// or has errors was skipped.
+std::map<std::string, int> scenarioLandmarks(const std::vector<std::string>& paths, std::string* unusable = nullptr);
 
-// The instruction with its landmark placed by the scenario; nullopt and `error` when it cannot be.
+// The instruction with its landmark placed by the scenario; nullopt and `error` when it cannot be
+// (a scenario that cannot be used is named as the reason, and sets `scenario_unusable`).
 std::optional<ir::ManeuverSequence> placeInstruction(const ir::ManeuverSequence& sequence,
-                                                     const std::vector<std::string>& scenario_paths,
-                                                     std::string* error);
+                                                     const std::vector<std::string>& scenario_paths, std::string* error,
+                                                     bool* scenario_unusable = nullptr);
 
 }  // namespace humanav::cli

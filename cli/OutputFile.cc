@@ -4,10 +4,13 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <vector>
 
 namespace humanav::cli {
 namespace {
@@ -68,6 +71,82 @@ std::optional<std::string> outputIsInput(const std::string& out, absl::Span<cons
     if (in_info.st_dev == out_info.st_dev && in_info.st_ino == out_info.st_ino)
       return "the output '" + out + "' is the input '" + input + "' (the same file" +
              (out == input ? "" : ", through a link") + "); write to another file";
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+// The same file: one inode when both exist, else the same path once links and dots are resolved.
+bool sameFile(const std::string& a, const std::string& b) {
+  struct stat a_info {};
+  struct stat b_info {};
+  bool a_exists = ::stat(a.c_str(), &a_info) == 0;
+  bool b_exists = ::stat(b.c_str(), &b_info) == 0;
+  if (a_exists && b_exists) return a_info.st_dev == b_info.st_dev && a_info.st_ino == b_info.st_ino;
+  if (a_exists != b_exists) return false;
+  std::error_code ec;
+  auto canonical_a = std::filesystem::weakly_canonical(resolveTarget(a), ec);
+  if (ec) return false;
+  auto canonical_b = std::filesystem::weakly_canonical(resolveTarget(b), ec);
+  return !ec && canonical_a == canonical_b;
+}
+
+// `path` (which need not exist) lies below the directory `dir`.
+bool insideDirectory(const std::string& path, const std::string& dir) {
+  std::error_code ec;
+  auto canonical_dir = std::filesystem::canonical(dir, ec);
+  if (ec) return false;
+  auto canonical_path = std::filesystem::weakly_canonical(resolveTarget(path), ec);
+  if (ec) return false;
+  auto [dir_end, path_at] =
+      std::mismatch(canonical_dir.begin(), canonical_dir.end(), canonical_path.begin(), canonical_path.end());
+  return dir_end == canonical_dir.end() && path_at != canonical_path.end();
+}
+
+// An output that is written into as it is (standard output, a device, a pipe) replaces nothing.
+bool replacesAFile(const std::string& path) {
+  if (path.empty() || path == "-") return false;
+  struct stat info {};
+  return ::stat(path.c_str(), &info) != 0 || S_ISREG(info.st_mode) || S_ISDIR(info.st_mode);
+}
+
+}  // namespace
+
+std::optional<std::string> clobberProblem(const ArgParser& args, std::initializer_list<std::string_view> outputs,
+                                          std::initializer_list<std::string_view> inputs, bool positionals_are_files) {
+  struct Named {
+    std::string flag;
+    std::string path;
+  };
+  std::vector<Named> written;
+  for (std::string_view flag : outputs)
+    for (const auto& path : args.values(flag))
+      if (replacesAFile(path)) written.push_back({std::string(flag), path});
+  std::vector<Named> read;
+  for (std::string_view flag : inputs)
+    for (const auto& path : args.values(flag))
+      if (!path.empty() && path != "-") read.push_back({std::string(flag), path});
+  if (positionals_are_files)
+    for (const auto& path : args.positional())
+      if (path != "-") read.push_back({"the input", path});
+  for (std::size_t i = 0; i < written.size(); ++i) {
+    const Named& out = written[i];
+    for (std::size_t j = i + 1; j < written.size(); ++j)
+      if (sameFile(out.path, written[j].path))
+        return out.flag + " and " + written[j].flag + " name the same file '" + out.path +
+               "'; one would overwrite the other: write them to two files";
+    for (const Named& in : read) {
+      struct stat info {};
+      bool directory = ::stat(in.path.c_str(), &info) == 0 && S_ISDIR(info.st_mode);
+      std::string what = in.flag == "the input" ? "the input '" + in.path + "'" : in.flag + " '" + in.path + "'";
+      if (directory && insideDirectory(out.path, in.path))
+        return out.flag + " '" + out.path + "' lies inside " + what +
+               ", which this command reads; write it outside that directory";
+      if (!directory && sameFile(out.path, in.path))
+        return out.flag + " '" + out.path + "' is " + what + " (the same file" +
+               (out.path == in.path ? "" : ", through a link") + "), which this command reads; write to another file";
+    }
   }
   return std::nullopt;
 }

@@ -8,14 +8,27 @@
 
 #include <absl/types/span.h>
 
+#include <initializer_list>
 #include <optional>
 #include <string>
+#include <string_view>
+
+#include "cli/Args.h"
 
 namespace humanav::cli {
 
 // An error message (for [io-error]) when OUT is one of `inputs` ('-' entries are skipped); a
 // vector of paths or a braced list ({path}).
 std::optional<std::string> outputIsInput(const std::string& out, absl::Span<const std::string> inputs);
+
+// The check every command that writes files makes before it does anything: no output (each value
+// of the flags in `outputs`; '-' and devices aside) is a file the command reads (each value of the
+// flags in `inputs`, and the positionals when `positionals_are_files`), none lies inside an input
+// directory (eval --responses DIR), and no two outputs are the same file (-o and --transcript).
+// A file is the same through a symlink or a hard link, and for outputs not yet written by path.
+// The message for [io-error]/usage, or nullopt.
+std::optional<std::string> clobberProblem(const ArgParser& args, std::initializer_list<std::string_view> outputs,
+                                          std::initializer_list<std::string_view> inputs, bool positionals_are_files);
 
 // Writes `text` to `path` atomically; an error message on failure (OUT unchanged).
 std::optional<std::string> writeFileAtomically(const std::string& path, const std::string& text);

@@ -217,8 +217,10 @@ int runEval(const std::vector<std::string>& argv, CommandContext& context) {
   }
   const llm::ReplySource& source = recorded ? static_cast<const llm::ReplySource&>(*recorded) : *asked;
   std::vector<std::string> models = source.models();
-  if (args.has("-o") && args.value("-o") != "-")
-    if (auto same = outputIsInput(args.value("-o"), {suite_path})) return fail(*same);
+  // Before anything is asked or written: -o and --transcript replace neither the suite, a reply, the
+  // replayed transcript nor each other.
+  if (auto clobbers = clobberProblem(args, {"-o", "--transcript"}, {"--responses", "--replay"}, true))
+    return fail(*clobbers);
 
   // --save-responses DIR: one directory per model, named so that it never leaves DIR.
   namespace fs = std::filesystem;
@@ -237,6 +239,9 @@ int runEval(const std::vector<std::string>& argv, CommandContext& context) {
     }
     for (const auto& [model, path] : save_dirs) {  // only once every name is known to be usable
       std::error_code ec;
+      if (fs::is_symlink(dir, ec) || fs::is_symlink(path, ec))
+        return fail("--save-responses: '" + (fs::is_symlink(dir, ec) ? dir : path).string() +
+                    "' is a symbolic link; the replies are written only into real directories below DIR");
       fs::create_directories(path, ec);
       if (ec || !fs::is_directory(path))
         return fail("--save-responses: cannot create '" + path.string() + "'" +
@@ -245,13 +250,6 @@ int runEval(const std::vector<std::string>& argv, CommandContext& context) {
   }
   std::ofstream transcript_file;
   if (args.has("--transcript")) {
-    std::vector<std::string> inputs = {suite_path};
-    if (args.has("--replay")) inputs.push_back(args.value("--replay"));
-    if (auto same = outputIsInput(args.value("--transcript"), inputs)) return fail("--transcript: " + *same);
-    std::error_code ec;
-    if (args.has("-o") && args.value("-o") != "-" &&
-        fs::weakly_canonical(args.value("-o"), ec) == fs::weakly_canonical(args.value("--transcript"), ec))
-      return fail("-o and --transcript name the same file '" + args.value("-o") + "'");
     transcript_file.open(args.value("--transcript"), std::ios::binary | std::ios::trunc);
     if (!transcript_file) return fail("cannot write the transcript '" + args.value("--transcript") + "'");
   }
@@ -268,10 +266,15 @@ int runEval(const std::vector<std::string>& argv, CommandContext& context) {
     const EvalTask& task = tasks[index];
     auto dir = save_dirs.find(task.model);
     if (dir != save_dirs.end() && line.contains("reply") && line["reply"].is_string() &&
-        line["row"]["status"] == "assessed")
-      if (auto failed =
-              writeFileAtomically((dir->second / (task.entry->id + ".md")).string(), line["reply"].get<std::string>()))
+        line["row"]["status"] == "assessed") {
+      // A symlink already in the model's directory is replaced, not written through: replies never
+      // leave DIR.
+      const fs::path reply_path = dir->second / (task.entry->id + ".md");
+      std::error_code ec;
+      if (fs::is_symlink(reply_path, ec)) fs::remove(reply_path, ec);
+      if (auto failed = writeFileAtomically(reply_path.string(), line["reply"].get<std::string>()))
         save_errors.push_back(*failed);
+    }
   };
   bool terminal = &context.err == &std::cerr && ::isatty(STDERR_FILENO);
   EvalProgress progress(context.err, terminal, tasks.size());

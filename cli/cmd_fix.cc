@@ -121,8 +121,9 @@ int runFix(const std::vector<std::string>& argv, CommandContext& context) {
     context.out << unifiedDiff(original, output, path, path + " (repaired)");
   } else if ((args.has("-o") && out_name != "-") || args.has("--in-place")) {
     if (args.has("-o")) {
-      // -o over the input (the same file, a symlink or a hard link) would lose the original.
-      if (auto same = outputIsInput(out_name, {path})) {
+      // -o over the input, the KB or the scenario (the same file, a symlink or a hard link) would
+      // lose it.
+      if (auto same = clobberProblem(args, {"-o"}, {"--kb", "--scenario"}, true)) {
         session.diagnostics().report(DiagId::IoError, {}, *same);
         return finish(kExitUsage);
       }

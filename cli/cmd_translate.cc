@@ -8,6 +8,7 @@
 
 #include "backend/ManeuverLowering.h"
 #include "cli/InstructionInput.h"
+#include "cli/OutputFile.h"
 #include "cli/PlannerFlags.h"
 #include "cli/Supervisor.h"
 #include "cli/TranslateLlm.h"
@@ -56,6 +57,11 @@ int runTranslate(const std::vector<std::string>& argv, CommandContext& context) 
   if (args.positional().empty() == !args.has("--file"))
     return args.usageError(context.err, "give the instruction as TEXT or with --file FILE (one of them)");
   if (std::string misuse = llmFlagsMisused(args); !misuse.empty()) return args.usageError(context.err, misuse);
+  // Before anything is read, asked or written: -o and --transcript replace no input and not each other.
+  if (auto clobbers = clobberProblem(args, {"-o", "--transcript"}, {"--file", "--scenario", "--replay"}, false)) {
+    context.err << "humanav translate: error: " << *clobbers << " [io-error]\n";
+    return kExitUsage;
+  }
   auto input = readInputFlags(args, context.err);
   if (!input) return kExitUsage;
   auto limits = readLimitFlags(args, context.err);
@@ -77,7 +83,15 @@ int runTranslate(const std::vector<std::string>& argv, CommandContext& context) 
 
   // The verification: the lowered IR under the knowledge base against the sequence itself.
   std::string place_error;
-  auto placed = placeInstruction(*sequence, args.values("--scenario"), &place_error);
+  bool scenario_unusable = false;
+  auto placed = placeInstruction(*sequence, args.values("--scenario"), &place_error, &scenario_unusable);
+  if (scenario_unusable) {  // read again, reported this time: a bad scenario is an error, not "unverified"
+    for (const auto& path : args.values("--scenario"))
+      (void)kb::loadScenarioFile(path, session.sources(), session.diagnostics(), kb::ScenarioOptions{});
+    if (!session.diagnostics().hasErrors()) context.err << "humanav translate: error: " << place_error << "\n";
+    session.finish();
+    return kExitUsage;
+  }
   std::optional<planner::VerifyResult> verdict;
   if (placed) {
     planner::ProblemOptions options;
@@ -95,6 +109,8 @@ int runTranslate(const std::vector<std::string>& argv, CommandContext& context) 
       for (const auto& fact : scenario->facts) options.scenario.push_back({fact.text(), fact.statement.range});
     }
     if (!session.diagnostics().hasErrors()) {
+      reportPhase("verifying the constraints translated from",
+                  args.has("--file") ? args.value("--file") : "the instruction");
       auto problem = planner::Problem::load(options, session.sources(), session.diagnostics());
       if (problem) verdict = planner::verify(*problem, *placed, session.sources(), session.diagnostics());
     }

@@ -110,6 +110,7 @@ def run_case(humanav, case, source):
         paths = {"dir": tmp}
         for file_name, spec in case.get("files", {}).items():
             path = os.path.join(tmp, file_name)
+            pathlib.Path(path).parent.mkdir(parents=True, exist_ok=True)  # "R/m1/A.md": a reply tree
             pathlib.Path(path).write_bytes(materialise(spec))
             paths[file_name] = path
         for link, target in case.get("symlinks", {}).items():
