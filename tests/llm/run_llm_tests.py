@@ -842,6 +842,23 @@ def case_eval_hostile_model_names():
                                                                   "ok")), f"files only inside DIR: {found}")
         offline = eval_run([str(suite), "--responses", str(saved), "--format", "csv"])
         check(offline.returncode == 0 and offline.out.count(",assessed,") == len(names), "re-assessed", offline)
+        # A symlink already in DIR is replaced, never written through; a symlinked model directory is refused.
+        victim = tmp / "victim.txt"
+        victim.write_text("keep\n")
+        link = saved / "ok" / "ID1.md"
+        link.unlink()
+        link.symlink_to(victim)
+        with Server([("reply", "good-listing1.md")]) as server:
+            again = eval_run([str(suite), "--llm", server.url, "--model", "ok", "--save-responses", str(saved),
+                              "--format", "csv"])
+        check(again.returncode == 0 and victim.read_text() == "keep\n" and not link.is_symlink() and link.is_file(),
+              "a symlink in DIR is replaced, not written through", again)
+        (tmp / "elsewhere").mkdir()
+        (saved / "lnk").symlink_to(tmp / "elsewhere")
+        refused = eval_run([str(suite), "--llm", "http://127.0.0.1:9/v1", "--model", "lnk", "--save-responses",
+                            str(saved)])
+        check(refused.returncode == 2 and "symbolic link" in refused.err, "a symlinked model directory is refused",
+              refused)
         for bad, text in ((["--model", "a/b", "--model", "a_b"], "would share the directory"),
                           (["--model", "x\ny"], "control character"),
                           (["--model", ""], "--model needs a name"),
