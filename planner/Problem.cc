@@ -87,11 +87,19 @@ bool refuseReservedNames(const ir::Statement& statement, DiagnosticEngine& diagn
 // one that defines `sensed(2,roundabout).` tells the car a roundabout is there, and one that defines
 // `stage/1` rewires the pose. Refused at the head atom; false when a statement does. The horizon
 // predicates are the planner's own facts whatever the KB; the rest is the built-in handbook's schema.
-bool refuseKbDefinitions(const ir::Statement& statement, bool builtin_kb, DiagnosticEngine& diagnostics) {
+// (A fact step(N) with N inside the horizon changes nothing and is let through.)
+bool refuseKbDefinitions(const ir::Statement& statement, bool builtin_kb, int horizon_steps,
+                         DiagnosticEngine& diagnostics) {
   bool ok = true;
+  // `step(2).` inside the horizon only repeats a horizon fact (LLMs write it to "declare" the
+  // junctions; the no-effect check says it can go): not refused.
+  const bool is_fact = statement.kind == ir::StatementKind::Rule && statement.as<ir::Rule>().isFact();
   ir::forEachAtom(statement, [&](const ir::Atom& atom, bool in_head, bool) {
     if (!in_head) return;
     std::string_view name = atom.predicate.str();
+    if (name == "step" && atom.arity() == 1 && is_fact && !atom.classical_negation &&
+        atom.args[0].kind == ir::TermKind::Integer && atom.args[0].value >= 1 && atom.args[0].value <= horizon_steps)
+      return;
     const bool horizon = (name == "step" && atom.arity() == 1) || (name == "start" && atom.arity() == 3);
     const ir::PredicateSignature* signature = builtin_kb ? kb::Schema::builtin().lookup(name, atom.arity()) : nullptr;
     if (!horizon && (!signature || signature->role == ir::PredicateRole::Output)) return;
@@ -200,7 +208,7 @@ std::optional<Problem> Problem::load(const ProblemOptions& options, SourceManage
       bool reserved_ok = true;
       for (const auto& statement : program->statements) {
         reserved_ok = refuseReservedNames(statement, diagnostics) && reserved_ok;
-        reserved_ok = refuseKbDefinitions(statement, builtin_kb, diagnostics) && reserved_ok;
+        reserved_ok = refuseKbDefinitions(statement, builtin_kb, problem.horizon_, diagnostics) && reserved_ok;
       }
       if (!reserved_ok) return std::nullopt;
       for (auto& statement : program->statements) {

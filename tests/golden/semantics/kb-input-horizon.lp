@@ -8,3 +8,5 @@
 % expected-error@+1 {{the constraints define 'step/1', which the planner gives the knowledge base from the horizon}} [kb-input-defined]
 step(4).
 :- not u_turn(4).
+% A fact inside the horizon only repeats a horizon fact: not refused.
+step(2).
