@@ -54,6 +54,7 @@ constexpr double kInterruptGraceSeconds = 2;
 struct WorkState {
   int progress_fd = -1;  // the child's end of the progress socket; -1 without isolation
   double time_limit = 0;
+  std::uint64_t memory_mib = 0;
   Clock::time_point unit_start = Clock::now();
 };
 WorkState g_work;
@@ -407,6 +408,7 @@ std::optional<ResourceLimits> readLimitFlags(const ArgParser& args, std::ostream
 
 void startSupervisedWork(const ResourceLimits& limits, bool json_diagnostics) {
   g_work.time_limit = limits.time_seconds;
+  g_work.memory_mib = limits.memory_mib;
   g_work.unit_start = Clock::now();
   if (g_work.progress_fd < 0) return;
   if (limits.memory_mib > 0 && memoryLimitAvailable()) {
@@ -438,6 +440,110 @@ double remainingSeconds() {
   if (g_work.time_limit <= 0) return 0;
   double used = std::chrono::duration<double>(Clock::now() - g_work.unit_start).count();
   return std::max(g_work.time_limit - used, 0.001);
+}
+
+namespace {
+
+// The exit status of a contained unit of work whose allocation failed (--memory-limit).
+constexpr int kContainedOutOfMemory = 86;
+
+[[noreturn]] void containedOutOfMemory() { ::_exit(kContainedOutOfMemory); }
+
+}  // namespace
+
+ContainedResult runContained(const std::function<std::string()>& work, std::string_view during) {
+  ContainedResult result;
+  if (g_work.progress_fd < 0) {  // no isolation: in this process, as before
+    result.value = work();
+    return result;
+  }
+  auto fail = [&](ContainedFailure::Kind kind, std::string message) {
+    result.failure = {kind, std::move(message)};
+    return result;
+  };
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0)
+    return fail(ContainedFailure::Kind::Failed,
+                std::string("cannot start a process to check it: ") + std::strerror(errno));
+  std::cout.flush();
+  std::cerr.flush();
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return fail(ContainedFailure::Kind::Failed,
+                std::string("cannot start a process to check it: ") + std::strerror(errno));
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive the command
+    g_work.progress_fd = -1;             // the supervisor hears only the command, never this process
+    std::set_new_handler(containedOutOfMemory);
+    std::string text;
+    try {
+      text = work();
+    } catch (const std::bad_alloc&) {
+      ::_exit(kContainedOutOfMemory);
+    } catch (...) {
+      ::_exit(kExitErrors);
+    }
+    const char* data = text.data();
+    std::size_t size = text.size();
+    while (size > 0) {
+      ssize_t n = ::write(fds[1], data, size);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) ::_exit(kExitErrors);
+      data += n;
+      size -= static_cast<std::size_t>(n);
+    }
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  reportIdle();  // this process watches the time limit now
+  const double limit = g_work.time_limit;
+  const auto deadline = g_work.unit_start + std::chrono::duration_cast<Clock::duration>(
+                                                std::chrono::duration<double>(limit + kGraceSeconds));
+  std::string text;
+  bool timed_out = false;
+  for (;;) {
+    int timeout = -1;
+    if (limit > 0) {
+      auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+      timeout = static_cast<int>(std::clamp<long long>(left, 0, 1 << 30));
+    }
+    pollfd pfd{fds[0], POLLIN, 0};
+    int ready = ::poll(&pfd, 1, timeout);
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready == 0) {
+      timed_out = true;
+      ::kill(pid, SIGKILL);
+      break;
+    }
+    char chunk[65536];
+    ssize_t n = ::read(fds[0], chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    text.append(chunk, static_cast<std::size_t>(n));
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  const std::string what(during);
+  if (timed_out)
+    return fail(ContainedFailure::Kind::TimedOut,
+                fmt::format("{} took longer than --time-limit {}; stopped", what, limitText(limit)));
+  if (WIFSIGNALED(status))
+    return fail(ContainedFailure::Kind::Crashed,
+                fmt::format("the solver stopped with {} while {}", describeSignal(WTERMSIG(status)), what));
+  if (WIFEXITED(status) && WEXITSTATUS(status) == kContainedOutOfMemory)
+    return fail(ContainedFailure::Kind::OutOfMemory,
+                fmt::format("{} needed more memory than --memory-limit {} MiB; stopped", what, g_work.memory_mib));
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    return fail(ContainedFailure::Kind::Failed, fmt::format("{} ended with status {} and no result", what,
+                                                            WIFEXITED(status) ? WEXITSTATUS(status) : -1));
+  result.value = std::move(text);
+  return result;
 }
 
 void setInterruptMode(InterruptMode mode) { g_interrupt_mode = static_cast<sig_atomic_t>(mode); }

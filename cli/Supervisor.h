@@ -21,6 +21,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -74,6 +75,25 @@ void restartTimeLimit(std::string_view phrase, std::string_view where = {});
 // Seconds left of the time limit for the current unit of work (for the in-process search limit),
 // never below a millisecond; 0 when there is no limit.
 double remainingSeconds();
+
+// A unit of work that ended without its result (runContained).
+struct ContainedFailure {
+  enum class Kind : std::uint8_t { Crashed, TimedOut, OutOfMemory, Failed };
+  Kind kind = Kind::Failed;
+  std::string message;  // "the solver stopped with SIGFPE (...) while checking ..."
+};
+
+// Runs `work` in a forked child of the command (the grandchild of the supervisor), under the time
+// limit of the current unit of work (restartTimeLimit starts it) and the memory limit in force, and
+// returns what it returned; or the failure, `during` naming what was done ("checking and verifying
+// the reply of round 1"). The supervisor's own timer does not run meanwhile (the command survives a
+// crash, a grounding without end, an allocation beyond --memory-limit). Without isolation `work`
+// runs in this process. `work` must not print (its output would be lost).
+struct ContainedResult {
+  std::optional<std::string> value;
+  ContainedFailure failure;
+};
+ContainedResult runContained(const std::function<std::string()>& work, std::string_view during);
 
 // How SIGINT/SIGTERM end the command (the child's handler; see the header comment).
 enum class InterruptMode : std::uint8_t {

@@ -290,8 +290,36 @@ int runTranslateLlm(const ArgParser& args, CommandContext& context) {
   llm::LoopOptions loop = llm::questionLoopOptions(question);
   loop.before_request = [](int) { reportIdle(); };
   loop.after_reply = [](int round) {
-    restartTimeLimit("checking and verifying the reply of round " + std::to_string(round),
-                     "reply-" + std::to_string(round) + ".md");
+    restartTimeLimit("checking and verifying the reply of round " + std::to_string(round));
+  };
+  // Each reply is checked in a process of its own: a reply that crashes libclingo, grounds without
+  // end or needs more memory than --memory-limit costs its round (not-verified), not the run.
+  loop.assess_round = [&](const std::string& reply, int round, const llm::AssessOptions& assess) {
+    const std::string during = "checking and verifying the reply of round " + std::to_string(round);
+    ContainedResult contained = runContained(
+        [&] {
+          return llm::roundOutcomeToJson(llm::assessRound(reply, round, *expected, assess))
+              .dump(-1, ' ', false, Json::error_handler_t::replace);
+        },
+        during);
+    if (contained.value) {
+      if (auto outcome = llm::roundOutcomeFromJson(Json::parse(*contained.value, nullptr, false))) return *outcome;
+      contained.failure = {ContainedFailure::Kind::Failed, during + " gave no readable result"};
+    }
+    const ContainedFailure& failure = contained.failure;
+    const DiagId id = failure.kind == ContainedFailure::Kind::TimedOut      ? DiagId::SolverTimeout
+                      : failure.kind == ContainedFailure::Kind::OutOfMemory ? DiagId::LimitExceeded
+                                                                            : DiagId::SolverCrashed;
+    Diagnostic& d = session.diagnostics().report(
+        id, {}, failure.message + "; round " + std::to_string(round) + " is not-verified and the model is told");
+    d.severity = Severity::Warning;
+    if (failure.kind == ContainedFailure::Kind::Crashed)
+      d.note("this is a bug in libclingo 5.4.1 that humanav contains; --transcript FILE keeps the reply");
+    else if (failure.kind == ContainedFailure::Kind::TimedOut)
+      d.note("raise it with --time-limit SECONDS (it covers the checking of each round), or 0 for none");
+    else if (failure.kind == ContainedFailure::Kind::OutOfMemory)
+      d.note("raise it with --memory-limit MiB, or 0 for none");
+    return llm::unassessedRound(failure.message, target);
   };
   llm::LoopResult result =
       llm::runRepairLoop(client, llm::questionMessages(question), *expected, loop, session.diagnostics());

@@ -143,6 +143,78 @@ RepairFeedback feedbackFor(const Assessment& assessment, Dialect target) {
   return feedback;
 }
 
+RoundOutcome assessRound(const std::string& reply, int round, const ir::ManeuverSequence& expected,
+                         const AssessOptions& assess) {
+  const Dialect target = assess.target.value_or(Dialect::Dlv);
+  Assessment assessment = assessReply(reply, "reply-" + std::to_string(round) + ".md", expected, assess);
+  RoundOutcome outcome;
+  const Stage& stage = finalStage(assessment);
+  outcome.correct = assessment.repaired.semantic_correct;
+  outcome.correct_as_written = assessment.reply.semantic_correct;
+  outcome.verdict = outcome.correct ? "correct" : stageVerdict(stage);
+  std::size_t repairs = repairsOf(assessment, target);
+  outcome.summary = "as written it " + describeStage(assessment.reply, target) + "; " +
+                    (repairs == 0 ? std::string("humanav repaired nothing")
+                                  : "after humanav's " + plural(repairs, "repair") + " it " +
+                                        describeStage(assessment.repaired, target));
+  outcome.described = describeStage(stage, target) + (stage.verify ? ": " + stage.verify->summary : "");
+  if (!outcome.correct) outcome.feedback = repairMessage(feedbackFor(assessment, target), target);
+  outcome.constraints = assessment.repaired.code;
+  outcome.as_written = stageToJson(assessment.reply);
+  outcome.repaired = stageToJson(assessment.repaired);
+  for (const auto& c : assessment.changes) outcome.changes.push_back(passes::repairChangeJson(c));
+  outcome.assessment = std::move(assessment);
+  return outcome;
+}
+
+RoundOutcome unassessedRound(const std::string& why, Dialect target) {
+  RoundOutcome outcome;
+  outcome.verdict = "not-verified";
+  outcome.summary = "humanav could not check it: " + why;
+  outcome.described = "could not be checked (" + why + ")";
+  RepairFeedback feedback;
+  feedback.verdict = "not-verified";
+  std::string said = why;
+  if (!said.empty() && said.front() >= 'a' && said.front() <= 'z')
+    said.front() = static_cast<char>(said.front() - 'a' + 'A');
+  feedback.summary = said +
+                     ". Your constraints could not be checked: write them without arithmetic that can overflow "
+                     "or divide by -1, and without rules whose grounding grows without bound.";
+  feedback.diagnostics = Json::array();
+  outcome.feedback = repairMessage(feedback, target);
+  return outcome;
+}
+
+Json roundOutcomeToJson(const RoundOutcome& o) {
+  return {{"correct", o.correct},         {"correct_as_written", o.correct_as_written},
+          {"verdict", o.verdict},         {"summary", o.summary},
+          {"described", o.described},     {"feedback", o.feedback},
+          {"constraints", o.constraints}, {"as_written", o.as_written},
+          {"repaired", o.repaired},       {"changes", o.changes}};
+}
+
+std::optional<RoundOutcome> roundOutcomeFromJson(const Json& j) {
+  if (!j.is_object()) return std::nullopt;
+  for (const char* key : {"correct", "correct_as_written"})
+    if (!j.contains(key) || !j[key].is_boolean()) return std::nullopt;
+  for (const char* key : {"verdict", "summary", "described", "feedback", "constraints"})
+    if (!j.contains(key) || !j[key].is_string()) return std::nullopt;
+  if (!j.contains("as_written") || !j.contains("repaired") || !j.contains("changes") || !j["changes"].is_array())
+    return std::nullopt;
+  RoundOutcome o;
+  o.correct = j["correct"].get<bool>();
+  o.correct_as_written = j["correct_as_written"].get<bool>();
+  o.verdict = j["verdict"].get<std::string>();
+  o.summary = j["summary"].get<std::string>();
+  o.described = j["described"].get<std::string>();
+  o.feedback = j["feedback"].get<std::string>();
+  o.constraints = j["constraints"].get<std::string>();
+  o.as_written = j["as_written"];
+  o.repaired = j["repaired"];
+  o.changes = j["changes"];
+  return o;
+}
+
 LoopResult runRepairLoop(ChatClient& client, std::vector<ChatMessage> messages, const ir::ManeuverSequence& expected,
                          const LoopOptions& options, DiagnosticEngine& diagnostics) {
   LoopResult result;
@@ -166,27 +238,27 @@ LoopResult runRepairLoop(ChatClient& client, std::vector<ChatMessage> messages, 
     }
     if (options.after_reply) options.after_reply(round);
     record.reply = reply->content;
-    Assessment assessment = assessReply(reply->content, "reply-" + std::to_string(round) + ".md", expected, assess);
-    const Stage& stage = finalStage(assessment);
-    record.correct = assessment.repaired.semantic_correct;
-    record.correct_as_written = assessment.reply.semantic_correct;
-    record.verdict = record.correct ? "correct" : stageVerdict(stage);
-    std::size_t repairs = repairsOf(assessment, options.target);
-    record.summary = "as written it " + describeStage(assessment.reply, options.target) + "; " +
-                     (repairs == 0 ? std::string("humanav repaired nothing")
-                                   : "after humanav's " + plural(repairs, "repair") + " it " +
-                                         describeStage(assessment.repaired, options.target));
+    RoundOutcome outcome = options.assess_round ? options.assess_round(reply->content, round, assess)
+                                                : assessRound(reply->content, round, expected, assess);
+    record.correct = outcome.correct;
+    record.correct_as_written = outcome.correct_as_written;
+    record.verdict = outcome.verdict;
+    record.summary = outcome.summary;
+    record.described = outcome.described;
+    record.as_written = std::move(outcome.as_written);
+    record.repaired = std::move(outcome.repaired);
+    record.changes = std::move(outcome.changes);
+    record.assessment = std::move(outcome.assessment);
     if (record.correct) {
       result.correct = true;
       result.succeeded_round = round;
       result.verdict = "correct";
-      result.constraints = assessment.repaired.code;
-      record.assessment = std::move(assessment);
+      result.constraints = std::move(outcome.constraints);
       result.rounds.push_back(std::move(record));
       return result;
     }
     if (round < rounds) {
-      record.feedback = repairMessage(feedbackFor(assessment, options.target), options.target);
+      record.feedback = outcome.feedback;
       std::string echoed = reply->content;
       if (echoed.size() > kMaxEchoedReplyBytes)
         echoed = echoed.substr(0, kMaxEchoedReplyBytes) + "\n[... the rest of this reply (" +
@@ -194,14 +266,11 @@ LoopResult runRepairLoop(ChatClient& client, std::vector<ChatMessage> messages, 
       messages.push_back({"assistant", std::move(echoed)});
       messages.push_back({"user", record.feedback});
     }
-    record.assessment = std::move(assessment);
     result.rounds.push_back(std::move(record));
   }
   const RoundRecord& last = result.rounds.back();
   result.verdict = last.verdict;
-  result.reason = "after " + plural(result.rounds.size(), "round") + " the last reply " +
-                  describeStage(finalStage(*last.assessment), options.target) +
-                  (finalStage(*last.assessment).verify ? ": " + finalStage(*last.assessment).verify->summary : "");
+  result.reason = "after " + plural(result.rounds.size(), "round") + " the last reply " + last.described;
   diagnostics
       .report(DiagId::LlmNotCorrect, {},
               "no round of " + std::to_string(rounds) + " gave constraints that mean '" + expected_text +
@@ -227,17 +296,9 @@ Json roundsToJson(const LoopResult& result) {
     j["correct_as_written"] = r.correct_as_written;
     j["summary"] = r.summary;
     j["reply"] = r.reply ? Json(*r.reply) : Json(nullptr);
-    if (r.assessment) {
-      j["as_written"] = stageToJson(r.assessment->reply);
-      j["repaired"] = stageToJson(r.assessment->repaired);
-      Json changes = Json::array();
-      for (const auto& c : r.assessment->changes) changes.push_back(passes::repairChangeJson(c));
-      j["changes"] = std::move(changes);
-    } else {
-      j["as_written"] = nullptr;
-      j["repaired"] = nullptr;
-      j["changes"] = Json::array();
-    }
+    j["as_written"] = r.as_written;
+    j["repaired"] = r.repaired;
+    j["changes"] = r.changes.is_array() ? r.changes : Json::array();
     j["feedback"] = r.feedback.empty() ? Json(nullptr) : Json(r.feedback);
     rounds.push_back(std::move(j));
   }

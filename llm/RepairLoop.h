@@ -27,6 +27,32 @@ namespace humanav::llm {
 inline constexpr int kDefaultRounds = 3;
 inline constexpr int kMaxRounds = 20;
 
+// What assessing one reply gives the loop: everything the round's record and the next round need,
+// in a form that crosses a process boundary (roundOutcomeToJson / roundOutcomeFromJson), so that
+// the CLI can assess in a child process that a crashing or endless grounding may end.
+struct RoundOutcome {
+  bool correct = false;             // after humanav's repairs (the solver said "correct")
+  bool correct_as_written = false;  // already before them
+  std::string verdict;              // as RoundRecord::verdict
+  std::string summary;              // as RoundRecord::summary
+  std::string described;            // what the reply (its final stage) is, for the loop's reason
+  std::string feedback;             // the repair message the next round would send
+  std::string constraints;          // the repaired code (the program printed when correct)
+  // stageToJson of the reply as written and repaired, and the repairs; null, null, [] when the
+  // reply could not be assessed.
+  nlohmann::ordered_json as_written, repaired, changes = nlohmann::ordered_json::array();
+  std::optional<Assessment> assessment;  // when assessed in this process
+};
+
+// Assesses reply `reply` of round `round` in this process (`assess.target` is the dialect asked for).
+RoundOutcome assessRound(const std::string& reply, int round, const ir::ManeuverSequence& expected,
+                         const AssessOptions& assess);
+// The outcome of a reply that humanav could not assess: `why` says what stopped the solver ("the
+// solver stopped with SIGFPE ..."); the verdict is "not-verified" and the feedback tells the model.
+RoundOutcome unassessedRound(const std::string& why, Dialect target);
+nlohmann::ordered_json roundOutcomeToJson(const RoundOutcome& outcome);
+std::optional<RoundOutcome> roundOutcomeFromJson(const nlohmann::ordered_json& j);
+
 struct LoopOptions {
   int rounds = kDefaultRounds;
   Dialect target = Dialect::Dlv;
@@ -35,18 +61,24 @@ struct LoopOptions {
   // and after each reply (the time limit for checking and solving that round starts).
   std::function<void(int round)> before_request;
   std::function<void(int round)> after_reply;
+  // Assesses a reply; empty: assessRound in this process. The CLI runs it in a child process and
+  // gives unassessedRound when the solver crashed or ran out of time or memory; the loop goes on.
+  std::function<RoundOutcome(const std::string& reply, int round, const AssessOptions& assess)> assess_round;
 };
 
 struct RoundRecord {
   int round = 0;
   std::vector<AttemptRecord> attempts;
   std::optional<std::string> reply;      // the model's text; nullopt when the request failed
-  std::optional<Assessment> assessment;  // when there was a reply
-  bool correct = false;                  // after humanav's repairs (the solver said "correct")
-  bool correct_as_written = false;       // already before them
-  std::string verdict;                   // correct, under-constrained, ..., no-code, syntax-error, no-reply
-  std::string summary;                   // one sentence about this round
-  std::string feedback;                  // the repair message sent after this round (if any)
+  std::optional<Assessment> assessment;  // when there was a reply assessed in this process
+  // stageToJson of the reply as written and repaired, and the repairs (null, null, [] when none).
+  nlohmann::ordered_json as_written, repaired, changes = nlohmann::ordered_json::array();
+  std::string described;            // what the last stage of the reply is ("is wrong", "could not be verified ...")
+  bool correct = false;             // after humanav's repairs (the solver said "correct")
+  bool correct_as_written = false;  // already before them
+  std::string verdict;              // correct, under-constrained, ..., no-code, syntax-error, not-verified, no-reply
+  std::string summary;              // one sentence about this round
+  std::string feedback;             // the repair message sent after this round (if any)
 };
 
 struct LoopResult {

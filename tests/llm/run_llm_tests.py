@@ -362,6 +362,46 @@ def case_never_correct_text():
               "no constraints are printed", result)
 
 
+# Replies written for tests that the solver cannot check: INT_MIN / -1 on variables (SIGFPE inside
+# libclingo 5.4.1) and a grounding of 10^10 atoms. Each costs its round, not the run.
+FPE_REPLY = "```clingo\nm(-2147483647). n(X-1) :- m(X). r(Y) :- n(X), Y = X / -1.\n:- not cross_left(1).\n```\n"
+BLOWUP_REPLY = "```clingo\np(1..100000). q(X,Y) :- p(X), p(Y).\n:- not cross_left(1).\n```\n"
+
+
+def unchecked_round_goes_on(reply, ids, message, *extra):
+    with Server([("content", reply), ("reply", "good-listing1.md")]) as server:
+        result, doc = llm_json(server.url, "--rounds", "2", "--to", "clingo", *extra)
+        check(result.returncode == 0, "exit status 0 (round 2 is correct)", result)
+        check(doc is not None, "the JSON document is printed", result)
+        check(doc["verdict"] == "correct" and doc["succeeded_round"] == 2, "round 2 succeeded", result)
+        first = doc["rounds"][0]
+        check(first["verdict"] == "not-verified" and not first["correct"], "round 1 is not-verified", result)
+        check(first["as_written"] is None and first["changes"] == [], "round 1 has no assessment", result)
+        check(message in first["summary"], f"round 1's summary says {message!r}", result)
+        check(len(server.requests) == 2, "round 2 was asked", result)
+        feedback = server.body(1)["messages"][3]["content"]
+        check("Verdict: not-verified." in feedback and message.lower() in feedback.lower(), "the model is told:\n" + feedback)
+        check(feedback == first["feedback"], "the feedback in the result is what was sent")
+        check(ids_in(result) & ids, f"one of {ids} on standard error", result)
+        check(".md" not in result.err, "no message names a file that does not exist", result)
+    with Server([("content", reply)]) as server:  # never a good reply: the loop ends not correct
+        result = run([ID1, "--llm", server.url, "--model", "test-model", "--rounds", "1", "--to", "clingo", *extra])
+        common(result)
+        check(result.returncode == 1 and "llm-not-correct" in ids_in(result), "[llm-not-correct]", result)
+        check("% round 1: humanav could not check it: " in result.out, "the round line", result)
+        check("% not correct: after 1 round the last reply could not be checked" in result.out, "verdict", result)
+
+
+def case_solver_crash_costs_one_round():
+    unchecked_round_goes_on(FPE_REPLY, {"solver-crashed"}, "the solver stopped with SIGFPE (arithmetic exception)")
+
+
+def case_grounding_blowup_costs_one_round():
+    # Whichever limit comes first: the time limit, or the memory (4 GiB by default).
+    unchecked_round_goes_on(BLOWUP_REPLY, {"solver-timeout", "limit-exceeded"},
+                            "checking and verifying the reply of round 1", "--time-limit", "1")
+
+
 def case_hostile_script():
     with tempfile.TemporaryDirectory() as tmp:
         pwned = pathlib.Path(tmp) / "pwned"
@@ -904,6 +944,8 @@ CASES = {
     "contradiction_feedback": case_contradiction_feedback,
     "never_correct": case_never_correct,
     "never_correct_text": case_never_correct_text,
+    "solver_crash_costs_one_round": case_solver_crash_costs_one_round,
+    "grounding_blowup_costs_one_round": case_grounding_blowup_costs_one_round,
     "hostile_script": case_hostile_script,
     "hostile_include": case_hostile_include,
     "huge_content": case_huge_content,
