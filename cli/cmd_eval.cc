@@ -163,8 +163,11 @@ int runEval(const std::vector<std::string>& argv, CommandContext& context) {
     for (const auto& e : suite.errors)
       context.err << suite_path << (e.line ? ":" + std::to_string(e.line) : std::string()) << ": error: " << e.message
                   << "\n";
-    context.err << "humanav eval: the suite has " << suite.errors.size() << " broken line"
-                << (suite.errors.size() == 1 ? "" : "s") << "; nothing was evaluated\n";
+    if (suite.errors.size() == 1 && suite.errors.front().line == 0)  // empty, or binary: no line is to blame
+      context.err << "humanav eval: nothing was evaluated\n";
+    else
+      context.err << "humanav eval: the suite has " << suite.errors.size() << " broken line"
+                  << (suite.errors.size() == 1 ? "" : "s") << "; nothing was evaluated\n";
     return kExitUsage;
   }
   std::string error;

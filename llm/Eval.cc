@@ -8,6 +8,7 @@
 #include "ir/InputFile.h"
 #include "ir/Maneuver.h"
 #include "ir/Split.h"
+#include "kb/Scenario.h"
 
 namespace humanav::llm {
 namespace {
@@ -35,6 +36,45 @@ bool plainId(const std::string& text) {
              text.begin(), text.end(),
              [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'; }) &&
          text != "." && text != "..";
+}
+
+// Why `text` is no id ("" when it is one): it names the reply file <id>.md.
+std::string idProblem(const std::string& text) {
+  if (text.empty()) return "it is empty";
+  if (text.size() > 64) return "it is longer than 64 characters";
+  if (text == "." || text == "..") return "'.' and '..' name directories";
+  for (char c : text)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
+      return "it holds " +
+             (c == ' '   ? std::string("a space")
+              : c == '/' ? std::string("a '/'")
+              : static_cast<unsigned char>(c) < 0x80 && std::isprint(static_cast<unsigned char>(c))
+                  ? "'" + std::string(1, c) + "'"
+                  : "the byte \\x" + std::string(1, "0123456789abcdef"[static_cast<unsigned char>(c) >> 4]) +
+                        std::string(1, "0123456789abcdef"[static_cast<unsigned char>(c) & 15]));
+  return "";
+}
+
+// The first error of a suite row's scenario, read as an assessment reads it (kb/Scenario.h, the
+// schema's checks; no horizon: steps are checked when the row is assessed); "" when it has none.
+std::string scenarioProblem(const std::string& scenario) {
+  SourceManager sources;
+  FileId file = sources.addBuffer("<scenario>", scenario, Origin::Scenario);
+  DiagnosticEngine engine(sources);
+  CollectingDiagnosticConsumer collected;
+  engine.addConsumer(&collected);
+  kb::loadScenario(file, sources, engine, {});
+  engine.flush();
+  for (const Diagnostic& d : collected.diagnostics) {
+    if (d.severity < Severity::Error) continue;
+    std::string where;
+    if (d.range.valid()) {
+      PresumedLocation b = sources.presumedBegin(d.range);
+      where = " (its line " + std::to_string(b.line) + ", column " + std::to_string(b.column) + ")";
+    }
+    return d.message + where + " [" + std::string(diagInfo(d.diag).id) + "]";
+  }
+  return "";
 }
 
 // ' | ' separates the JSON lines of a scenario in one suite cell.
@@ -89,6 +129,13 @@ Suite parseSuite(std::string_view text) {
         (isSequence(fields[2]) || !isSequence(fields[1]))) {
       entry.id = fields[0];
       first = 1;
+    } else if ((fields.size() == 4 || (fields.size() == 3 && isSequence(fields[2]) && !isSequence(fields[1]))) &&
+               !plainId(fields[0])) {
+      // An id first (the sequence is the third field), but not one that can name a reply file.
+      suite.errors.push_back({number, "the id '" + printable(fields[0]) + "' is not valid: " + idProblem(fields[0]) +
+                                          " (an id is letters, digits, '_', '-' and '.', at most 64; it names "
+                                          "the reply file <id>.md)"});
+      continue;
     }
     std::size_t rest = fields.size() - first;
     if (rest < 2 || rest > 3) {
@@ -111,6 +158,11 @@ Suite parseSuite(std::string_view text) {
       suite.errors.push_back({number, "the expected sequence '" + entry.expected + "' is not valid: " + error});
       continue;
     }
+    if (!entry.scenario.empty())
+      if (std::string why = scenarioProblem(entry.scenario); !why.empty()) {
+        suite.errors.push_back({number, "the scenario is not valid: " + printable(why)});
+        continue;
+      }
     if (entry.id.empty()) entry.id = "L" + std::to_string(number);
     if (!ids.insert(entry.id).second) {
       suite.errors.push_back({number, "the id '" + entry.id + "' is used twice"});
@@ -118,7 +170,8 @@ Suite parseSuite(std::string_view text) {
     }
     suite.entries.push_back(std::move(entry));
   }
-  if (suite.entries.empty() && suite.errors.empty()) suite.errors.push_back({0, "the suite has no instruction"});
+  if (suite.entries.empty() && suite.errors.empty())
+    suite.errors.push_back({0, "the suite is empty: it holds no instruction (only blank lines and # comments)"});
   return suite;
 }
 

@@ -2,6 +2,7 @@
 // and one evaluation row.
 #include "llm/Eval.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -63,6 +64,23 @@ TEST(ModelDirectoryName, NeverAPathNeverHidden) {
   EXPECT_EQ(modelDirectoryName(""), "");
   EXPECT_EQ(modelDirectoryName(std::string(201, 'x')), "");
   EXPECT_EQ(modelDirectoryName(std::string(200, 'x')), std::string(200, 'x'));
+}
+
+TEST(Suite, ARowWhoseScenarioIsBrokenOrWhoseIdNamesNoFileIsRefused) {
+  Suite suite = parseSuite(
+      "A\tturn left\tleft\t{\"step\":1,\"landmark\":\"a\\\").#script\"}\n"
+      "B\tturn left\tleft\t{\"step\":\n"
+      "C\tturn left\tleft\t{\"step\": 1, \"junction\": \"intersection\"}\n"
+      "a/b\tturn left\tleft\n");
+  ASSERT_EQ(suite.errors.size(), 3u);
+  EXPECT_EQ(suite.errors[0].line, 1u);
+  EXPECT_THAT(suite.errors[0].message, ::testing::HasSubstr("the scenario is not valid: "));
+  EXPECT_THAT(suite.errors[0].message, ::testing::HasSubstr("[scenario-bad-value]"));
+  EXPECT_THAT(suite.errors[1].message, ::testing::HasSubstr("[scenario-syntax]"));
+  EXPECT_EQ(suite.errors[2].line, 4u);
+  EXPECT_THAT(suite.errors[2].message, ::testing::HasSubstr("the id 'a/b' is not valid: it holds a '/'"));
+  ASSERT_EQ(suite.entries.size(), 1u);
+  EXPECT_EQ(suite.entries[0].id, "C");
 }
 
 TEST(Suite, CrlfEmptyAndBinary) {
