@@ -61,12 +61,17 @@ ChatClient::ChatClient(ClientOptions options, Transport& transport, TranscriptWr
 }
 
 std::string ChatClient::endpoint() const {
-  std::string base = options_.base_url;
+  // The path goes before a query (https://h/openai/deployments/d?api-version=2024-06-01).
+  std::string base = options_.base_url, query;
+  if (std::size_t mark = base.find('?'); mark != std::string::npos) {
+    query = base.substr(mark);
+    base.resize(mark);
+  }
   while (!base.empty() && base.back() == '/') base.pop_back();
   constexpr std::string_view suffix = "/chat/completions";
   if (base.size() >= suffix.size() && base.compare(base.size() - suffix.size(), suffix.size(), suffix) == 0)
-    return base;
-  return base + std::string(suffix);
+    return base + query;
+  return base + std::string(suffix) + query;
 }
 
 std::string ChatClient::requestBody(const std::vector<ChatMessage>& messages) const {
@@ -166,6 +171,12 @@ std::optional<ChatReply> ChatClient::interpret(const HttpResponse& response, Dia
     case TransportError::None: break;
     case TransportError::BadUrl:
       diagnostics.report(DiagId::LlmBadUrl, {}, "cannot send a request to " + shown + ": " + detail);
+      return std::nullopt;
+    case TransportError::NotHttp:
+      diagnostics
+          .report(DiagId::LlmBadResponse, {},
+                  "the LLM server at " + shown + " did not answer in HTTP" + tries + ": " + detail)
+          .note("is --llm the address of an HTTP server? The port may belong to another service (SSH, a database)");
       return std::nullopt;
     case TransportError::ConnectTimeout:
       diagnostics

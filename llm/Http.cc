@@ -13,7 +13,7 @@
 namespace humanav::llm {
 namespace {
 
-constexpr std::array<std::pair<TransportError, std::string_view>, 10> kTransportNames = {{
+constexpr std::array<std::pair<TransportError, std::string_view>, 11> kTransportNames = {{
     {TransportError::None, "none"},
     {TransportError::BadUrl, "bad-url"},
     {TransportError::CouldNotResolve, "could-not-resolve"},
@@ -23,6 +23,7 @@ constexpr std::array<std::pair<TransportError, std::string_view>, 10> kTransport
     {TransportError::ConnectionDropped, "connection-dropped"},
     {TransportError::TooLarge, "too-large"},
     {TransportError::Tls, "tls"},
+    {TransportError::NotHttp, "not-http"},
     {TransportError::Other, "other"},
 }};
 
@@ -95,8 +96,15 @@ std::size_t readHeader(char* data, std::size_t size, std::size_t count, void* us
 
 TransportError classify(CURLcode code) {
   switch (code) {
+    // checkBaseUrl allows only http and https, and redirects are not followed: what libcurl calls
+    // an unsupported protocol after the request was sent is a reply that is no HTTP ("Received
+    // HTTP/0.9 when not allowed": an SSH banner, a raw TCP service); see post().
     case CURLE_UNSUPPORTED_PROTOCOL:
     case CURLE_URL_MALFORMAT: return TransportError::BadUrl;
+    case CURLE_WEIRD_SERVER_REPLY:
+    case CURLE_BAD_CONTENT_ENCODING:
+    case CURLE_HTTP2:
+    case CURLE_HTTP2_STREAM: return TransportError::NotHttp;
     case CURLE_COULDNT_RESOLVE_HOST:
     case CURLE_COULDNT_RESOLVE_PROXY: return TransportError::CouldNotResolve;
     case CURLE_COULDNT_CONNECT: return TransportError::ConnectionRefused;
@@ -153,6 +161,23 @@ std::string checkBaseUrl(std::string_view url) {
   std::size_t at = authority.rfind('@');
   std::string_view host = at == std::string_view::npos ? authority : authority.substr(at + 1);
   if (host.empty() || host.front() == ':') return "the URL names no host";
+  std::string_view port;
+  if (host.front() == '[') {  // an IPv6 address: [::1] or [::1]:PORT
+    std::size_t close = host.find(']');
+    if (close == std::string_view::npos) return "the IPv6 address has no closing ']' (write http://[::1]:8080/v1)";
+    if (close == 1) return "the URL names no host (the brackets are empty)";
+    std::string_view rest = host.substr(close + 1);
+    if (!rest.empty() && rest.front() != ':') return "after the IPv6 address ']' comes ':PORT' or the path";
+    if (!rest.empty()) port = rest.substr(1);  // empty: the scheme's port (RFC 3986)
+  } else if (std::size_t colon = host.find(':'); colon != std::string_view::npos) {
+    port = host.substr(colon + 1);  // empty: the scheme's port (RFC 3986)
+  }
+  if (!port.empty()) {
+    if (port.size() > 5 || !std::all_of(port.begin(), port.end(), [](unsigned char c) { return std::isdigit(c); }))
+      return "the port '" + std::string(port.substr(0, 20)) + "' is not a number from 1 to 65535";
+    long number = std::strtol(std::string(port).c_str(), nullptr, 10);
+    if (number < 1 || number > 65535) return "the port " + std::string(port) + " is not a number from 1 to 65535";
+  }
   if (url.find('#') != std::string_view::npos) return "the URL has a fragment ('#'), which HTTP never sends";
   return "";
 }
@@ -269,6 +294,9 @@ HttpResponse CurlTransport::post(const HttpRequest& request) {
     }
     response.detail = error_buffer[0] ? std::string(error_buffer) : std::string(lib->easy_strerror(code));
     while (!response.detail.empty() && response.detail.back() == '\n') response.detail.pop_back();
+    // A reply that is not HTTP at all (HTTP/0.9 is refused by libcurl as a protocol it does not speak).
+    if (response.error == TransportError::BadUrl && response.detail.find("HTTP/0.9") != std::string::npos)
+      response.error = TransportError::NotHttp;
   }
   lib->slist_free_all(header_list);
   lib->easy_cleanup(curl);

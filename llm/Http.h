@@ -35,6 +35,7 @@ enum class TransportError : std::uint8_t {
   ConnectionDropped,  // the server closed or reset the connection before the reply was complete
   TooLarge,           // the body passed max_response_bytes (reading stopped there)
   Tls,                // TLS handshake or certificate failure
+  NotHttp,            // the server's reply is not HTTP (an SSH banner, HTTP/0.9, bad framing or encoding)
   Other,
 };
 std::string_view transportErrorName(TransportError error);  // "connection-refused", ...

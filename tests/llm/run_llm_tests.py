@@ -521,10 +521,26 @@ def case_refused():
 
 
 def case_bad_url():
-    for url in ("ftp://127.0.0.1/v1", "127.0.0.1:8080/v1", "file:///etc/passwd"):
+    for url in ("ftp://127.0.0.1/v1", "127.0.0.1:8080/v1", "file:///etc/passwd", "http://[::1",
+                "http://127.0.0.1:99999/v1", "http://127.0.0.1:0/v1", "http://127.0.0.1:80x/v1"):
         result = run([ID1, "--llm", url, "--model", "m"])
         common(result)
         check(result.returncode == 2 and "llm-bad-url" in ids_in(result), f"[llm-bad-url] for {url}", result)
+
+
+def case_query_after_the_path():
+    # An Azure-style base URL: the path goes before the query, never after it.
+    with Server([("reply", "good-listing1.md")]) as server:
+        handler_path = []
+        original = server.httpd.RequestHandlerClass.answer
+
+        def answer(self):
+            handler_path.append(self.path)
+            original(self)
+        server.httpd.RequestHandlerClass.answer = answer
+        result, doc = llm_json(server.url + "?api-version=2024-06-01")
+        check(result.returncode == 0 and doc["verdict"] == "correct", "exit status", result)
+        check(handler_path == ["/v1/chat/completions?api-version=2024-06-01"], f"the path: {handler_path}", result)
 
 
 def case_key_never_written():
@@ -979,6 +995,8 @@ CASES = {
                                  "llm-bad-response", "not valid UTF-8"),
     "refused": case_refused,
     "bad_url": case_bad_url,
+    "query_after_the_path": case_query_after_the_path,
+    "not_http": expect_error([("raw", b"SSH-2.0-OpenSSH_9.6\r\n")], "llm-bad-response", "did not answer in HTTP"),
     "key_never_written": case_key_never_written,
     "transcript_and_replay": case_transcript_and_replay,
     "hostile_transcripts": case_hostile_transcripts,

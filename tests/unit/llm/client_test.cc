@@ -215,6 +215,33 @@ TEST(ChatClient, ABodyCutShortOfItsContentLengthIsADroppedConnection) {
   run.only(DiagId::LlmConnectionFailed);
 }
 
+TEST(ChatClient, AReplyThatIsNotHttpIsABadResponseNotABadUrl) {
+  TestServer server({[](Connection& c, const ReceivedRequest&) { c.send("SSH-2.0-OpenSSH_9.6\r\n"); }});
+  Harness run;
+  CurlTransport transport;
+  ClientOptions options = run.options(server.url());
+  options.max_attempts = 1;
+  ChatClient client(options, transport);
+  EXPECT_FALSE(client.complete(kMessages, 1, run.engine));
+  EXPECT_THAT(run.only(DiagId::LlmBadResponse), HasSubstr("did not answer in HTTP"));
+}
+
+TEST(ChatClient, ThePathGoesBeforeTheQuery) {
+  std::string seen;
+  TestServer server({[&seen](Connection& c, const ReceivedRequest& r) {
+    seen = r.head.substr(0, r.head.find("\r\n"));
+    testing::reply(200, testing::completion("x."))(c, r);
+  }});
+  Harness run;
+  CurlTransport transport;
+  ChatClient client(run.options(server.url() + "?api-version=2024-06-01"), transport);
+  EXPECT_EQ(client.endpoint(), server.url() + "/chat/completions?api-version=2024-06-01");
+  EXPECT_TRUE(client.complete(kMessages, 1, run.engine));
+  EXPECT_EQ(seen, "POST /v1/chat/completions?api-version=2024-06-01 HTTP/1.1");
+  ChatClient full(run.options("http://h/v1/chat/completions/?a=1"), transport);
+  EXPECT_EQ(full.endpoint(), "http://h/v1/chat/completions?a=1");
+}
+
 TEST(ChatClient, ARefusedConnectionIsReportedAtOnce) {
   Harness run;
   CurlTransport transport;
@@ -417,6 +444,16 @@ TEST(Http, UrlChecks) {
   EXPECT_EQ(checkBaseUrl("https://api.example.invalid/v1"), "");
   EXPECT_EQ(checkBaseUrl("HTTP://127.0.0.1:11434/v1"), "");
   EXPECT_THAT(checkBaseUrl("ftp://x/"), HasSubstr("'ftp' is not http or https"));
+  EXPECT_EQ(checkBaseUrl("http://[::1]:8080/v1"), "");
+  EXPECT_EQ(checkBaseUrl("http://[::1]/v1"), "");
+  EXPECT_EQ(checkBaseUrl("http://h:/v1"), "");  // an empty port is the scheme's (RFC 3986)
+  EXPECT_EQ(checkBaseUrl("http://u:p@h:65535/v1?x=1"), "");
+  EXPECT_THAT(checkBaseUrl("http://[::1"), HasSubstr("no closing ']'"));
+  EXPECT_THAT(checkBaseUrl("http://[::1]x/v1"), HasSubstr("':PORT' or the path"));
+  EXPECT_THAT(checkBaseUrl("http://127.0.0.1:99999/v1"), HasSubstr("the port 99999 is not a number from 1 to 65535"));
+  EXPECT_THAT(checkBaseUrl("http://h:0/v1"), HasSubstr("the port 0 is not"));
+  EXPECT_THAT(checkBaseUrl("http://h:8x/v1"), HasSubstr("the port '8x' is not"));
+  EXPECT_THAT(checkBaseUrl("http://h:99999999999999999999/v1"), HasSubstr("is not a number from 1 to 65535"));
   EXPECT_TRUE(isLoopbackUrl("http://127.0.0.1:8080/v1"));
   EXPECT_TRUE(isLoopbackUrl("http://[::1]:8080/v1"));
   EXPECT_TRUE(isLoopbackUrl("http://localhost/v1"));
