@@ -252,7 +252,9 @@ int runTranslateLlm(const ArgParser& args, CommandContext& context) {
     replay = llm::ReplayTransport::load(*file, session.sources(), session.diagnostics());
     if (!replay) return fail(kExitErrors);
   }
-  std::optional<std::string> key = replay ? std::optional<std::string>("") : llm::apiKeyFromEnvironment();
+  // A replay sends no key; the environment's is still redacted from what a recorded body echoes.
+  std::optional<std::string> key =
+      replay ? std::optional<std::string>(llm::apiKeyFromEnvironment().value_or("")) : llm::apiKeyFromEnvironment();
   if (!key) {
     session.finish();
     return args.usageError(context.err, apiKeyRefused());
@@ -280,7 +282,8 @@ int runTranslateLlm(const ArgParser& args, CommandContext& context) {
                                    "cannot write the transcript '" + args.value("--transcript") + "'");
       return fail(kExitUsage);
     }
-    transcript.emplace(transcript_file, client_options.api_key);
+    transcript.emplace(transcript_file,
+                       client_options.api_key.empty() ? client_options.redact_key : client_options.api_key);
   }
   llm::ChatClient client(client_options, replay ? static_cast<llm::Transport&>(*replay) : network,
                          transcript ? &*transcript : nullptr);

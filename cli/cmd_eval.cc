@@ -198,6 +198,7 @@ int runEval(const std::vector<std::string>& argv, CommandContext& context) {
       const std::string path = args.value("--replay");
       ReadResult transcript = readInputFile(path, "the transcript");
       if (!transcript.ok()) return fail(transcript.message);
+      ask.api_key = llm::apiKeyFromEnvironment().value_or("");  // not sent: redacted from what a body echoes
       asked = llm::ModelReplies::replay(path, std::move(transcript.text), model_flags, std::move(ask), &error);
       if (!asked) {
         context.err << error << "\nhumanav eval: the transcript '" << path << "' cannot be replayed\n";

@@ -24,7 +24,10 @@ ClientOptions askClientOptions(const AskSettings& settings, std::string api_key,
                          ? (*replay_session)["url"].get<std::string>()
                          : "http://replay.invalid/v1";
   options.model = settings.model;
-  if (!replay_session) options.api_key = std::move(api_key);
+  if (!replay_session)
+    options.api_key = std::move(api_key);
+  else
+    options.redact_key = std::move(api_key);  // never sent, but never shown if a recorded body echoes it
   options.connect_timeout_seconds = settings.connect_timeout_seconds;
   options.request_timeout_seconds = settings.request_timeout_seconds;
   if (replay_session) {

@@ -108,7 +108,7 @@ std::string ChatClient::serverMessage(const std::string& body) const {
     }
   }
   if (message.empty() && !body.empty() && body.size() < 400 && isValidUtf8(body)) message = body;
-  message = redact(message, options_.api_key);
+  message = redact(redact(message, options_.api_key), options_.redact_key);
   if (message.empty()) return "";
   return "; the server says: '" + ir::programtext::displayValue(message, 200) + "'";
 }
@@ -166,7 +166,7 @@ std::optional<ChatReply> ChatClient::interpret(const HttpResponse& response, Dia
   std::string shown = redactUrl(endpoint());
   std::string tries =
       attempts_.size() > 1 ? " (after " + std::to_string(attempts_.size()) + " attempts)" : std::string();
-  std::string detail = redact(response.detail, options_.api_key);
+  std::string detail = redact(redact(response.detail, options_.api_key), options_.redact_key);
   switch (response.error) {
     case TransportError::None: break;
     case TransportError::BadUrl:

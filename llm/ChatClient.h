@@ -29,6 +29,9 @@ struct ClientOptions {
   std::string base_url;  // https://.../v1; "/chat/completions" is appended (unless it is there)
   std::string model;
   std::string api_key;  // never logged
+  // A key that is not sent but is never shown either (a replay: the key of the environment, which
+  // a recorded body may echo); redacted as api_key is.
+  std::string redact_key;
   // Whether the requests carry a key, for the messages (a replay sends none but says what the
   // recorded run did); unset: whether api_key is empty.
   std::optional<bool> key_sent;

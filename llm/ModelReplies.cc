@@ -131,10 +131,12 @@ EvalRow ModelReplies::row(const SuiteEntry& entry, const std::string& model, con
   AskSettings settings = options_.client;
   settings.model = model;
   ClientOptions client_options =
-      askClientOptions(settings, replay ? std::string() : options_.api_key, replay ? &replay->session() : nullptr);
+      askClientOptions(settings, options_.api_key, replay ? &replay->session() : nullptr);  // a replay sends none
   std::ostringstream transcript_text;
   std::optional<TranscriptWriter> transcript;
-  if (options_.keep_transcript) transcript.emplace(transcript_text, client_options.api_key);
+  if (options_.keep_transcript)
+    transcript.emplace(transcript_text,
+                       client_options.api_key.empty() ? client_options.redact_key : client_options.api_key);
   ChatClient client(client_options, replay ? static_cast<Transport&>(*replay) : network,
                     transcript ? &*transcript : nullptr);
   if (transcript) transcript->session(sessionFields(options_.version, client_options, question, {{"id", entry.id}}));

@@ -207,14 +207,38 @@ std::optional<std::vector<ReplayTransport>> ReplayTransport::parse(FileId file, 
       bad("an exchange needs \"request\" with \"body\" and \"response\" with an integer \"status\"");
       continue;
     }
-    auto integer = [&](const char* key) {
-      return record.contains(key) && record[key].is_number_integer() ? record[key].get<int>() : 0;
+    // "round" and "attempt" count from 1; a string, a fraction or 10^100 is no count.
+    std::string problem;
+    auto count = [&](const char* key) {
+      if (!record.contains(key)) return 0;
+      const Json& v = record[key];
+      if (v.is_number_unsigned() && v.get<std::uint64_t>() >= 1 && v.get<std::uint64_t>() <= 1000000)
+        return static_cast<int>(v.get<std::uint64_t>());
+      if (v.is_number_integer() && v.get<std::int64_t>() >= 1 && v.get<std::int64_t>() <= 1000000)
+        return static_cast<int>(v.get<std::int64_t>());
+      if (problem.empty())
+        problem = std::string("\"") + key + "\" must be a whole number from 1 to 1000000, not " + excerpt(v.dump());
+      return 0;
     };
-    exchange.round = integer("round");
-    exchange.attempt = integer("attempt");
+    exchange.round = count("round");
+    exchange.attempt = count("attempt");
+    const Json& status = response["status"];
+    const bool status_ok =
+        (status.is_number_unsigned() && status.get<std::uint64_t>() <= 599) ||
+        (status.is_number_integer() && status.get<std::int64_t>() >= 0 && status.get<std::int64_t>() <= 599);
+    if (problem.empty() && (!status_ok || (status.get<std::int64_t>() > 0 && status.get<std::int64_t>() < 100)))
+      problem = "\"status\" must be an HTTP status from 100 to 599, or 0 (no reply), not " + excerpt(status.dump());
+    if (problem.empty() && response.contains("body") && !response["body"].is_string() && !response["body"].is_null())
+      problem = "\"body\" must be a string (the body as received), not " + std::string(response["body"].type_name());
+    if (problem.empty() && response.contains("body_base64") && !response["body_base64"].is_string())
+      problem = "\"body_base64\" must be a string";
+    if (!problem.empty()) {
+      bad(problem);
+      continue;
+    }
     exchange.request_body = request["body"];
     HttpResponse& r = exchange.response;
-    r.status = response["status"].get<long>();
+    r.status = static_cast<long>(status.get<std::int64_t>());
     if (response.contains("error") && response["error"].is_string()) {
       auto error = parseTransportError(response["error"].get<std::string>());
       if (!error) {

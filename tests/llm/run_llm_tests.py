@@ -554,6 +554,18 @@ def case_key_never_written():
         text = transcript.read_text()
         check(KEY not in text, "the key is in the transcript")
         check("[redacted]" in text, "the echoed key is redacted in the transcript")
+        # A replay sends no key, but the key of the environment is redacted all the same from what a
+        # recorded body echoes (a transcript recorded without redaction, or by hand).
+        raw = text.replace("[redacted]", KEY)
+        unredacted = pathlib.Path(tmp) / "raw.jsonl"
+        unredacted.write_text(raw)
+        again = pathlib.Path(tmp) / "again.jsonl"
+        replayed = run([ID1, "--replay", str(unredacted), "--model", "test-model", "--format", "json",
+                        "--transcript", str(again)])
+        common(replayed)
+        check(replayed.returncode == 1 and "llm-auth-failed" in ids_in(replayed), "[llm-auth-failed]", replayed)
+        check("[redacted]" in replayed.err, "the echoed key is redacted in a replay", replayed)
+        check(KEY not in again.read_text(), "the key is in the transcript of a replay")
 
 
 # ---------------------------------------------------------------- transcripts and replay
@@ -610,6 +622,28 @@ def case_hostile_transcripts():
             check(ids_in(result) & {"llm-transcript-invalid", "binary-input", "invalid-utf8"}, f"{name}: id", result)
         directory = run([ID1, "--replay", tmp, "--model", "m"])
         check(directory.returncode == 2 and "io-error" in ids_in(directory), "a directory as --replay", directory)
+        # Fields that are there but not what a transcript holds: refused at their line, never read
+        # as something else ("HTTP -9223372036854775808", "the body is empty", round 0).
+        exchange = {"type": "exchange", "round": 1, "attempt": 1, "request": {"body": {}},
+                    "response": {"status": 200, "body": "{}"}}
+        fields = {
+            "round-string": ({"round": "1"}, None, '"round" must be a whole number from 1 to 1000000'),
+            "round-huge": ({"round": 10 ** 100}, None, '"round" must be a whole number'),
+            "attempt-zero": ({"attempt": 0}, None, '"attempt" must be a whole number'),
+            "status-2^63": (None, {"status": 2 ** 63}, '"status" must be an HTTP status from 100 to 599'),
+            "status-negative": (None, {"status": -1}, '"status" must be an HTTP status'),
+            "status-42": (None, {"status": 42}, '"status" must be an HTTP status'),
+            "body-object": (None, {"body": {"choices": []}}, '"body" must be a string (the body as received), not object'),
+        }
+        for name, (outer, inner, text) in fields.items():
+            record = json.loads(json.dumps(exchange))
+            record.update(outer or {})
+            record["response"].update(inner or {})
+            path = pathlib.Path(tmp) / (name + ".jsonl")
+            path.write_text('{"type": "session", "format": 1}\n' + json.dumps(record) + "\n")
+            result, _ = llm_json("http://127.0.0.1:9/v1", "--replay", str(path))
+            check(result.returncode == 1 and "llm-transcript-invalid" in ids_in(result), f"{name}: refused", result)
+            check(f"{path.name}:2:" in result.err and text in result.err, f"{name}: at its line, saying {text!r}", result)
 
 
 def case_key_with_line_break():
