@@ -163,8 +163,11 @@ int runEval(const std::vector<std::string>& argv, CommandContext& context) {
     for (const auto& e : suite.errors)
       context.err << suite_path << (e.line ? ":" + std::to_string(e.line) : std::string()) << ": error: " << e.message
                   << "\n";
-    context.err << "humanav eval: the suite has " << suite.errors.size() << " broken line"
-                << (suite.errors.size() == 1 ? "" : "s") << "; nothing was evaluated\n";
+    if (suite.errors.size() == 1 && suite.errors.front().line == 0)  // empty, or binary: no line is to blame
+      context.err << "humanav eval: nothing was evaluated\n";
+    else
+      context.err << "humanav eval: the suite has " << suite.errors.size() << " broken line"
+                  << (suite.errors.size() == 1 ? "" : "s") << "; nothing was evaluated\n";
     return kExitUsage;
   }
   std::string error;
@@ -195,6 +198,7 @@ int runEval(const std::vector<std::string>& argv, CommandContext& context) {
       const std::string path = args.value("--replay");
       ReadResult transcript = readInputFile(path, "the transcript");
       if (!transcript.ok()) return fail(transcript.message);
+      ask.api_key = llm::apiKeyFromEnvironment().value_or("");  // not sent: redacted from what a body echoes
       asked = llm::ModelReplies::replay(path, std::move(transcript.text), model_flags, std::move(ask), &error);
       if (!asked) {
         context.err << error << "\nhumanav eval: the transcript '" << path << "' cannot be replayed\n";

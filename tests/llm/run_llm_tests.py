@@ -362,6 +362,46 @@ def case_never_correct_text():
               "no constraints are printed", result)
 
 
+# Replies written for tests that the solver cannot check: INT_MIN / -1 on variables (SIGFPE inside
+# libclingo 5.4.1) and a grounding of 10^10 atoms. Each costs its round, not the run.
+FPE_REPLY = "```clingo\nm(-2147483647). n(X-1) :- m(X). r(Y) :- n(X), Y = X / -1.\n:- not cross_left(1).\n```\n"
+BLOWUP_REPLY = "```clingo\np(1..100000). q(X,Y) :- p(X), p(Y).\n:- not cross_left(1).\n```\n"
+
+
+def unchecked_round_goes_on(reply, ids, message, *extra):
+    with Server([("content", reply), ("reply", "good-listing1.md")]) as server:
+        result, doc = llm_json(server.url, "--rounds", "2", "--to", "clingo", *extra)
+        check(result.returncode == 0, "exit status 0 (round 2 is correct)", result)
+        check(doc is not None, "the JSON document is printed", result)
+        check(doc["verdict"] == "correct" and doc["succeeded_round"] == 2, "round 2 succeeded", result)
+        first = doc["rounds"][0]
+        check(first["verdict"] == "not-verified" and not first["correct"], "round 1 is not-verified", result)
+        check(first["as_written"] is None and first["changes"] == [], "round 1 has no assessment", result)
+        check(message in first["summary"], f"round 1's summary says {message!r}", result)
+        check(len(server.requests) == 2, "round 2 was asked", result)
+        feedback = server.body(1)["messages"][3]["content"]
+        check("Verdict: not-verified." in feedback and message.lower() in feedback.lower(), "the model is told:\n" + feedback)
+        check(feedback == first["feedback"], "the feedback in the result is what was sent")
+        check(ids_in(result) & ids, f"one of {ids} on standard error", result)
+        check(".md" not in result.err, "no message names a file that does not exist", result)
+    with Server([("content", reply)]) as server:  # never a good reply: the loop ends not correct
+        result = run([ID1, "--llm", server.url, "--model", "test-model", "--rounds", "1", "--to", "clingo", *extra])
+        common(result)
+        check(result.returncode == 1 and "llm-not-correct" in ids_in(result), "[llm-not-correct]", result)
+        check("% round 1: humanav could not check it: " in result.out, "the round line", result)
+        check("% not correct: after 1 round the last reply could not be checked" in result.out, "verdict", result)
+
+
+def case_solver_crash_costs_one_round():
+    unchecked_round_goes_on(FPE_REPLY, {"solver-crashed"}, "the solver stopped with SIGFPE (arithmetic exception)")
+
+
+def case_grounding_blowup_costs_one_round():
+    # Whichever limit comes first: the time limit, or the memory (4 GiB by default).
+    unchecked_round_goes_on(BLOWUP_REPLY, {"solver-timeout", "limit-exceeded"},
+                            "checking and verifying the reply of round 1", "--time-limit", "1")
+
+
 def case_hostile_script():
     with tempfile.TemporaryDirectory() as tmp:
         pwned = pathlib.Path(tmp) / "pwned"
@@ -481,10 +521,26 @@ def case_refused():
 
 
 def case_bad_url():
-    for url in ("ftp://127.0.0.1/v1", "127.0.0.1:8080/v1", "file:///etc/passwd"):
+    for url in ("ftp://127.0.0.1/v1", "127.0.0.1:8080/v1", "file:///etc/passwd", "http://[::1",
+                "http://127.0.0.1:99999/v1", "http://127.0.0.1:0/v1", "http://127.0.0.1:80x/v1"):
         result = run([ID1, "--llm", url, "--model", "m"])
         common(result)
         check(result.returncode == 2 and "llm-bad-url" in ids_in(result), f"[llm-bad-url] for {url}", result)
+
+
+def case_query_after_the_path():
+    # An Azure-style base URL: the path goes before the query, never after it.
+    with Server([("reply", "good-listing1.md")]) as server:
+        handler_path = []
+        original = server.httpd.RequestHandlerClass.answer
+
+        def answer(self):
+            handler_path.append(self.path)
+            original(self)
+        server.httpd.RequestHandlerClass.answer = answer
+        result, doc = llm_json(server.url + "?api-version=2024-06-01")
+        check(result.returncode == 0 and doc["verdict"] == "correct", "exit status", result)
+        check(handler_path == ["/v1/chat/completions?api-version=2024-06-01"], f"the path: {handler_path}", result)
 
 
 def case_key_never_written():
@@ -498,6 +554,18 @@ def case_key_never_written():
         text = transcript.read_text()
         check(KEY not in text, "the key is in the transcript")
         check("[redacted]" in text, "the echoed key is redacted in the transcript")
+        # A replay sends no key, but the key of the environment is redacted all the same from what a
+        # recorded body echoes (a transcript recorded without redaction, or by hand).
+        raw = text.replace("[redacted]", KEY)
+        unredacted = pathlib.Path(tmp) / "raw.jsonl"
+        unredacted.write_text(raw)
+        again = pathlib.Path(tmp) / "again.jsonl"
+        replayed = run([ID1, "--replay", str(unredacted), "--model", "test-model", "--format", "json",
+                        "--transcript", str(again)])
+        common(replayed)
+        check(replayed.returncode == 1 and "llm-auth-failed" in ids_in(replayed), "[llm-auth-failed]", replayed)
+        check("[redacted]" in replayed.err, "the echoed key is redacted in a replay", replayed)
+        check(KEY not in again.read_text(), "the key is in the transcript of a replay")
 
 
 # ---------------------------------------------------------------- transcripts and replay
@@ -554,6 +622,28 @@ def case_hostile_transcripts():
             check(ids_in(result) & {"llm-transcript-invalid", "binary-input", "invalid-utf8"}, f"{name}: id", result)
         directory = run([ID1, "--replay", tmp, "--model", "m"])
         check(directory.returncode == 2 and "io-error" in ids_in(directory), "a directory as --replay", directory)
+        # Fields that are there but not what a transcript holds: refused at their line, never read
+        # as something else ("HTTP -9223372036854775808", "the body is empty", round 0).
+        exchange = {"type": "exchange", "round": 1, "attempt": 1, "request": {"body": {}},
+                    "response": {"status": 200, "body": "{}"}}
+        fields = {
+            "round-string": ({"round": "1"}, None, '"round" must be a whole number from 1 to 1000000'),
+            "round-huge": ({"round": 10 ** 100}, None, '"round" must be a whole number'),
+            "attempt-zero": ({"attempt": 0}, None, '"attempt" must be a whole number'),
+            "status-2^63": (None, {"status": 2 ** 63}, '"status" must be an HTTP status from 100 to 599'),
+            "status-negative": (None, {"status": -1}, '"status" must be an HTTP status'),
+            "status-42": (None, {"status": 42}, '"status" must be an HTTP status'),
+            "body-object": (None, {"body": {"choices": []}}, '"body" must be a string (the body as received), not object'),
+        }
+        for name, (outer, inner, text) in fields.items():
+            record = json.loads(json.dumps(exchange))
+            record.update(outer or {})
+            record["response"].update(inner or {})
+            path = pathlib.Path(tmp) / (name + ".jsonl")
+            path.write_text('{"type": "session", "format": 1}\n' + json.dumps(record) + "\n")
+            result, _ = llm_json("http://127.0.0.1:9/v1", "--replay", str(path))
+            check(result.returncode == 1 and "llm-transcript-invalid" in ids_in(result), f"{name}: refused", result)
+            check(f"{path.name}:2:" in result.err and text in result.err, f"{name}: at its line, saying {text!r}", result)
 
 
 def case_key_with_line_break():
@@ -921,6 +1011,8 @@ CASES = {
     "contradiction_feedback": case_contradiction_feedback,
     "never_correct": case_never_correct,
     "never_correct_text": case_never_correct_text,
+    "solver_crash_costs_one_round": case_solver_crash_costs_one_round,
+    "grounding_blowup_costs_one_round": case_grounding_blowup_costs_one_round,
     "hostile_script": case_hostile_script,
     "hostile_include": case_hostile_include,
     "huge_content": case_huge_content,
@@ -954,6 +1046,8 @@ CASES = {
                                  "llm-bad-response", "not valid UTF-8"),
     "refused": case_refused,
     "bad_url": case_bad_url,
+    "query_after_the_path": case_query_after_the_path,
+    "not_http": expect_error([("raw", b"SSH-2.0-OpenSSH_9.6\r\n")], "llm-bad-response", "did not answer in HTTP"),
     "key_never_written": case_key_never_written,
     "transcript_and_replay": case_transcript_and_replay,
     "hostile_transcripts": case_hostile_transcripts,
