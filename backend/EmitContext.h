@@ -98,6 +98,7 @@ struct Lowered {
   ir::Statement statement;
   SourceRange origin;
   std::vector<std::string> comments;
+  std::vector<std::string> trailing_comments;  // printed after the statement, on its last line
 };
 
 // Rewrites the program into statements every construct of which the target family can print.

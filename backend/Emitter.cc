@@ -58,10 +58,16 @@ EmitResult emit(const ir::Program& program, const EmitOptions& options, Diagnost
     bool refused = context.failed;
     context.failed = failed_before || refused;
     if (refused) continue;  // never print what the target would read differently
-    if (options.keep_comments)
+    if (options.keep_comments) {
       for (const std::string& c : l.comments) append(commentLine(c), l.origin);
+      // The comments of the statement's own lines stay on its (last) line, so that a
+      // `% humanav-ignore(ID)` there still applies to it.
+      for (const std::string& c : l.trailing_comments) text += " " + commentLine(c);
+    }
     append(text, l.origin);
   }
+  if (options.keep_comments)
+    for (const std::string& c : program.end_comments) append(commentLine(c), {});
   result.ok = !context.failed;
   for (const auto& [original, emitted] : context.renamed_predicates)
     result.renamed_predicates.emplace_back(emitted, original);

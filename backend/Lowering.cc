@@ -238,7 +238,7 @@ std::vector<Lowered> lowerForClingo(EmitContext& context, EmitResult& result) {
     Statement decl;
     decl.kind = StatementKind::MaxInt;
     decl.data = MaxIntDecl{*context.options.maxint};
-    out.push_back(Lowered{decl, {}, {}});
+    out.push_back(Lowered{decl, {}, {}, {}});
   }
   for (const Statement& original : context.program.statements) {
     context.current = original.range;
@@ -252,7 +252,7 @@ std::vector<Lowered> lowerForClingo(EmitContext& context, EmitResult& result) {
     }
     std::vector<Lowered> done;
     for (const Statement& s : pieces) {
-      Lowered lowered{s, original.range, {}};
+      Lowered lowered{s, original.range, {}, {}};
       // The product's own rules are not DLV arithmetic: only the program's rule is bounded.
       if (bound_arithmetic && &s == &pieces.back()) boundDlvArithmetic(lowered.statement, maxint);
       switch (s.kind) {
@@ -279,7 +279,10 @@ std::vector<Lowered> lowerForClingo(EmitContext& context, EmitResult& result) {
       }
       done.push_back(std::move(lowered));
     }
-    if (!done.empty()) done.front().comments = original.comments;
+    if (!done.empty()) {
+      done.front().comments = original.comments;
+      done.front().trailing_comments = original.trailing_comments;
+    }
     // A statement with a refused part is left out whole, never printed half-translated.
     if (!context.failed)
       for (Lowered& l : done) out.push_back(std::move(l));
@@ -292,7 +295,7 @@ std::vector<Lowered> lowerForClingo(EmitContext& context, EmitResult& result) {
       });
   if (auxiliary && !hides)
     for (const auto& [name, arity] : context.names.signatures())
-      out.push_back(Lowered{signatureShow(name, arity), {}, {}});
+      out.push_back(Lowered{signatureShow(name, arity), {}, {}, {}});
   return out;
 }
 
@@ -307,7 +310,7 @@ std::vector<Lowered> lowerStrict(EmitContext& context, EmitResult& result) {
   std::vector<Lowered> out;
   for (Statement& s : lowering.takeRangeFacts()) {
     SourceRange r = s.range;
-    out.push_back(Lowered{std::move(s), r, {}});
+    out.push_back(Lowered{std::move(s), r, {}, {}});
   }
   for (Lowered& l : body) out.push_back(std::move(l));
   return out;

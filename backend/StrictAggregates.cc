@@ -167,7 +167,9 @@ bool StrictLowering::projectAggregate(Literal& l, std::size_t index, VariableNam
     s.range = range;
     // The projection is printed before the rule that uses it, lowered like any other rule.
     std::vector<std::string> saved_comments = std::move(comments_);
+    std::vector<std::string> saved_trailing = std::move(trailing_comments_);
     comments_.clear();
+    trailing_comments_.clear();
     bool saved_ok = body_ok_, saved_dropped = dropped_;
     body_ok_ = true;
     dropped_ = false;
@@ -175,6 +177,7 @@ bool StrictLowering::projectAggregate(Literal& l, std::size_t index, VariableNam
     body_ok_ = saved_ok;
     dropped_ = saved_dropped;
     comments_ = std::move(saved_comments);
+    trailing_comments_ = std::move(saved_trailing);
   }
   // The DLV set: weight first, then the tag, then the rest of the tuple.
   std::vector<Term> tuple_vars;

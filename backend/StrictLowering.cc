@@ -43,6 +43,7 @@ std::vector<Lowered> StrictLowering::run() {
   for (const Statement& s : context_.program.statements) {
     context_.current = s.range;
     comments_ = s.comments;
+    trailing_comments_ = s.trailing_comments;
     // A statement with a refused part is left out whole, never printed half-translated.
     bool failed_before = context_.failed;
     context_.failed = false;
@@ -57,8 +58,9 @@ std::vector<Lowered> StrictLowering::run() {
 }
 
 void StrictLowering::push(Statement s, SourceRange origin) {
-  Lowered l{std::move(s), origin, std::move(comments_)};
+  Lowered l{std::move(s), origin, std::move(comments_), std::move(trailing_comments_)};
   comments_.clear();
+  trailing_comments_.clear();
   out_.push_back(std::move(l));
 }
 

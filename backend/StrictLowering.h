@@ -112,6 +112,7 @@ class StrictLowering {
   Term maxint_;
   std::vector<Lowered> out_;
   std::vector<std::string> comments_;
+  std::vector<std::string> trailing_comments_;
   bool body_ok_ = true;
   bool dropped_ = false;
   std::size_t queries_ = 0;

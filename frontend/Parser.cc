@@ -65,6 +65,7 @@ class FileParseRun {
         case ScannedStatement::Kind::Incomplete: handleStatement(file, scanned); break;
       }
     }
+    if (include_stack_.empty()) end_comments_ = scanner.endComments();
     if (seen == 0) {
       diagnostics_
           .report(DiagId::EmptyInput, SourceRange{file, 0, 0},
@@ -77,6 +78,7 @@ class FileParseRun {
   const FeatureSet& features() const { return features_; }
   const std::vector<FeatureUse>& firstUses() const { return first_uses_; }
   std::size_t statements() const { return statements_; }
+  const std::vector<std::string>& endComments() const { return end_comments_; }
 
  private:
   // ---------------------------------------------------------------- statements
@@ -307,6 +309,7 @@ class FileParseRun {
       uses.push_back({Feature::Annotation, statement.range});
     }
     statement.comments = scanned.comments;
+    statement.trailing_comments = scanned.trailing_comments;
     checkDialect(uses);
     statement.feature_uses = uses;
     for (const auto& u : uses)
@@ -448,6 +451,7 @@ class FileParseRun {
   FeatureSet features_;
   std::vector<FeatureUse> first_uses_;
   std::vector<std::string> include_stack_;
+  std::vector<std::string> end_comments_;  // of the top-level buffer
   std::size_t statements_ = 0;
 };
 
@@ -461,6 +465,7 @@ ParseSummary parseBuffer(FileId file, SourceManager& sources, DiagnosticEngine& 
 
   ParseSummary summary;
   summary.statements = run.statements();
+  summary.end_comments = run.endComments();
   summary.dialect = options.dialect;
   if (options.dialect == Dialect::Auto) {
     DialectGuess guess = inferDialect(run.features(), sources.buffer(file).name);
@@ -494,6 +499,7 @@ ir::Program parseProgram(FileId file, SourceManager& sources, DiagnosticEngine& 
     program.statements.push_back(std::move(statement));
   });
   program.dialect = result.dialect;
+  program.end_comments = result.end_comments;
   if (summary) *summary = result;
   return program;
 }

@@ -25,7 +25,8 @@ struct ParseOptions {
 struct ParseSummary {
   Dialect dialect = Dialect::Auto;  // the dialect the text was read as (what auto chose)
   std::size_t statements = 0;
-  bool ok = true;  // no errors
+  bool ok = true;                         // no errors
+  std::vector<std::string> end_comments;  // the `%` comment lines after the buffer's last statement
 };
 
 // Receives statements one at a time, in source order, so that large inputs need not be kept.

@@ -142,7 +142,10 @@ bool StatementScanner::skipSpaceAndComments(ScannedStatement& out) {
       while (pos_ < n && text_[pos_] != '\n') ++pos_;  // clingo: a `#!` line (a shebang) is a comment
       continue;
     }
-    if (c != '%') return true;
+    if (c != '%') {
+      end_comments_.clear();  // a statement follows: these comments were not the last ones
+      return true;
+    }
     std::uint32_t start = pos_;
     if (pos_ + 1 < n && text_[pos_ + 1] == '*' && blockCommentsEnabled()) {
       if (skipBlockComment()) {
@@ -168,6 +171,7 @@ bool StatementScanner::skipSpaceAndComments(ScannedStatement& out) {
       out.annotation = true;
     } else if (!line_has_code) {
       out.comments.emplace_back(trim(text_.substr(pos_ + 1, eol - pos_ - 1)));
+      end_comments_.push_back(out.comments.back());
       newlines_since_comment = 0;
     }
     pos_ = eol;
@@ -227,6 +231,7 @@ bool StatementScanner::next(ScannedStatement& out) {
   out.kind = ScannedStatement::Kind::Statement;
   out.storage.clear();
   out.comments.clear();
+  out.trailing_comments.clear();
   out.line_breaks.clear();
   out.block_comment = out.annotation = out.non_ascii = false;
   out.script_language = out.script_code = {};
@@ -311,6 +316,7 @@ bool StatementScanner::next(ScannedStatement& out) {
       }
       while (p < n && text_[p] != '\n') ++p;
       blank(out, comment_start, p);
+      out.trailing_comments.emplace_back(trim(text_.substr(comment_start + 1, p - comment_start - 1)));
       continue;
     }
     if (c == '-' || c == '~' || c == '|') {
@@ -367,6 +373,20 @@ bool StatementScanner::next(ScannedStatement& out) {
   }
   out.end = p;
   pos_ = p;
+  if (terminated) {
+    // A `%` line comment after the statement on its last line belongs to it (`p :- q. % why`); it
+    // is left in the buffer, where the next call skips it as a comment after code.
+    std::uint32_t q = p;
+    while (q < n && (text_[q] == ' ' || text_[q] == '\t' || text_[q] == '\r')) ++q;
+    bool block = q + 1 < n && text_[q + 1] == '*' && blockCommentsEnabled();
+    // `%@` is a DLV2 annotation (of the next statement) where DLV2 may be meant; elsewhere a comment.
+    bool annotation = q + 1 < n && text_[q + 1] == '@' && (dialect_ == Dialect::Auto || dialect_ == Dialect::Dlv2);
+    if (q < n && text_[q] == '%' && !block && !annotation) {
+      std::uint32_t eol = q;
+      while (eol < n && text_[eol] != '\n') ++eol;
+      out.trailing_comments.emplace_back(trim(text_.substr(q + 1, eol - q - 1)));
+    }
+  }
   if (!blanks_.empty()) {
     out.storage.assign(text_.substr(out.begin, out.end - out.begin));
     for (auto [from, to] : blanks_)

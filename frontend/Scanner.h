@@ -33,7 +33,10 @@ struct ScannedStatement {
   // Points into the buffer when the statement holds no comment, otherwise into `storage`.
   std::string_view text;
   std::string storage;
-  std::vector<std::string> comments;       // `%` lines directly above, without the `%`
+  std::vector<std::string> comments;  // `%` lines directly above, without the `%`
+  // `%` line comments after code inside the statement and the one after its end on its last line,
+  // in order, without the `%` (`p :- q. % why` gives " why").
+  std::vector<std::string> trailing_comments;
   std::vector<std::uint32_t> line_breaks;  // offsets of newlines outside strings and comments (for recovery)
   bool block_comment = false;              // a `%* ... *%` comment was seen before or inside it
   bool annotation = false;                 // a DLV2 `%@` annotation was seen before it
@@ -50,6 +53,9 @@ class StatementScanner {
                    ScannerLimits limits);
   // Fills `out` with the next statement; false at the end of the buffer.
   bool next(ScannedStatement& out);
+  // After next() returned false: the `%` comment lines after the last statement (blank lines
+  // between them do not matter), without the `%`.
+  const std::vector<std::string>& endComments() const { return end_comments_; }
 
  private:
   bool skipSpaceAndComments(ScannedStatement& out);
@@ -67,6 +73,7 @@ class StatementScanner {
   ScannerLimits limits_;
   std::uint32_t pos_ = 0;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> blanks_;  // comment ranges inside the statement
+  std::vector<std::string> end_comments_;                        // own-line comments since the last statement
 };
 
 // Checks that the buffer is text: reports [binary-input] for NUL bytes and [invalid-utf8] for the

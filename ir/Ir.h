@@ -319,6 +319,9 @@ struct Statement {
   FeatureSet features;
   std::vector<FeatureUse> feature_uses;  // the first use of each feature in `features`, in source order
   std::vector<std::string> comments;     // the `%` comment lines directly above, without the `%`
+  // The `%` comments after code inside the statement and after its end on its last line, without
+  // the `%`: printed after the statement, on its line.
+  std::vector<std::string> trailing_comments;
 
   template <class T>
   T& as() {
@@ -333,8 +336,9 @@ struct Statement {
 
 struct Program {
   std::vector<Statement> statements;
-  Dialect dialect = Dialect::Auto;  // the dialect it was read as
-  FeatureSet features;              // union over statements
+  Dialect dialect = Dialect::Auto;        // the dialect it was read as
+  FeatureSet features;                    // union over statements
+  std::vector<std::string> end_comments;  // the `%` comment lines after the last statement, without the `%`
 };
 
 // ---------------------------------------------------------------- utilities

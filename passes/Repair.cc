@@ -279,6 +279,7 @@ RepairResult repair(FileId file, SourceManager& sources, DiagnosticEngine& diagn
   ir::Program kept;
   kept.dialect = program.dialect;
   kept.features = program.features;
+  kept.end_comments = program.end_comments;
   for (std::size_t i = 0; i < program.statements.size(); ++i)
     if (!removed.count(i)) kept.statements.push_back(program.statements[i]);
   if (with_kb && !removeProvenRedundant(kept, sources, diagnostics, options, result.changes)) {

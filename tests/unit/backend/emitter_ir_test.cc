@@ -266,6 +266,17 @@ TEST_F(EmitterIr, CommentsAreKeptAndNeverOpenABlockOrAnAnnotation) {
   EXPECT_EQ(bare.result.text, "a.\n");
 }
 
+TEST_F(EmitterIr, TrailingAndEndCommentsAreKeptOnTheirLines) {
+  Statement s = Fact(A("a"));
+  s.trailing_comments = {" humanav-ignore(singleton-variable)", "*x"};
+  Program p = Prog({s});
+  p.end_comments = {"the end", "@not an annotation"};
+  EXPECT_EQ(text(p, Dialect::Clingo),
+            "a. % humanav-ignore(singleton-variable) % *x\n% the end\n% @not an annotation\n");
+  Emitted bare = run(p, Dialect::Dlv, /*keep_comments=*/false);
+  EXPECT_EQ(bare.result.text, "a.\n");
+}
+
 TEST_F(EmitterIr, SourceMapPointsEveryLineAtItsStatement) {
   FileId file = sources_.addBuffer("map.dl", "a.\nb :- a.\n");
   SourceRange first{file, 0, 2}, second{file, 3, 10};

@@ -193,6 +193,24 @@ TEST(Comments, PercentLinesDirectlyAboveAreKept) {
   EXPECT_EQ(p.program.statements[0].comments, (std::vector<std::string>{"The car must turn left.", "Exactly once."}));
   EXPECT_TRUE(p.program.statements[1].comments.empty());
   EXPECT_TRUE(p.program.statements[2].comments.empty());  // "% trailing" belongs to q's line
+  EXPECT_EQ(p.program.statements[1].trailing_comments, std::vector<std::string>{"trailing"});
+  EXPECT_TRUE(p.program.statements[2].trailing_comments.empty());
+}
+
+TEST(Comments, CommentsOnAStatementsLinesAndAfterTheLastOneAreKept) {
+  Parsed p =
+      parseOk("p :- q, % inside\n  r. % after\ns.% tight\n%* block *% t.\n% end one\n\n% end two\n", Dialect::Clingo);
+  ASSERT_EQ(p.program.statements.size(), 3u);
+  EXPECT_EQ(p.program.statements[0].trailing_comments, (std::vector<std::string>{"inside", "after"}));
+  EXPECT_EQ(p.program.statements[1].trailing_comments, std::vector<std::string>{"tight"});
+  EXPECT_TRUE(p.program.statements[2].trailing_comments.empty());  // a block comment is not kept
+  EXPECT_EQ(p.program.end_comments, (std::vector<std::string>{"end one", "end two"}));
+  // Comments between statements are not end comments; `%@` after a statement is DLV2's annotation
+  // of the next one where DLV2 may be meant, a comment for DLV.
+  Parsed between = parseOk("% above\na.\n% between\nb.\n", Dialect::Clingo);
+  EXPECT_TRUE(between.program.end_comments.empty());
+  Parsed dlv = parseOk("a. %@note\nb.\n", Dialect::Dlv);
+  EXPECT_EQ(dlv.program.statements[0].trailing_comments, std::vector<std::string>{"@note"});
 }
 
 TEST(Ranges, StatementAndTermRangesAreByteOffsets) {
