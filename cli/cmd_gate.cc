@@ -9,6 +9,7 @@
 
 #include "cli/InstructionInput.h"
 #include "cli/KbFlags.h"
+#include "ir/Sarif.h"
 #include "planner/Planner.h"
 #include "planner/Verify.h"
 #include "solver/MinimalConflict.h"
@@ -172,6 +173,37 @@ Json stagesJson(const std::vector<Stage>& stages) {
   return all;
 }
 
+// The SARIF log of `gate --format sarif`, whatever ended the run: the diagnostics (`log`, from the
+// session's SARIF consumer; a bare log when the run stopped before it had one), the exit code and
+// whether the gate could run at all in runs[0].invocations (with the usage and I/O errors as
+// toolExecutionNotifications), the verdict and the stages in runs[0].properties.
+void writeSarif(std::ostream& out, Json log, int exit_code, bool passed, const std::vector<Stage>& stages,
+                const std::vector<std::string>& notifications) {
+  if (log.is_discarded() || !log.contains("runs") || !log["runs"].is_array() || log["runs"].empty()) {
+    std::ostringstream ignored;
+    SarifToolInfo tool;
+    tool.version = HUMANAV_VERSION;
+    log = SarifDiagnosticConsumer(ignored, std::move(tool)).log();
+  }
+  Json& run = log["runs"][0];
+  Json invocation{{"executionSuccessful", exit_code != kExitUsage}, {"exitCode", exit_code}};
+  // The errors that stopped the gate (an input that could not be read, was over the size limit or
+  // did not load) are notifications too, not only results.
+  std::vector<std::string> all = notifications;
+  if (exit_code == kExitUsage && run.contains("results"))
+    for (const auto& result : run["results"])
+      if (result.value("level", "") == "error" && result.contains("message"))
+        all.push_back(result["message"].value("text", ""));
+  if (!all.empty()) {
+    Json list = Json::array();
+    for (const auto& text : all) list.push_back(Json{{"level", "error"}, {"message", Json{{"text", text}}}});
+    invocation["toolExecutionNotifications"] = std::move(list);
+  }
+  run["invocations"] = Json::array({std::move(invocation)});
+  run["properties"] = Json{{"passed", passed}, {"exitCode", exit_code}, {"stages", stagesJson(stages)}};
+  out << log.dump(2) << "\n";
+}
+
 int runGate(const std::vector<std::string>& argv, CommandContext& context) {
   ArgParser args("gate",
                  "humanav gate --constraints FILE [--expect SEQ | --instruction TEXT] [--scenario FILE]... [options]",
@@ -193,25 +225,38 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
   addInputFlags(args);
   if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok)
     return args.exitCode(status, context.out);
-  if (!args.has("--constraints")) return args.usageError(context.err, "--constraints is required");
+  std::string format = args.value("--format");
+  // Past the flag parser, --format sarif always writes one SARIF log to standard output (a CI
+  // upload step reads it), also for a usage error; the plain message still goes to standard error.
+  auto usage = [&](const std::string& message) {
+    args.usageError(context.err, message);
+    if (format == "sarif") writeSarif(context.out, Json(nullptr), kExitUsage, false, {}, {message});
+    return kExitUsage;
+  };
+  if (!args.has("--constraints")) return usage("--constraints is required");
   if (args.has("--expect") && args.has("--instruction"))
-    return args.usageError(context.err, "give the intended maneuvers with --expect or --instruction, not both");
+    return usage("give the intended maneuvers with --expect or --instruction, not both");
   std::optional<ir::ManeuverSequence> expected;
   if (args.has("--expect")) {
     std::string error;
     expected = ir::parseManeuverList(args.value("--expect"), &error);
-    if (!expected) return args.usageError(context.err, "--expect: " + error);
+    if (!expected) return usage("--expect: " + error);
   }
   auto given_horizon = kbHorizonFlag(args);
   if (!given_horizon)
-    return args.usageError(
-        context.err, "--horizon needs a number of junctions from 1 to 10000, got '" + args.value("--horizon") + "'");
-  auto input = readInputFlags(args, context.err);
-  if (!input) return kExitUsage;
+    return usage("--horizon needs a number of junctions from 1 to 10000, got '" + args.value("--horizon") + "'");
+  std::ostringstream input_errors;
+  auto input = readInputFlags(args, input_errors);
+  if (!input) {
+    context.err << input_errors.str();
+    std::string message = input_errors.str().substr(0, input_errors.str().find('\n'));
+    if (message.starts_with("humanav gate: ")) message = message.substr(14);
+    if (format == "sarif") writeSarif(context.out, Json(nullptr), kExitUsage, false, {}, {message});
+    return kExitUsage;
+  }
   std::optional<Dialect> target;
   if (args.has("--to")) target = parseDialect(args.value("--to"));
 
-  std::string format = args.value("--format");
   std::ostringstream diagnostics_text;
   Session session(context, *input);
   if (format == "json")
@@ -220,16 +265,33 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
     session.useSarifOutput(diagnostics_text);
   else
     session.useTextOutput(diagnostics_text);
+  // Ends a run that stopped with a usage error (`message`) or an I/O error (no message: the
+  // diagnostics say it) after the session started: the SARIF log (with the diagnostics so far) to
+  // standard output; for the other formats the I/O error's diagnostics to standard error.
+  auto stop = [&](const std::string& message) {
+    session.finish();
+    if (!message.empty()) args.usageError(context.err, message);
+    if (format == "sarif") {
+      std::vector<std::string> notes;
+      if (!message.empty()) notes.push_back(message);
+      writeSarif(context.out, Json::parse(diagnostics_text.str(), nullptr, false), kExitUsage, false, {}, notes);
+    } else if (message.empty()) {
+      context.err << diagnostics_text.str();
+    }
+    return kExitUsage;
+  };
 
   if (args.has("--instruction")) {
     auto compiled = compileInstructionArgument(session, args.value("--instruction"));
     std::string error;
     if (compiled) expected = placeInstruction(*compiled, args.values("--scenario"), &error);
     if (!expected) {
+      if (compiled) return stop("--instruction: " + error);
       session.finish();
-      if (compiled) return args.usageError(context.err, "--instruction: " + error);
       // The instruction's own diagnostics are the report: the gate did not start.
-      if (format == "json") {
+      if (format == "sarif") {
+        writeSarif(context.out, Json::parse(diagnostics_text.str(), nullptr, false), kExitErrors, false, {}, {});
+      } else if (format == "json") {
         Json doc = Json::parse(diagnostics_text.str(), nullptr, false);
         Json out;
         out["passed"] = false;
@@ -261,11 +323,7 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
     }
     session.parse(*file, target, program);
   }
-  if (io_failed) {
-    session.finish();
-    context.err << diagnostics_text.str();
-    return kExitUsage;
-  }
+  if (io_failed) return stop("");
   Stage parse{"parse", session.diagnostics().errorCount() == before, false, "", {}, Json()};
   std::string dialect(dialectName(target ? *target : program.dialect));
   parse.detail = Json{{"statements", program.statements.size()},
@@ -281,15 +339,11 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
   std::optional<passes::Knowledge> knowledge;
   if (parse.passed) {
     if (*given_horizon > 0 && *given_horizon < at_least)
-      return args.usageError(context.err, "--horizon " + std::to_string(*given_horizon) + " is shorter than the " +
-                                              std::to_string(at_least) + " expected steps");
+      return stop("--horizon " + std::to_string(*given_horizon) + " is shorter than the " + std::to_string(at_least) +
+                  " expected steps");
     int horizon = horizonOf(*given_horizon, program, at_least);
     auto request = kbRequestFromFlags(args, session, horizon);
-    if (!request) {
-      session.finish();
-      context.err << diagnostics_text.str();
-      return kExitUsage;
-    }
+    if (!request) return stop("");
     if (!session.diagnostics().hasErrors()) setup = loadKbSetup(session, program, *request);
     if (setup)
       knowledge = args.value("--kb") == "builtin"
@@ -329,13 +383,8 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
     out["diagnostics"] = doc.is_discarded() ? Json::array() : doc["diagnostics"];
     context.out << out.dump(2) << "\n";
   } else {
-    Json log = Json::parse(diagnostics_text.str(), nullptr, false);
-    if (!log.is_discarded() && log.contains("runs")) {
-      Json& run = log["runs"][0];
-      run["invocations"] = Json::array({Json{{"executionSuccessful", true}, {"exitCode", passed ? 0 : 1}}});
-      run["properties"] = Json{{"passed", passed}, {"stages", stagesJson(stages)}};
-    }
-    context.out << log.dump(2) << "\n";
+    writeSarif(context.out, Json::parse(diagnostics_text.str(), nullptr, false), passed ? kExitOk : kExitErrors, passed,
+               stages, {});
   }
   return passed ? kExitOk : kExitErrors;
 }

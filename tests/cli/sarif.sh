@@ -64,9 +64,57 @@ assert any(r["ruleId"] == "contradiction" for r in gate["runs"][0]["results"])
 PY
 fi
 
+# gate --format sarif writes one complete log to standard output whatever stopped it: an input
+# that cannot be read (exit 2), a usage error after the flags were read (exit 2), an instruction it
+# cannot read (exit 1). Only a flag the parser does not know stays plain text (exit 2, no log).
+expect_exit 2 "$HUMANAV" gate --format sarif --constraints "$WORK/nonexist.dl"
+cp "$WORK/out" "$WORK/gate-io.sarif"
+expect_exit 2 "$HUMANAV" gate --format sarif --constraints "$ROOT/examples/paper/ID1.dl" --expect sideways
+cp "$WORK/out" "$WORK/gate-usage.sarif"
+expect_contains "$WORK/err" "humanav gate: --expect"
+expect_exit 1 "$HUMANAV" gate --format sarif --constraints "$ROOT/examples/paper/ID1.dl" --instruction 'turn lfet'
+cp "$WORK/out" "$WORK/gate-instruction.sarif"
+expect_exit 2 "$HUMANAV" gate --format sarif --constraints "$ROOT/examples/paper/ID1.dl" --scenario "$WORK/nonexist.jsonl"
+cp "$WORK/out" "$WORK/gate-scenario.sarif"
+expect_exit 2 "$HUMANAV" gate --format sarif --constraints "$ROOT/examples/paper/ID1.dl" --no-such-flag
+expect_empty "$WORK/out"
+expect_contains "$WORK/err" "unknown flag '--no-such-flag'"
+if have_python; then
+  python3 - "$WORK" <<'PY' || fail "gate SARIF on a usage, I/O or instruction error"
+import json, sys
+work = sys.argv[1]
+def load(name):
+    doc = json.load(open(f"{work}/{name}.sarif"))
+    assert doc["version"] == "2.1.0" and len(doc["runs"]) == 1, name
+    run = doc["runs"][0]
+    assert run["tool"]["driver"]["name"] == "humanav", name
+    assert len(run["invocations"]) == 1, name
+    props = run["properties"]
+    assert props["passed"] is False and isinstance(props["stages"], list), (name, props)
+    return run, run["invocations"][0], props
+run, inv, props = load("gate-io")
+assert inv["exitCode"] == 2 and inv["executionSuccessful"] is False, inv
+assert any("cannot read" in n["message"]["text"] for n in inv["toolExecutionNotifications"]), inv
+assert any(r["ruleId"] == "io-error" for r in run["results"]), run["results"]
+assert props["stages"] == [] and props["exitCode"] == 2, props
+run, inv, props = load("gate-usage")
+assert inv["exitCode"] == 2 and inv["executionSuccessful"] is False, inv
+assert [n["level"] for n in inv["toolExecutionNotifications"]] == ["error"], inv
+assert inv["toolExecutionNotifications"][0]["message"]["text"].startswith("--expect: "), inv
+run, inv, props = load("gate-instruction")
+assert inv["exitCode"] == 1 and inv["executionSuccessful"] is True, inv
+assert "toolExecutionNotifications" not in inv, inv
+assert any(r["ruleId"] == "instruction-syntax" for r in run["results"]), run["results"]
+run, inv, props = load("gate-scenario")
+assert inv["exitCode"] == 2 and inv["toolExecutionNotifications"], inv
+gate = json.load(open(f"{work}/gate.sarif"))["runs"][0]
+assert gate["invocations"][0] == {"executionSuccessful": True, "exitCode": 1}, gate["invocations"]
+PY
+fi
+
 TOOL=${HUMANAV_SARIF_MULTITOOL:-$HOME/.cache/humanav/npm/node_modules/.bin/sarif-multitool}
 if [ -x "$TOOL" ]; then
-  for log in check reply gate; do
+  for log in check reply gate gate-io gate-usage gate-instruction gate-scenario; do
     "$TOOL" validate "$WORK/$log.sarif" -o "$WORK/$log.validation.sarif" > "$WORK/$log.validation" 2>&1
     rc=$?
     if [ $rc -ne 0 ] || grep -E ': error ' "$WORK/$log.validation" >/dev/null; then
