@@ -154,6 +154,13 @@ ArgStatus ArgParser::parse(const std::vector<std::string>& args, std::ostream& e
           usageError(err, message);
           return ArgStatus::UsageError;
         }
+        // A flag with one value given twice would silently keep one of them (`--instruction 'turn
+        // left' --instruction 'turn right'`): refused, as a repeated input is refused elsewhere.
+        if (spec->kind == Kind::Option &&
+            std::any_of(given_.begin(), given_.end(), [&](const Occurrence& o) { return o.spec == index; })) {
+          usageError(err, "flag '" + name + "' is given twice; it takes one " + spec->value_name + " (give it once)");
+          return ArgStatus::UsageError;
+        }
         break;
     }
     given_.push_back({index, std::move(value)});

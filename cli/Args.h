@@ -12,7 +12,8 @@
 //
 // Accepted spellings: `--flag`, `--opt VALUE`, `--opt=VALUE`, `-n N`, `-nN` (one-letter options),
 // `-Werror` / `-Werror=ID` (optional values are only ever attached with '='), `--` ends the flags,
-// and a lone `-` is a positional (standard input). An unknown flag is a usage error.
+// and a lone `-` is a positional (standard input). An unknown flag, and a one-value flag given twice,
+// is a usage error.
 #pragma once
 
 #include <cstdint>
@@ -32,7 +33,8 @@ class ArgParser {
 
   // A boolean switch.
   ArgParser& flag(std::string name, std::string help);
-  // A flag with one value; the last occurrence wins. `fallback` is shown in --help and returned by value().
+  // A flag with one value, given at most once (a second occurrence is a usage error). `fallback` is
+  // shown in --help and returned by value().
   ArgParser& option(std::string name, std::string value_name, std::string help, std::string fallback = {});
   // A flag that may be given several times; all values are kept in order.
   ArgParser& repeated(std::string name, std::string value_name, std::string help);

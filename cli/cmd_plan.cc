@@ -209,7 +209,12 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
   if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok)
     return args.exitCode(status, context.out);
   int exit = kExitOk;
-  auto work = startPlannerWork(args, context.err, exit);
+  auto exclusive = [&]() -> std::optional<int> {
+    if (args.has("--instruction") && args.has("--constraints"))
+      return args.usageError(context.err, "--constraints and --instruction exclude each other; give one of them");
+    return std::nullopt;
+  };
+  auto work = startPlannerWork(args, context.err, exit, exclusive);
   if (!work) return exit;
   const std::uint64_t models = work->models;
 
@@ -227,9 +232,20 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
       return kExitErrors;
     }
     instruction = backend::lowerManeuvers(*sequence);
-    if (!args.has("--horizon"))
-      horizon = frontend::sequenceJunctions(*sequence).value_or(
-          std::max<int>(3, static_cast<int>(sequence->steps.size()) + 1));
+    std::optional<int> junctions = frontend::sequenceJunctions(*sequence);
+    if (!args.has("--horizon")) {
+      horizon = junctions.value_or(std::max<int>(3, static_cast<int>(sequence->steps.size()) + 1));
+    } else if (int given = *horizonFlag(args); given > 0) {
+      // Each step is a junction of its own: a shorter horizon leaves no plan, and says only UNSATISFIABLE.
+      int needed = junctions.value_or(static_cast<int>(sequence->steps.size()));
+      if (needed > given) {
+        session.finish();
+        return args.usageError(context.err, "the instruction needs " + std::string(junctions ? "" : "at least ") +
+                                                std::to_string(needed) + " junction" + (needed == 1 ? "" : "s") +
+                                                " but --horizon is " + std::to_string(given) + "; give --horizon " +
+                                                std::to_string(needed) + " or more, or leave it out");
+      }
+    }
   }
   auto problem = run.load(status, horizon, args.has("--explain"), instruction ? &*instruction : nullptr);
   if (!problem) return status;
