@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <ostream>
 #include <string_view>
@@ -55,6 +56,14 @@ std::optional<CheckFlags> readCheckFlags(const ArgParser& args, std::ostream& er
   }
   flags.scenarios = args.values("--scenario");
   flags.passes.only = splitCommas(args.values("--passes"));
+  if (flags.passes.only.size() > 1 &&
+      std::find(flags.passes.only.begin(), flags.passes.only.end(), "none") != flags.passes.only.end()) {
+    std::string given;
+    for (const auto& name : flags.passes.only) given += (given.empty() ? "" : ",") + name;
+    args.usageError(err, "--passes none (only parse) cannot be combined with checks, got '" + given +
+                             "'; give --passes none alone, or only the checks to run");
+    return std::nullopt;
+  }
   flags.passes.disabled = splitCommas(args.values("--disable-pass"));
   flags.passes.time_passes = args.has("--time-passes");
   flags.list_passes = args.has("--list-passes");

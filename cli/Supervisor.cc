@@ -391,7 +391,8 @@ std::optional<ResourceLimits> readLimitFlags(const ArgParser& args, std::ostream
   ResourceLimits limits;
   std::optional<double> seconds = parseSeconds(args.value("--time-limit"));
   if (!seconds || !std::isfinite(*seconds) || *seconds > 1e7) {
-    args.usageError(err, "--time-limit needs seconds (0 = none), got '" + args.value("--time-limit") + "'");
+    args.usageError(err,
+                    "--time-limit needs seconds from 0 (none) to 10000000, got '" + args.value("--time-limit") + "'");
     return std::nullopt;
   }
   limits.time_seconds = *seconds;

@@ -122,8 +122,11 @@ std::optional<LlmClientFlags> readLlmClientFlags(const ArgParser& args, std::ost
   }
   auto connect_timeout = positiveSeconds(args.value("--connect-timeout"));
   auto request_timeout = positiveSeconds(args.value("--request-timeout"));
-  if (!connect_timeout || !request_timeout) {
-    args.usageError(err, "--connect-timeout and --request-timeout need seconds above 0");
+  for (const auto& [flag, seconds] :
+       {std::pair{"--connect-timeout", &connect_timeout}, std::pair{"--request-timeout", &request_timeout}}) {
+    if (seconds->has_value()) continue;
+    args.usageError(
+        err, std::string(flag) + " needs seconds above 0 and at most 86400 (a day), got '" + args.value(flag) + "'");
     return std::nullopt;
   }
   flags.connect_timeout_seconds = *connect_timeout;

@@ -46,6 +46,46 @@ std::string statusText(long status) {
 
 bool retryableTransport(TransportError error) { return error == TransportError::ConnectionDropped; }
 
+// The offset of the `\uXXXX` escape (XXXX a UTF-16 surrogate) that has no partner, the last one
+// that starts before `stop` (nlohmann's 1-based byte of the error); nullopt when there is none.
+std::optional<std::size_t> unpairedSurrogate(const std::string& body, std::size_t stop) {
+  auto hex = [&](std::size_t at) -> std::optional<unsigned> {
+    if (at + 6 > body.size() || body[at] != '\\' || body[at + 1] != 'u') return std::nullopt;
+    unsigned value = 0;
+    for (std::size_t i = at + 2; i < at + 6; ++i) {
+      char c = body[i];
+      unsigned digit = c >= '0' && c <= '9'   ? static_cast<unsigned>(c - '0')
+                       : c >= 'a' && c <= 'f' ? static_cast<unsigned>(c - 'a' + 10)
+                       : c >= 'A' && c <= 'F' ? static_cast<unsigned>(c - 'A' + 10)
+                                              : 16u;
+      if (digit == 16) return std::nullopt;
+      value = value * 16 + digit;
+    }
+    return value;
+  };
+  std::optional<std::size_t> found;
+  for (std::size_t at = 0; at < body.size() && at < stop; ++at) {
+    if (body[at] != '\\') continue;
+    auto value = hex(at);
+    if (!value) {
+      ++at;  // an escape such as \\ or \": its second character is not the start of another
+      continue;
+    }
+    if (*value >= 0xD800 && *value <= 0xDBFF) {
+      auto low = hex(at + 6);
+      if (low && *low >= 0xDC00 && *low <= 0xDFFF) {
+        at += 11;  // a pair
+        continue;
+      }
+      found = at;
+    } else if (*value >= 0xDC00 && *value <= 0xDFFF) {
+      found = at;
+    }
+    at += 5;
+  }
+  return found;
+}
+
 }  // namespace
 
 bool retryableStatus(long status) { return status == 429 || status == 408 || (status >= 500 && status <= 599); }
@@ -248,6 +288,14 @@ std::optional<ChatReply> ChatClient::interpret(const HttpResponse& response, Dia
                  " bytes, before the document does (a truncated body)");
     if (message.find("UTF-8") != std::string::npos || message.find("utf-8") != std::string::npos)
       return bad("a string is not valid UTF-8 (at byte " + std::to_string(e.byte) + ")");
+    if (message.find("surrogate") != std::string::npos) {
+      // The parser stops after the escape that follows a lone `\ud800` (or at a lone `\udc00`):
+      // point at the unpaired escape itself.
+      if (auto at = unpairedSurrogate(response.body, e.byte))
+        return bad("a string holds the unpaired UTF-16 surrogate '" + response.body.substr(*at, 6) + "' at byte " +
+                   std::to_string(*at + 1) +
+                   " (\\uD800-\\uDBFF must be followed by a \\uDC00-\\uDFFF escape; a lone one is no character)");
+    }
     return bad("not JSON at byte " + std::to_string(e.byte) + " ('" +
                ir::programtext::displayValue(response.body.substr(e.byte > 0 ? e.byte - 1 : 0, 30), 30) + "')");
   }

@@ -40,4 +40,19 @@ expect_lacks "$WORK/translated.dl" "stale content"
 expect_exit 2 "$HUMANAV" check --passes=no-such-check "$WORK/a.lp"
 expect_contains "$WORK/err" "unknown check(s): no-such-check"
 expect_exit 0 "$HUMANAV" check --list-passes
+# 'none' only parses: with a check it is not an unknown check but a contradiction.
+expect_exit 2 "$HUMANAV" check --passes none,unsafe-variable "$WORK/a.lp"
+expect_contains "$WORK/err" "--passes none (only parse) cannot be combined with checks, got 'none,unsafe-variable'"
+expect_lacks "$WORK/err" "unknown check"
+expect_exit 2 "$HUMANAV" check --passes none --passes unsafe-variable "$WORK/a.lp"
+expect_contains "$WORK/err" "cannot be combined with checks"
+expect_exit 0 "$HUMANAV" check --passes none "$WORK/a.lp"
+
+# Seconds out of range: the message gives the range, for each flag by its name.
+expect_exit 2 "$HUMANAV" solve --time-limit 1e9 "$WORK/a.lp"
+expect_contains "$WORK/err" "--time-limit needs seconds from 0 (none) to 10000000, got '1e9'"
+expect_exit 2 "$HUMANAV" translate --llm http://127.0.0.1:9/v1 --model m --request-timeout 1e9 'turn left'
+expect_contains "$WORK/err" "--request-timeout needs seconds above 0 and at most 86400 (a day), got '1e9'"
+expect_exit 2 "$HUMANAV" translate --llm http://127.0.0.1:9/v1 --model m --connect-timeout 0 'turn left'
+expect_contains "$WORK/err" "--connect-timeout needs seconds above 0 and at most 86400 (a day), got '0'"
 finish

@@ -301,6 +301,28 @@ TEST(ChatClient, ContentPartsAreJoined) {
   EXPECT_EQ(reply->content, "ab.");
 }
 
+TEST(ChatClient, ALoneSurrogateEscapeIsNamedWhereItIs) {
+  // The parser stops after the escape that follows `\ud800`; the message points at `\ud800` itself.
+  const std::string body = R"({"choices":[{"message":{"content":"turn \ud800 left \ud83d\ude97 \u0041"}}]})";
+  const std::size_t at = body.find("\\ud800");
+  for (const std::string& text :
+       {body, std::string(R"({"choices":[{"message":{"content":"\ud83d\ude97 \udc00"}}]})")}) {
+    TestServer server({testing::reply(200, text)});
+    Harness run;
+    CurlTransport transport;
+    ChatClient client(run.options(server.url()), transport);
+    EXPECT_FALSE(client.complete(kMessages, 1, run.engine));
+    std::string message = run.only(DiagId::LlmBadResponse);
+    EXPECT_THAT(message, HasSubstr("unpaired UTF-16 surrogate"));
+    if (text == body) {
+      EXPECT_THAT(message, HasSubstr("'\\ud800' at byte " + std::to_string(at + 1)));
+    } else {
+      EXPECT_THAT(message, HasSubstr("'\\udc00' at byte " + std::to_string(text.find("\\udc00") + 1)));
+    }
+    EXPECT_THAT(message, Not(HasSubstr("not JSON at byte")));
+  }
+}
+
 TEST(ChatClient, InvalidUtf8InTheBodyIsRefused) {
   TestServer server(
       {testing::reply(200, R"({"choices":[{"message":{"content":"turn )" + std::string("\xff\xfe") + R"( left"}}]})")});
