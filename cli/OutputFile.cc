@@ -60,21 +60,6 @@ bool writeAll(int fd, const std::string& text) {
 
 }  // namespace
 
-std::optional<std::string> outputIsInput(const std::string& out, absl::Span<const std::string> inputs) {
-  if (out == "-") return std::nullopt;
-  struct stat out_info {};
-  if (::stat(out.c_str(), &out_info) != 0) return std::nullopt;  // does not exist yet: no input
-  for (const auto& input : inputs) {
-    if (input == "-") continue;
-    struct stat in_info {};
-    if (::stat(input.c_str(), &in_info) != 0) continue;
-    if (in_info.st_dev == out_info.st_dev && in_info.st_ino == out_info.st_ino)
-      return "the output '" + out + "' is the input '" + input + "' (the same file" +
-             (out == input ? "" : ", through a link") + "); write to another file";
-  }
-  return std::nullopt;
-}
-
 namespace {
 
 // The same file: one inode when both exist, else the same path once links and dots are resolved.

@@ -17,10 +17,6 @@
 
 namespace humanav::cli {
 
-// An error message (for [io-error]) when OUT is one of `inputs` ('-' entries are skipped); a
-// vector of paths or a braced list ({path}).
-std::optional<std::string> outputIsInput(const std::string& out, absl::Span<const std::string> inputs);
-
 // The check every command that writes files makes before it does anything: no output (each value
 // of the flags in `outputs`; '-' and devices aside) is a file the command reads (each value of the
 // flags in `inputs`, and the positionals when `positionals_are_files`), none lies inside an input

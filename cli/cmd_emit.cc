@@ -26,7 +26,7 @@ int runEmit(const std::vector<std::string>& argv, CommandContext& context) {
 
   std::string out_path = args.has("-o") ? args.value("-o") : "-";
   Session session(context, *input);
-  if (auto same = outputIsInput(out_path, args.positional())) {
+  if (auto same = clobberProblem(args, {"-o"}, {}, true)) {
     // Refused before anything is read or written: emit -o F F would destroy F.
     session.diagnostics().report(DiagId::IoError, {}, *same);
     session.finish();
