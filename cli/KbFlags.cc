@@ -13,6 +13,9 @@ void addKbFlags(ArgParser& args, const std::string& kb_default) {
               "number of junctions ahead (default: the largest junction the program names, 3 when it names none)");
   args.repeated("--scenario", "FILE", "sensor facts (ASP facts or JSON lines); repeatable, each one checked");
   args.option("--traffic", "SIDE", "traffic side", "right").choices({"right", "left"});
+  args.flag("--allow-outside-fragment",
+            "let constraint statements outside the planner's fragment through (warned; gate's meaning stage then "
+            "says the meaning is not proven)");
 }
 
 std::optional<int> kbHorizonFlag(const ArgParser& args) {
@@ -36,6 +39,7 @@ std::optional<KbRequest> kbRequestFromFlags(const ArgParser& args, Session& sess
   KbRequest request;
   request.kb = args.value("--kb").empty() ? "builtin" : args.value("--kb");
   request.horizon = horizon;
+  request.allow_outside_fragment = args.has("--allow-outside-fragment");
   request.traffic = args.value("--traffic") == "left" ? planner::Traffic::Left : planner::Traffic::Right;
   kb::ScenarioOptions scenario_options;
   scenario_options.horizon = horizon;

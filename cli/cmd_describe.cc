@@ -51,7 +51,7 @@ int runDescribe(const std::vector<std::string>& argv, CommandContext& context) {
     context.out << planner::dumpJson(planner::describeResultToJson(*result)) << "\n";
   else
     context.out << planner::describeResultToText(*result);
-  return result->maneuvers && !result->ambiguous ? kExitOk : kExitErrors;
+  return result->proven ? kExitOk : kExitErrors;
 }
 
 const bool registered =

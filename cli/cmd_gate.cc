@@ -110,13 +110,15 @@ Stage consistentStage(KbSetup& setup, Session& session) {
   return stage;
 }
 
-Stage meaningStage(KbSetup& setup, Session& session, const ir::ManeuverSequence& expected, const std::string& text) {
+Stage meaningStage(KbSetup& setup, Session& session, const ir::ManeuverSequence& expected, const std::string& text,
+                   const planner::VerifyOptions& options) {
   Stage stage{"meaning", true, false, "", {}, Json::array()};
   std::vector<std::string> verdicts;
+  std::string scope;
   for (std::size_t i = 0; i < setup.problems.size(); ++i) {
     if (setup.longer_route[i]) continue;
     const std::string& name = setup.scenario_names[i];
-    auto result = planner::verify(setup.problems[i], expected, session.sources(), session.diagnostics());
+    auto result = planner::verify(setup.problems[i], expected, session.sources(), session.diagnostics(), options);
     Json entry;
     entry["scenario"] = scenarioName(name);
     if (!result) {
@@ -130,6 +132,7 @@ Stage meaningStage(KbSetup& setup, Session& session, const ir::ManeuverSequence&
     for (auto& [key, value] : verdict.items()) entry[key] = value;
     stage.detail.push_back(entry);
     verdicts.emplace_back(planner::verdictName(result->verdict));
+    if (scope.empty()) scope = planner::scopeText(result->scope);
     if (result->verdict != planner::Verdict::Correct) {
       stage.passed = false;
       std::string report = planner::verifyResultToText(*result);
@@ -141,16 +144,23 @@ Stage meaningStage(KbSetup& setup, Session& session, const ir::ManeuverSequence&
       }
     }
   }
-  stage.summary =
-      stage.passed ? "the constraints mean " + text + " (verdict: correct)" : "the constraints do not mean " + text;
+  stage.summary = stage.passed ? "the constraints mean " + text + " for " + scope + " (verdict: correct)"
+                               : "the constraints are not proven to mean " + text;
   return stage;
 }
 
 void printText(std::ostream& out, bool passed, const std::vector<Stage>& stages) {
-  std::size_t failed = 0;
-  for (const auto& s : stages) failed += (!s.passed && !s.skipped) ? 1 : 0;
+  std::size_t failed = 0, not_run = 0;
+  for (const auto& s : stages) {
+    failed += (!s.passed && !s.skipped) ? 1 : 0;
+    not_run += s.skipped ? 1 : 0;
+  }
   out << "gate: " << (passed ? "passed" : "FAILED");
-  if (!passed) out << " (" << failed << " of " << stages.size() << " stages failed)";
+  if (!passed) {
+    out << " (" << failed << " of " << stages.size() << " stages failed";
+    if (not_run) out << ", " << not_run << " not run";
+    out << ")";
+  }
   out << "\n";
   for (const auto& s : stages) {
     std::string name = s.name + std::string(s.name.size() < 11 ? 11 - s.name.size() : 1, ' ');
@@ -361,9 +371,27 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
                    std::to_string(setup->horizon) + ")";
     stages.push_back(lint);
     stages.push_back(consistentStage(*setup, session));
-    if (expected) stages.push_back(meaningStage(*setup, session, *expected, ir::formatManeuverSequence(*expected)));
+    if (expected) {
+      planner::VerifyOptions verify_options;
+      if (*given_horizon > 0) verify_options.exact_horizon = *given_horizon;
+      stages.push_back(
+          meaningStage(*setup, session, *expected, ir::formatManeuverSequence(*expected), verify_options));
+    }
+  } else if (parse.passed) {
+    // The planner refused the constraints (the errors above say where and why) or a knowledge
+    // base or scenario did not load: that is the lint stage failing, not a stage skipped.
+    std::size_t errors = session.diagnostics().errorCount() - before;
+    stages.push_back(Stage{"lint", false, false,
+                           std::to_string(errors) +
+                               " errors: the planner refused the constraints, or the knowledge base or a scenario "
+                               "did not load",
+                           {}, Json{{"errors", errors}}});
+    for (const char* name : {"consistent", "meaning"}) {
+      if (std::string(name) == "meaning" && !expected) continue;
+      stages.push_back(Stage{name, false, true, "not run: the lint stage failed", {}, Json(nullptr)});
+    }
   } else {
-    std::string why = parse.passed ? "the knowledge base or a scenario could not be loaded" : "the parse stage failed";
+    std::string why = "the parse stage failed";
     for (const char* name : {"lint", "consistent", "meaning"}) {
       if (std::string(name) == "meaning" && !expected) continue;
       stages.push_back(Stage{name, false, true, "not run: " + why, {}, Json(nullptr)});

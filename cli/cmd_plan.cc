@@ -24,6 +24,9 @@ void addPlannerFlags(ArgParser& args, const std::string& default_horizon) {
   args.option("--kb", "builtin|FILE", "the knowledge base: the built-in handbook (default) or a file", "builtin");
   args.option("--format", "FORMAT", "output format", "text").choices({"text", "json"});
   args.flag("--stats", "time every parse, ground and solve (standard error; with --format json, a \"stats\" member)");
+  args.flag("--allow-outside-fragment",
+            "let statements outside the constraint fragment through (warned; verify and gate then say the meaning "
+            "is not proven)");
   addInputFlags(args);
   addLimitFlags(args, "stop when grounding and solving take longer than SECONDS (drive: each event)");
 }
@@ -138,6 +141,7 @@ std::optional<planner::Problem> loadPlannerProblem(const ArgParser& args, Sessio
   planner::ProblemOptions options;
   options.stats = stats;
   options.compiled_kb = !kb_ir;
+  options.allow_outside_fragment = args.has("--allow-outside-fragment");
   options.horizon = horizon_override ? *horizon_override : horizonFlag(args).value_or(3);
   options.traffic = args.value("--traffic") == "left" ? planner::Traffic::Left : planner::Traffic::Right;
   if (args.has("--kb") && args.value("--kb") != "builtin") {

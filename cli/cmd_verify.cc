@@ -13,14 +13,16 @@ namespace {
 int runVerify(const std::vector<std::string>& argv, CommandContext& context) {
   ArgParser args("verify",
                  "humanav verify --constraints FILE (--expect left,straight,right | --instruction TEXT) [options]",
-                 "Checks that the constraints mean the expected maneuver sequence under the knowledge base:\n"
-                 "sound (every answer set follows the sequence) and complete (every realisation of the\n"
-                 "sequence over the possible junction kinds and the scenario is an answer set). Verdicts:\n"
-                 "correct, under-constrained, over-constrained, wrong, inconsistent; with a counterexample\n"
-                 "plan, or the smallest set of conflicting constraints.\n"
+                 "Checks that the constraints mean the expected maneuver sequence under the knowledge base,\n"
+                 "symbolically, on every route from the sequence's length upward and for every sensor report\n"
+                 "the scenario leaves open: sound (no plan breaks the sequence) and complete (no realisation\n"
+                 "of the sequence is excluded). Verdicts: correct, under-constrained, over-constrained, wrong,\n"
+                 "inconsistent, not-proven (no witness on the routes checked, but no bound covers longer\n"
+                 "ones); with the witness plan, its route length and sensor report, or the smallest set of\n"
+                 "conflicting constraints. The verdict line says what was proven.\n"
                  "Steps of --expect: left, straight, right, u_turn, exit N, any; 'roundabout:' or\n"
                  "'intersection:' before a step and '@LANDMARK' after it add requirements.\n"
-                 "The horizon defaults to the length of the sequence.\n"
+                 "--horizon N narrows the claim to routes of exactly N junctions.\n"
                  "Exit status: 0 correct, 1 any other verdict or errors (also a limit hit or a solver crash),\n"
                  "2 usage or I/O error, 3 interrupted (SIGINT/SIGTERM).");
   addPlannerFlags(args, "");
@@ -53,6 +55,7 @@ int runVerify(const std::vector<std::string>& argv, CommandContext& context) {
     }
   }
   int horizon = static_cast<int>(expected->steps.size());
+  planner::VerifyOptions verify_options;
   if (args.has("--horizon")) {
     auto given = horizonFlag(args);
     if (!given)
@@ -62,6 +65,7 @@ int runVerify(const std::vector<std::string>& argv, CommandContext& context) {
       return args.usageError(context.err, "--horizon " + std::to_string(*given) + " is shorter than the " +
                                               std::to_string(horizon) + " expected steps");
     horizon = *given;
+    verify_options.exact_horizon = horizon;
   }
   int status = kExitOk;
   solver::Stats stats;
@@ -72,7 +76,7 @@ int runVerify(const std::vector<std::string>& argv, CommandContext& context) {
     return status;
   }
   reportPhase("verifying", constraintFiles(args));
-  auto result = planner::verify(*problem, *expected, session.sources(), session.diagnostics());
+  auto result = planner::verify(*problem, *expected, session.sources(), session.diagnostics(), verify_options);
   reportIdle();
   OutputSection output;
   session.finish();

@@ -29,13 +29,13 @@ HorizonLayout horizonLayout(int steps) {
   return layout;
 }
 
-std::string horizonFactsText(int steps) {
+std::string horizonFactsText(int steps, bool with_start) {
   HorizonLayout layout = horizonLayout(steps);
   std::ostringstream out;
   out << "% The horizon: " << layout.steps << " junctions ahead, coordinates within 0..#maxint.\n";
   if (layout.steps > 0) out << "step(1.." << layout.steps << ").\n";
   out << "#maxint = " << layout.maxint << ".\n";
-  out << "start(" << layout.origin << "," << layout.origin << ",n).\n";
+  if (with_start) out << "start(" << layout.origin << "," << layout.origin << ",n).\n";
   return out.str();
 }
 

@@ -42,8 +42,9 @@ std::optional<ir::Program> loadHandbookBuffer(FileId file, SourceManager& source
   return parseDlv(file, sources, diagnostics, dialect);
 }
 
-std::optional<ir::Program> horizonFacts(int steps, SourceManager& sources, DiagnosticEngine& diagnostics) {
-  FileId file = sources.addBuffer("<horizon>", horizonFactsText(steps), Origin::Synthesised);
+std::optional<ir::Program> horizonFacts(int steps, SourceManager& sources, DiagnosticEngine& diagnostics,
+                                        bool with_start) {
+  FileId file = sources.addBuffer("<horizon>", horizonFactsText(steps, with_start), Origin::Synthesised);
   return parseDlv(file, sources, diagnostics, Dialect::Dlv);
 }
 

@@ -46,10 +46,13 @@ struct HorizonLayout {
 };
 HorizonLayout horizonLayout(int steps);
 
-// `step(1..N).`, `#maxint = 4N+2.` and `start(2N+1,2N+1,n).` in DLV syntax.
-std::string horizonFactsText(int steps);
+// `step(1..N).`, `#maxint = 4N+2.` and `start(2N+1,2N+1,n).` in DLV syntax. Without the start
+// (with_start false, and N = 0) only the bound is left: the planner's symbolic verifier derives
+// step/1 and start/3 from a route length it chooses (planner/Symbolic.h).
+std::string horizonFactsText(int steps, bool with_start = true);
 // The same parsed as DLV into IR (an Origin::Synthesised buffer named "<horizon>").
-std::optional<ir::Program> horizonFacts(int steps, SourceManager& sources, DiagnosticEngine& diagnostics);
+std::optional<ir::Program> horizonFacts(int steps, SourceManager& sources, DiagnosticEngine& diagnostics,
+                                        bool with_start = true);
 
 // `traffic(left).` for left-hand traffic; empty for right-hand traffic (the handbook's default).
 std::string trafficFactsText(TrafficSide side);

@@ -48,6 +48,7 @@ std::optional<KbSetup> loadKbSetup(SourceManager& sources, DiagnosticEngine& dia
   base.horizon = request.horizon;
   base.kb_file = kbFileOf(request.kb);
   base.traffic = request.traffic;
+  base.allow_outside_fragment = request.allow_outside_fragment;
   base.constraints_dialect = program.dialect;
   base.constraint_programs.push_back(program);
   auto scenarios = request.scenarios;

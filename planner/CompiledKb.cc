@@ -6,13 +6,13 @@
 
 namespace humanav::planner {
 
-std::string horizonClingoText(int steps, std::int64_t maxint, kb::TrafficSide traffic) {
+std::string horizonClingoText(int steps, std::int64_t maxint, kb::TrafficSide traffic, bool with_start) {
   kb::HorizonLayout layout = kb::horizonLayout(steps);
   std::string text;
   if (layout.steps > 0) text += "step(1.." + std::to_string(layout.steps) + ").\n";
   text += "#const maxint = " + std::to_string(std::max(layout.maxint, maxint)) + ".\n";
   std::string origin = std::to_string(layout.origin);
-  text += "start(" + origin + "," + origin + ",n).\n";
+  if (with_start) text += "start(" + origin + "," + origin + ",n).\n";
   if (traffic == kb::TrafficSide::Left) text += "traffic(left).\n";
   return text;
 }
@@ -33,7 +33,7 @@ void mapFacts(FileId file, std::string_view dlv, std::uint32_t& line, backend::S
 }  // namespace
 
 backend::EmitResult assembleKb(const CompiledKb& compiled, FileId handbook, int steps, std::int64_t maxint,
-                               kb::TrafficSide traffic, SourceManager& sources) {
+                               kb::TrafficSide traffic, SourceManager& sources, bool with_start) {
   backend::EmitResult result;
   result.text.reserve(compiled.clingo.size() + 96);
   result.text = compiled.clingo;
@@ -42,13 +42,13 @@ backend::EmitResult assembleKb(const CompiledKb& compiled, FileId handbook, int 
     result.map.add(entry.first_line, entry.last_line, SourceRange{handbook, entry.begin, entry.end});
   }
   auto line = static_cast<std::uint32_t>(std::count(compiled.clingo.begin(), compiled.clingo.end(), '\n')) + 1;
-  FileId horizon = sources.addBuffer("<horizon>", kb::horizonFactsText(steps), Origin::Synthesised);
+  FileId horizon = sources.addBuffer("<horizon>", kb::horizonFactsText(steps, with_start), Origin::Synthesised);
   mapFacts(horizon, sources.text(horizon), line, result.map);
   if (traffic == kb::TrafficSide::Left) {
     FileId side = sources.addBuffer("<traffic>", kb::trafficFactsText(traffic), Origin::Synthesised);
     mapFacts(side, sources.text(side), line, result.map);
   }
-  result.text += horizonClingoText(steps, maxint, traffic);
+  result.text += horizonClingoText(steps, maxint, traffic, with_start);
   return result;
 }
 

@@ -40,13 +40,13 @@ inline std::uint64_t fnv1a(std::string_view bytes) {
 
 // The horizon and traffic facts for clingo, as the emitter prints `kb::horizonFactsText(steps)` (with
 // `#maxint` raised to `maxint` when that is larger) and `kb::trafficFactsText(traffic)`.
-std::string horizonClingoText(int steps, std::int64_t maxint, kb::TrafficSide traffic);
+std::string horizonClingoText(int steps, std::int64_t maxint, kb::TrafficSide traffic, bool with_start = true);
 
 // The handbook + horizon + traffic program for clingo with its source map: what Problem::load
 // emits after parsing the built-in handbook, from the compiled handbook. `handbook` is the buffer
 // of the built-in handbook (kb::addHandbookBuffer); the synthesised <horizon>/<traffic> buffers the
 // map refers to are added to `sources`.
 backend::EmitResult assembleKb(const CompiledKb& compiled, FileId handbook, int steps, std::int64_t maxint,
-                               kb::TrafficSide traffic, SourceManager& sources);
+                               kb::TrafficSide traffic, SourceManager& sources, bool with_start = true);
 
 }  // namespace humanav::planner

@@ -20,9 +20,14 @@ void trimFree(ir::ManeuverSequence& sequence) {
   while (!sequence.steps.empty() && bareAny(sequence.steps.back())) sequence.steps.pop_back();
 }
 
+// The reading proven by verify: every route from its reach upward and every sensor report.
 bool provenBy(const Problem& problem, const ir::ManeuverSequence& reading, SourceManager& sources,
-              DiagnosticEngine& diagnostics) {
+              DiagnosticEngine& diagnostics, DescribeResult* out = nullptr) {
   auto verdict = verify(problem, reading, sources, diagnostics);
+  if (out && verdict) {
+    out->scope = scopeText(verdict->scope);
+    if (verdict->verdict != Verdict::Correct) out->not_proven = verdictLine(*verdict);
+  }
   return verdict && verdict->verdict == Verdict::Correct;
 }
 
@@ -91,7 +96,9 @@ std::optional<DescribeResult> describe(const Problem& problem, SourceManager& so
   // Kinds first: a kind every plan has may come from the scenario rather than the constraints.
   ir::ManeuverSequence with_kinds = candidate;
   trimFree(candidate);
-  if (out.exhausted && provenBy(problem, candidate, sources, diagnostics)) {
+  if (out.exhausted && provenBy(problem, candidate, sources, diagnostics, &out)) {
+    out.proven = true;
+    out.not_proven.clear();
     for (auto& step : candidate.steps) {
       if (step.junction == ir::JunctionKind::Unknown) continue;
       ir::JunctionKind kept = step.junction;
@@ -142,10 +149,14 @@ std::optional<DescribeResult> describe(const Problem& problem, SourceManager& so
                   frontend::sequenceToWords(all.front().maneuvers) +
                   ", but not every answer set was enumerated: raise -n to prove a reading";
   } else if (all.size() == 1) {
-    // One sequence of maneuvers, but only for some combinations of junction kinds.
+    // One sequence of maneuvers on this horizon, but it is not the meaning: only some junction
+    // kinds, or a longer route or a sensor report breaks it (verify's verdict says which).
     out.maneuvers = with_kinds;
     trimFree(*out.maneuvers);
     out.reading = frontend::sequenceToWords(*out.maneuvers) + " (only with the junction kinds listed)";
+    if (!out.not_proven.empty())
+      out.reading = frontend::sequenceToWords(*out.maneuvers) + " on routes of " + std::to_string(horizon) +
+                    " junctions, but not proven as the meaning: " + out.not_proven;
   } else {
     out.ambiguous = true;
     out.reading = "the constraints do not follow one sequence: they allow " + std::to_string(all.size()) + " readings" +
@@ -172,6 +183,10 @@ nlohmann::ordered_json describeResultToJson(const DescribeResult& result) {
   }
   j["alternatives"] = std::move(alternatives);
   j["readings"] = result.readings;
+  j["proven"] = result.proven;
+  j["scope"] = result.scope.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(result.scope);
+  j["not_proven"] =
+      result.not_proven.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(result.not_proven);
   j["answer_sets"] = result.answer_sets;
   j["exhausted"] = result.exhausted;
   return j;
@@ -181,10 +196,8 @@ std::string describeResultToText(const DescribeResult& result) {
   std::string out = "reading: " + result.reading + "\n";
   if (result.maneuvers) out += "maneuvers: " + ir::formatManeuverSequence(*result.maneuvers) + "\n";
   if (result.inconsistent) return out;
-  if (result.maneuvers && !result.ambiguous && result.readings == 1 && result.alternatives.size() == 1 &&
-      result.reading.find("(only") == std::string::npos) {
-    out += "proven: every plan follows it and every realisation of it is a plan (" +
-           std::to_string(result.answer_sets) + " answer sets)\n";
+  if (result.proven) {
+    out += "proven for " + result.scope + ": every plan follows it and every realisation of it is a plan\n";
     return out;
   }
   for (std::size_t i = 0; i < result.alternatives.size(); ++i) {

@@ -40,6 +40,9 @@ struct DescribeResult {
   std::size_t answer_sets = 0;
   std::vector<Reading> alternatives;  // when ambiguous (and the single one otherwise)
   std::size_t readings = 0;           // how many readings there are in all
+  bool proven = false;                // verify called the reading correct (for `scope`)
+  std::string scope;                  // what verify covered ("routes of 3 or more junctions and ...")
+  std::string not_proven;             // verify's verdict line when the candidate reading was not correct
 };
 
 std::optional<DescribeResult> describe(const Problem& problem, SourceManager& sources, DiagnosticEngine& diagnostics,

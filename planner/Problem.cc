@@ -3,12 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <set>
 
 #include "frontend/Parser.h"
 #include "frontend/Reply.h"
 #include "kb/KnowledgeBase.h"
 #include "kb/Schema.h"
 #include "planner/CompiledKb.h"
+#include "planner/Fragment.h"
 
 namespace humanav::planner {
 
@@ -81,55 +83,14 @@ bool refuseReservedNames(const ir::Statement& statement, DiagnosticEngine& diagn
   return ok;
 }
 
-// Constraints say which plans are allowed; the horizon, the road and the handbook's own machinery
-// come from elsewhere. A constraint file that defines `step(4).` adds a junction past the one the
-// expected sequence covers (so verify says "correct" about constraints that demand a U-turn there),
-// one that defines `sensed(2,roundabout).` tells the car a roundabout is there, and one that defines
-// `stage/1` rewires the pose. Refused at the head atom; false when a statement does. The horizon
-// predicates are the planner's own facts whatever the KB; the rest is the built-in handbook's schema.
-// (A fact step(N) with N inside the horizon changes nothing and is let through.)
-bool refuseKbDefinitions(const ir::Statement& statement, bool builtin_kb, int horizon_steps,
-                         DiagnosticEngine& diagnostics) {
-  bool ok = true;
-  // `step(2).` inside the horizon only repeats a horizon fact (LLMs write it to "declare" the
-  // junctions; the no-effect check says it can go): not refused.
-  const bool is_fact = statement.kind == ir::StatementKind::Rule && statement.as<ir::Rule>().isFact();
-  ir::forEachAtom(statement, [&](const ir::Atom& atom, bool in_head, bool) {
-    if (!in_head) return;
-    std::string_view name = atom.predicate.str();
-    if (name == "step" && atom.arity() == 1 && is_fact && !atom.classical_negation &&
-        atom.args[0].kind == ir::TermKind::Integer && atom.args[0].value >= 1 && atom.args[0].value <= horizon_steps)
-      return;
-    const bool horizon = (name == "step" && atom.arity() == 1) || (name == "start" && atom.arity() == 3);
-    const ir::PredicateSignature* signature = builtin_kb ? kb::Schema::builtin().lookup(name, atom.arity()) : nullptr;
-    if (!horizon && (!signature || signature->role == ir::PredicateRole::Output)) return;
-    ok = false;
-    std::string what = fmt::format("{}/{}", name, atom.arity());
-    if (horizon) {
-      diagnostics
-          .report(DiagId::KbInputDefined, atom.range,
-                  fmt::format("the constraints define '{}', which the planner gives the knowledge base from the "
-                              "horizon",
-                              what))
-          .note(
-              "constraints say which plans are allowed and cannot add junctions or move the start: choose "
-              "the horizon with --horizon N and write requirements on the junctions 1..N");
-    } else if (signature->role == ir::PredicateRole::Input) {
-      diagnostics
-          .report(
-              DiagId::KbInputDefined, atom.range,
-              fmt::format("the constraints state a fact about the road, '{}', that only the scenario reports", what))
-          .note("move the fact to a --scenario file (drive: an event); constraints say which plans are allowed");
-    } else {
-      diagnostics
-          .report(DiagId::KbInputDefined, atom.range,
-                  fmt::format("the constraints define '{}', one of the knowledge base's internal predicates", what))
-          .note(
-              "constraints may read the knowledge base's outputs (cross_left/1, junction/2, take_exit/2, ...) "
-              "but not define its inputs or internals");
-    }
-  });
-  return ok;
+// The predicates a --kb FILE defines (its rule heads), which constraints may read but not define.
+std::set<std::pair<std::string, std::size_t>> definedPredicates(const ir::Program& kb) {
+  std::set<std::pair<std::string, std::size_t>> defined;
+  for (const auto& statement : kb.statements)
+    ir::forEachAtom(statement, [&](const ir::Atom& atom, bool in_head, bool) {
+      if (in_head) defined.emplace(std::string(atom.predicate.str()), atom.arity());
+    });
+  return defined;
 }
 
 // What every program of the problem is emitted with, for clingo.
@@ -206,11 +167,17 @@ std::optional<Problem> Problem::load(const ProblemOptions& options, SourceManage
       ir::Program* program = &parsed;
       guarded_program.dialect = program->dialect;
       bool reserved_ok = true;
-      for (const auto& statement : program->statements) {
+      for (const auto& statement : program->statements)
         reserved_ok = refuseReservedNames(statement, diagnostics) && reserved_ok;
-        reserved_ok = refuseKbDefinitions(statement, builtin_kb, problem.horizon_, diagnostics) && reserved_ok;
-      }
-      if (!reserved_ok) return std::nullopt;
+      FragmentOptions fragment;
+      fragment.builtin_kb = builtin_kb;
+      fragment.horizon_steps = problem.horizon_;
+      fragment.allow_outside = options.allow_outside_fragment;
+      if (!builtin_kb) fragment.kb_defined = definedPredicates(problem.kb_program_);
+      FragmentResult checked = checkConstraintFragment(*program, fragment, diagnostics);
+      if (!reserved_ok || !checked.ok) return std::nullopt;
+      problem.outside_fragment_.insert(problem.outside_fragment_.end(), checked.outside.begin(),
+                                       checked.outside.end());
       for (auto& statement : program->statements) {
         if (statement.kind == ir::StatementKind::MaxInt) continue;
         ConstraintStatement constraint;
@@ -231,30 +198,61 @@ std::optional<Problem> Problem::load(const ProblemOptions& options, SourceManage
     if (!emitClingo(guarded_program, beside_kb, diagnostics, problem.guarded_)) return std::nullopt;
   }
 
-  if (compiled) {
-    // The handbook as compiled by the build, with the horizon and traffic facts printed directly.
-    solver::ScopedStat stat(options.stats, "emit", "the compiled handbook and the horizon facts");
-    problem.kb_emitted_ =
-        assembleKb(builtinCompiledKb(), handbook_file, problem.horizon_, problem.maxint_, problem.traffic_, sources);
-  } else {
-    // Horizon and traffic facts, emitted for clingo like the handbook (they carry DLV's #maxint).
-    auto facts_program = kb::horizonFacts(problem.horizon_, sources, diagnostics);
-    if (!facts_program) return std::nullopt;
-    for (auto& statement : facts_program->statements)
-      if (statement.kind == ir::StatementKind::MaxInt) statement.as<ir::MaxIntDecl>().value = problem.maxint_;
-    if (problem.traffic_ == Traffic::Left) {
-      auto traffic = kb::trafficFacts(Traffic::Left, sources, diagnostics);
-      if (!traffic) return std::nullopt;
-      kb::appendProgram(*facts_program, std::move(*traffic));
-    }
-    // One program with the handbook, so that #int and the #maxint constant are emitted together.
-    kb::appendProgram(problem.kb_program_, std::move(*facts_program));
-    solver::ScopedStat stat(options.stats, "emit", "the knowledge base and the horizon facts");
-    if (!emitClingo(problem.kb_program_, clingoOptions(), diagnostics, problem.kb_emitted_)) return std::nullopt;
-  }
+  problem.compiled_ = compiled;
+  problem.builtin_kb_ = builtin_kb;
+  problem.handbook_file_ = handbook_file;
+  problem.handbook_statements_ = problem.kb_program_.statements.size();
+  if (!problem.emitKb(problem.horizon_, /*with_start=*/true, sources, diagnostics)) return std::nullopt;
 
   problem.scenario_facts_ = options.scenario;
   if (diagnostics.errorCount() > errors_before) return std::nullopt;
+  return problem;
+}
+
+bool Problem::emitKb(int steps, bool with_start, SourceManager& sources, DiagnosticEngine& diagnostics) {
+  if (compiled_) {
+    // The handbook as compiled by the build, with the horizon and traffic facts printed directly.
+    solver::ScopedStat stat(stats_, "emit", "the compiled handbook and the horizon facts");
+    kb_emitted_ = assembleKb(builtinCompiledKb(), handbook_file_, steps, maxint_, traffic_, sources, with_start);
+    return true;
+  }
+  // Horizon and traffic facts, emitted for clingo like the handbook (they carry DLV's #maxint).
+  kb_program_.statements.resize(handbook_statements_);
+  auto facts_program = kb::horizonFacts(steps, sources, diagnostics, with_start);
+  if (!facts_program) return false;
+  for (auto& statement : facts_program->statements)
+    if (statement.kind == ir::StatementKind::MaxInt) statement.as<ir::MaxIntDecl>().value = maxint_;
+  if (traffic_ == Traffic::Left) {
+    auto traffic = kb::trafficFacts(Traffic::Left, sources, diagnostics);
+    if (!traffic) return false;
+    kb::appendProgram(*facts_program, std::move(*traffic));
+  }
+  // One program with the handbook, so that #int and the #maxint constant are emitted together.
+  kb::appendProgram(kb_program_, std::move(*facts_program));
+  solver::ScopedStat stat(stats_, "emit", "the knowledge base and the horizon facts");
+  return emitClingo(kb_program_, clingoOptions(), diagnostics, kb_emitted_);
+}
+
+namespace {
+
+std::string routeLengthText(int from, int to) {
+  return "1 { hv_len(N) : N = " + std::to_string(from) + ".." + std::to_string(to) +
+         " } 1.\n"
+         "step(T) :- hv_len(N), T = 1..N.\n"
+         "start(O,O,n) :- hv_len(N), O = 2*N+1.\n";
+}
+
+}  // namespace
+
+std::optional<Problem> Problem::overRouteLengths(int from, int to, SourceManager& sources,
+                                                 DiagnosticEngine& diagnostics) const {
+  if (from < 1 || to < from) return std::nullopt;
+  Problem problem = *this;
+  problem.horizon_ = to;
+  problem.route_from_ = from;
+  problem.maxint_ = std::max(maxint_, kb::horizonLayout(to).maxint);
+  if (!problem.emitKb(0, /*with_start=*/false, sources, diagnostics)) return std::nullopt;
+  problem.horizon_text_ = routeLengthText(from, to);
   return problem;
 }
 

@@ -22,8 +22,9 @@ using Traffic = kb::TrafficSide;
 // bridges, explanation probes); constraint files that name one of them are refused
 // ([reserved-name]). Other `hv_` names (the emitters' fresh auxiliaries, e.g. `hv_agg` in the
 // output of `fix --to dlv`) are the user's to keep.
-inline constexpr std::string_view kReservedPredicates[] = {"hv_body", "hv_expect", "hv_fire",    "hv_in",
-                                                           "hv_lit",  "hv_on",     "hv_support", "hv_unwritable_fact"};
+inline constexpr std::string_view kReservedPredicates[] = {
+    "hv_body", "hv_expect",  "hv_fire", "hv_follows", "hv_in",       "hv_len", "hv_lit",
+    "hv_mode", "hv_support", "hv_on",   "hv_viol",    "hv_violated", "hv_unwritable_fact"};
 bool isReservedPredicate(std::string_view name);
 
 // One extrinsic fact (a scenario line or a sensor event), as clingo text, with where it came from.
@@ -45,6 +46,9 @@ struct ProblemOptions {
   // build time (planner/CompiledKb.h) instead of parsing and emitting it. kbProgram() is then
   // empty, so explanations (which read the handbook's IR) need this off.
   bool compiled_kb = false;
+  // --allow-outside-fragment: statements outside the constraint fragment (planner/Fragment.h) are
+  // warned about instead of refused, and listed in outsideFragment().
+  bool allow_outside_fragment = false;
   solver::Stats* stats = nullptr;  // --stats: every parse, emit, add, ground and solve is recorded here
 };
 
@@ -87,7 +91,25 @@ class Problem {
   // KB + horizon + scenario, for one-shot solving (used by benchmarks and the from-scratch path).
   std::string baseText() const;
 
+  // The same problem over every route of `from`..`to` junctions at once: the handbook without
+  // step/1 and start/3 facts, which horizonText() derives from one chosen `hv_len(N)` (the route
+  // length is a choice of the solver, so one grounding covers every length; the start stays at
+  // 2N+1 as for a fixed horizon N). The bound #maxint is the one of `to`. nullopt when
+  // 1 <= from <= to does not hold or the handbook cannot be emitted (diagnosed).
+  std::optional<Problem> overRouteLengths(int from, int to, SourceManager& sources,
+                                          DiagnosticEngine& diagnostics) const;
+  // 0 for a problem of one horizon; `from` of overRouteLengths (and horizon() is `to`).
+  int routeFrom() const { return route_from_; }
+  // The built-in handbook (not a --kb file): its schema and the locality the route bound relies on.
+  bool builtinKb() const { return builtin_kb_; }
+  // The statements let through by allow_outside_fragment: verify cannot prove what they mean.
+  const std::vector<SourceRange>& outsideFragment() const { return outside_fragment_; }
+  std::int64_t maxint() const { return maxint_; }
+
  private:
+  bool emitKb(int steps, bool with_start, SourceManager& sources, DiagnosticEngine& diagnostics);
+
+
   int horizon_ = 3;
   Traffic traffic_ = Traffic::Right;
   solver::Stats* stats_ = nullptr;
@@ -95,6 +117,12 @@ class Problem {
   backend::EmitResult kb_emitted_;
   std::string horizon_text_;
   std::int64_t maxint_ = 0;  // the bound the handbook declares for the whole program
+  int route_from_ = 0;
+  std::vector<SourceRange> outside_fragment_;
+  bool compiled_ = false;
+  bool builtin_kb_ = true;
+  FileId handbook_file_ = kInvalidFile;
+  std::size_t handbook_statements_ = 0;  // kb_program_ without the horizon and traffic facts
   std::vector<SensorFact> scenario_facts_;
   std::vector<ConstraintStatement> constraints_;
   backend::EmitResult guarded_;

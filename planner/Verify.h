@@ -1,13 +1,16 @@
-// `verify`: do the constraints mean the intended maneuver sequence under the knowledge base?
+// `verify`: do the constraints mean the intended maneuver sequence under the knowledge base, on
+// every route and for every sensor report?
 //
-//   C = the plans of KB + scenario + constraints,  E = the plans of KB + scenario + the expected
-//   sequence (every realisation of it over the possible junction kinds).
-//   sound    : every plan in C follows the sequence
-//   complete : every plan in E is in C
+//   sound    : no route, sensor report and plan of KB + constraints breaks the sequence;
+//   complete : no route, sensor report and realisation of the sequence violates a constraint.
 //   correct = sound and complete; under-constrained = complete, not sound; over-constrained =
-//   sound, not complete; wrong = neither; inconsistent = C is empty.
-// Both sets come from one grounding: the constraints and the expected sequence sit behind guard
-// atoms switched by assumptions.
+//   sound, not complete; wrong = neither; inconsistent = no plan at all; not-proven = no witness
+//   on the routes checked, but no bound shows that longer routes add none (RouteBound.h).
+// Each question is one solve of one grounding (planner/Symbolic.h): the route length and the
+// reports the scenario leaves open are choices of the solver, so nothing is enumerated. Each
+// answer is a witness: the plan, its route length and the report that produce it.
+// verifyByEnumeration is the former check of one horizon and one scenario by enumeration of both
+// plan sets, kept as the test oracle (tests/unit/planner/verify_oracle_test.cc).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -21,8 +24,8 @@
 
 namespace humanav::planner {
 
-enum class Verdict : std::uint8_t { Correct, UnderConstrained, OverConstrained, Wrong, Inconsistent };
-std::string_view verdictName(Verdict verdict);  // "correct", "under-constrained", ...
+enum class Verdict : std::uint8_t { Correct, UnderConstrained, OverConstrained, Wrong, Inconsistent, NotProven };
+std::string_view verdictName(Verdict verdict);  // "correct", "under-constrained", ..., "not-proven"
 
 struct ConflictEntry {
   std::string file;
@@ -30,12 +33,43 @@ struct ConflictEntry {
   std::string text;  // the statement as written
 };
 
+// What a verdict covers: the route lengths and the sensor reports.
+struct VerifyScope {
+  int from = 0;                // the shortest route (the instruction's reach, or --horizon N)
+  std::optional<int> to;       // the longest route the verdict covers; nullopt: every longer one
+  int checked_to = 0;          // the longest route the solver tried
+  bool exact = false;          // --horizon N: routes of exactly N junctions
+  bool every_report = true;    // the reports the scenario leaves open were free choices
+  bool scenario = false;       // a scenario fixed some reports
+  std::vector<std::string> varied;  // the sensor inputs varied, e.g. "sensed/2", "landmark(_,gas_station)"
+  std::string not_proven;      // why longer routes are not covered (empty when they are, or exact)
+  std::vector<ConflictEntry> outside_fragment;  // statements let through by --allow-outside-fragment
+};
+
+// A plan that decides a verdict, with the route and the report that produce it.
+struct Witness {
+  Plan plan;                          // steps 1..route length
+  std::vector<std::string> report;    // the sensor facts beyond the scenario's, sorted ("sensed(1,roundabout)")
+  std::vector<ConflictEntry> violated;  // missing plans: the constraints they violate
+};
+
+struct VerifyOptions {
+  std::optional<int> exact_horizon;  // --horizon N
+  bool vary_reports = true;          // false: only the scenario's reports (the oracle's scope)
+  int max_route = 64;                // never check longer routes
+};
+
 struct VerifyResult {
   Verdict verdict = Verdict::Inconsistent;
-  std::size_t answer_sets = 0;          // |C| (answer sets)
-  std::size_t expected_plans = 0;       // |E|
-  std::optional<Plan> counterexample;   // a plan in C that breaks the sequence (unsound cases)
+  VerifyScope scope;
+  std::size_t answer_sets = 0;          // verifyByEnumeration only: |C| (answer sets)
+  std::size_t expected_plans = 0;       // verifyByEnumeration only: |E|
+  bool enumerated = false;              // from verifyByEnumeration (counts, no scope)
+  std::optional<Plan> counterexample;   // a plan of the constraints that breaks the sequence (unsound cases)
   std::optional<Plan> missing;          // an intended plan that the constraints exclude (incomplete cases)
+  std::optional<Witness> counterexample_witness;  // the same with its report (symbolic verify)
+  std::optional<Witness> missing_witness;
+  bool expected_possible = true;        // some route and report in scope realises the sequence
   std::vector<ConflictEntry> conflict;  // inconsistent: a subset-minimal set of conflicting statements
   std::string summary;                  // one sentence in plain words
 };
@@ -43,8 +77,21 @@ struct VerifyResult {
 // The clingo text that requires the expected sequence while `hv_expect` holds.
 std::string expectedProgram(const ir::ManeuverSequence& expected);
 
+// `problem` is the problem of one horizon as loaded for plan (its horizon and constraints); the
+// symbolic check lays it out over the route lengths of the scope itself.
 std::optional<VerifyResult> verify(const Problem& problem, const ir::ManeuverSequence& expected, SourceManager& sources,
-                                   DiagnosticEngine& diagnostics);
+                                   DiagnosticEngine& diagnostics, const VerifyOptions& options = {});
+// The enumerating check of the problem's one horizon and scenario (no free reports).
+std::optional<VerifyResult> verifyByEnumeration(const Problem& problem, const ir::ManeuverSequence& expected,
+                                                SourceManager& sources, DiagnosticEngine& diagnostics);
+
+// "routes of 3 or more junctions and every sensor report", "routes of exactly 3 junctions (--horizon 3)", ...
+std::string scopeText(const VerifyScope& scope);
+nlohmann::ordered_json scopeToJson(const VerifyScope& scope);
+// The verdict with its scope in one line: "correct for routes of 3 or more junctions and every sensor report".
+std::string verdictLine(const VerifyResult& result);
+// A witness in words for the text output and the LLM's feedback: the plan, its route length and report.
+std::string witnessText(const Witness& witness);
 
 nlohmann::ordered_json verifyResultToJson(const VerifyResult& result);
 std::string verifyResultToText(const VerifyResult& result);

@@ -38,7 +38,10 @@ class Cli : public ::testing::Test {
 };
 
 TEST_F(Cli, VerifyExitsZeroOnlyForCorrect) {
-  EXPECT_EQ(run("verify --constraints ID1.dl --expect left,straight,right").code, 0);
+  // Listing 1 is right on exactly three junctions and wrong on four.
+  EXPECT_EQ(run("verify --constraints ID1.dl --expect left,straight,right").code, 1);
+  EXPECT_EQ(run("verify --constraints ID1.dl --expect left,straight,right --horizon 3").code, 0);
+  EXPECT_EQ(run("verify --constraints ID0.dl --expect straight,right").code, 0);
   EXPECT_EQ(run("verify --constraints ID1-reversed.dl --expect left,straight,right").code, 1);
   EXPECT_EQ(run("verify --constraints ID1-no-exactly-once.dl --expect left,straight,right").code, 1);
   EXPECT_EQ(run("verify --constraints ID0-contradiction.dl --expect straight,right").code, 1);
@@ -48,13 +51,24 @@ TEST_F(Cli, VerifyExitsZeroOnlyForCorrect) {
 }
 
 TEST_F(Cli, VerifyJsonHasTheIssueFields) {
-  CliRun r = run("verify --constraints ID1-no-exactly-once.dl --expect left,straight,right --format json");
+  CliRun r = run("verify --constraints ID1-no-exactly-once.dl --expect left,straight,right --horizon 3 --format json");
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["verdict"], "under-constrained");
-  EXPECT_EQ(j["answer_sets"], 171);
-  EXPECT_EQ(j["expected_plans"], 8);
+  EXPECT_EQ(j["scope"]["horizons"]["from"], 3);
+  EXPECT_EQ(j["scope"]["horizons"]["to"], 3);
+  EXPECT_EQ(j["scope"]["horizons"]["exact"], true);
+  EXPECT_EQ(j["scope"]["scenarios"]["every_report"], true);
   EXPECT_TRUE(j["counterexample"].is_object());
+  EXPECT_EQ(j["counterexample"]["route_length"], 3);
+  EXPECT_TRUE(j["counterexample"]["report"].is_array());
   EXPECT_TRUE(j["conflict"].is_array());
+  // The default scope: every route from 3 on; the witness of the missing plan is on 4.
+  auto every = nlohmann::json::parse(run("verify --constraints ID1-no-exactly-once.dl --expect left,straight,right "
+                                         "--format json")
+                                         .out);
+  EXPECT_EQ(every["verdict"], "wrong");
+  EXPECT_TRUE(every["scope"]["horizons"]["to"].is_null());
+  EXPECT_EQ(every["missing"]["route_length"], 4);
 }
 
 TEST_F(Cli, PlanJsonHasTheIssueLayout) {

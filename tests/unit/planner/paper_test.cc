@@ -40,10 +40,28 @@ TEST(PaperExperiments, PlansAndVerdictsMatchTheExpectedResults) {
 
     auto expected = ir::parseManeuverList(experiment["expect"].get<std::string>());
     ASSERT_TRUE(expected);
-    auto verdict = verify(*loaded->problem, *expected, loaded->sources, loaded->diagnostics);
+    // The enumerating check of the one horizon, and the symbolic one narrowed to the same scope.
+    auto verdict = verifyByEnumeration(*loaded->problem, *expected, loaded->sources, loaded->diagnostics);
     ASSERT_TRUE(verdict) << loaded->messages();
-    EXPECT_EQ(verdictName(verdict->verdict), experiment["verdict"].get<std::string>()) << verdict->summary;
+    EXPECT_EQ(verdictName(verdict->verdict), experiment["verdict_at_horizon"].get<std::string>()) << verdict->summary;
     EXPECT_EQ(verdict->answer_sets, experiment["answer_sets"].get<std::size_t>());
+    VerifyOptions narrowed;
+    narrowed.exact_horizon = horizon;
+    narrowed.vary_reports = false;
+    auto symbolic = verify(*loaded->problem, *expected, loaded->sources, loaded->diagnostics, narrowed);
+    ASSERT_TRUE(symbolic) << loaded->messages();
+    EXPECT_EQ(verdictName(symbolic->verdict), experiment["verdict_at_horizon"].get<std::string>()) << symbolic->summary;
+    // verify's default: every route from the sequence's length on, every sensor report.
+    auto every = verify(*loaded->problem, *expected, loaded->sources, loaded->diagnostics);
+    ASSERT_TRUE(every) << loaded->messages();
+    EXPECT_EQ(verdictName(every->verdict), experiment["verdict"].get<std::string>()) << verifyResultToText(*every);
+    if (experiment.contains("witness_route")) {
+      const Witness* witness = every->counterexample_witness ? &*every->counterexample_witness
+                               : every->missing_witness      ? &*every->missing_witness
+                                                             : nullptr;
+      ASSERT_NE(witness, nullptr);
+      EXPECT_EQ(witness->plan.steps.size(), experiment["witness_route"].get<std::size_t>());
+    }
     if (experiment.contains("conflict_lines")) {
       std::vector<std::uint32_t> lines;
       for (const auto& entry : verdict->conflict) {
@@ -149,13 +167,22 @@ TEST(Verify, CounterexamplesShowWhatIsWrong) {
   {
     auto loaded = load({"ID1-no-exactly-once.dl"}, 3);
     ASSERT_TRUE(loaded->problem);
-    auto result = verify(*loaded->problem, *expected, loaded->sources, loaded->diagnostics);
+    VerifyOptions three;
+    three.exact_horizon = 3;
+    auto result = verify(*loaded->problem, *expected, loaded->sources, loaded->diagnostics, three);
     ASSERT_TRUE(result);
     EXPECT_EQ(result->verdict, Verdict::UnderConstrained);
     ASSERT_TRUE(result->counterexample);
     EXPECT_FALSE(planFollows(*result->counterexample, *expected));
     EXPECT_FALSE(result->missing);
-    EXPECT_EQ(result->expected_plans, 8u);
+    // On four junctions a straight after the right is excluded too: the default scope finds it.
+    auto every = verify(*loaded->problem, *expected, loaded->sources, loaded->diagnostics);
+    ASSERT_TRUE(every);
+    EXPECT_EQ(every->verdict, Verdict::Wrong);
+    ASSERT_TRUE(every->missing_witness);
+    EXPECT_EQ(every->missing_witness->plan.steps.size(), 4u);
+    EXPECT_TRUE(planFollows(every->missing_witness->plan, *expected));
+    EXPECT_FALSE(every->missing_witness->violated.empty());
   }
   {
     auto loaded = load({"ID1-only-intersections.dl"}, 3);
@@ -202,7 +229,7 @@ TEST(Verify, ReportsConflictingSensorFactsWhenTheScenarioItselfIsImpossible) {
   EXPECT_EQ(result->verdict, Verdict::Inconsistent);
   ASSERT_EQ(result->conflict.size(), 1u);
   EXPECT_EQ(result->conflict[0].file, "uturn.lp");
-  EXPECT_EQ(result->expected_plans, 0u);
+  EXPECT_FALSE(result->expected_possible);
 }
 
 TEST(Verify, AnLlmReplyIsVerifiedThroughItsCode) {
@@ -215,7 +242,7 @@ TEST(Verify, AnLlmReplyIsVerifiedThroughItsCode) {
       verify(*loaded->problem, *ir::parseManeuverList("straight,right"), loaded->sources, loaded->diagnostics);
   ASSERT_TRUE(result);
   EXPECT_EQ(result->verdict, Verdict::Correct) << result->summary;
-  EXPECT_EQ(result->answer_sets, 4u);
+  EXPECT_FALSE(result->scope.to) << "every longer route is covered";
 }
 
 }  // namespace
