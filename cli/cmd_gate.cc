@@ -374,18 +374,20 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
     if (expected) {
       planner::VerifyOptions verify_options;
       if (*given_horizon > 0) verify_options.exact_horizon = *given_horizon;
-      stages.push_back(
-          meaningStage(*setup, session, *expected, ir::formatManeuverSequence(*expected), verify_options));
+      stages.push_back(meaningStage(*setup, session, *expected, ir::formatManeuverSequence(*expected), verify_options));
     }
   } else if (parse.passed) {
     // The planner refused the constraints (the errors above say where and why) or a knowledge
     // base or scenario did not load: that is the lint stage failing, not a stage skipped.
     std::size_t errors = session.diagnostics().errorCount() - before;
-    stages.push_back(Stage{"lint", false, false,
+    stages.push_back(Stage{"lint",
+                           false,
+                           false,
                            std::to_string(errors) +
                                " errors: the planner refused the constraints, or the knowledge base or a scenario "
                                "did not load",
-                           {}, Json{{"errors", errors}}});
+                           {},
+                           Json{{"errors", errors}}});
     for (const char* name : {"consistent", "meaning"}) {
       if (std::string(name) == "meaning" && !expected) continue;
       stages.push_back(Stage{name, false, true, "not run: the lint stage failed", {}, Json(nullptr)});

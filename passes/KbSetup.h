@@ -30,7 +30,7 @@ struct KbRequest {
   int horizon = 1;
   planner::Traffic traffic = planner::Traffic::Right;
   std::vector<std::pair<std::string, std::vector<planner::SensorFact>>> scenarios;  // name, facts
-  bool allow_outside_fragment = false;  // planner/Fragment.h
+  bool allow_outside_fragment = false;                                              // planner/Fragment.h
 };
 
 struct KbSetup {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <set>
 
 #include "ir/Visitor.h"
 #include "kb/Schema.h"
@@ -88,7 +89,8 @@ class FragmentChecker {
       auto same = [&](const SourceRange& r) {
         return r.file == statement.range.file && r.begin == statement.range.begin;
       };
-      if (std::none_of(result_.outside.begin(), result_.outside.end(), same)) result_.outside.push_back(statement.range);
+      if (std::none_of(result_.outside.begin(), result_.outside.end(), same))
+        result_.outside.push_back(statement.range);
     } else {
       result_.ok = false;
     }
@@ -208,8 +210,9 @@ class FragmentChecker {
   // `cross_left(1).` forces the maneuver by the handbook's minimality; `detour(1).` switches the
   // handbook's detour rules on where no road is blocked. Both act on the expected side too.
   void outsideKbDefinition(const ir::Statement& statement, const ir::Atom& atom, const ir::Rule& rule) {
-    Diagnostic& d = outside(statement, atom.range,
-                            fmt::format("the constraints define '{}', which the knowledge base derives", display(atom)));
+    Diagnostic& d =
+        outside(statement, atom.range,
+                fmt::format("the constraints define '{}', which the knowledge base derives", display(atom)));
     d.note(
         "a rule for a knowledge-base output changes the handbook itself (what it derives, and so the rules that "
         "read it), for the constrained and the expected plans alike; constraints say which plans are allowed");
@@ -314,13 +317,16 @@ class FragmentChecker {
     };
     for (std::size_t v = 0; v < own; ++v)
       if (order[v] < 0) strong(v);
+    std::set<int> reported;  // one report per strongly connected component
     for (const Edge& edge : edges) {
       if (!edge.negative || component[edge.from] != component[edge.to]) continue;
+      if (!reported.insert(component[edge.from]).second) continue;
       outside(*edge.statement, edge.where,
               "negation (or an aggregate) through recursion among the constraints' own predicates: the rules may "
               "have no answer set or several for one plan")
-          .note("define each predicate from ones defined before it (stratified), or write the requirement as a "
-                "constraint");
+          .note(
+              "define each predicate from ones defined before it (stratified), or write the requirement as a "
+              "constraint");
     }
   }
 

@@ -23,9 +23,9 @@
 namespace humanav::planner {
 
 struct FragmentOptions {
-  bool builtin_kb = true;       // the built-in handbook: its schema names inputs, outputs and internals
-  int horizon_steps = 0;        // `step(N).` with 1 <= N <= horizon_steps only repeats a horizon fact
-  bool allow_outside = false;   // --allow-outside-fragment
+  bool builtin_kb = true;      // the built-in handbook: its schema names inputs, outputs and internals
+  int horizon_steps = 0;       // `step(N).` with 1 <= N <= horizon_steps only repeats a horizon fact
+  bool allow_outside = false;  // --allow-outside-fragment
   // The predicates (name, arity) that a --kb FILE defines (empty with the built-in handbook).
   std::set<std::pair<std::string, std::size_t>> kb_defined;
 };

@@ -176,8 +176,7 @@ std::optional<Problem> Problem::load(const ProblemOptions& options, SourceManage
       if (!builtin_kb) fragment.kb_defined = definedPredicates(problem.kb_program_);
       FragmentResult checked = checkConstraintFragment(*program, fragment, diagnostics);
       if (!reserved_ok || !checked.ok) return std::nullopt;
-      problem.outside_fragment_.insert(problem.outside_fragment_.end(), checked.outside.begin(),
-                                       checked.outside.end());
+      problem.outside_fragment_.insert(problem.outside_fragment_.end(), checked.outside.begin(), checked.outside.end());
       for (auto& statement : program->statements) {
         if (statement.kind == ir::StatementKind::MaxInt) continue;
         ConstraintStatement constraint;

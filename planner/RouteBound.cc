@@ -23,28 +23,50 @@ Locality predicateLocality(std::string_view name, std::size_t arity) {
   // every route. RouteWide: depends on the junctions before or after T (the pose, the order of
   // landmarks), or on the route's length (the start).
   static constexpr Entry kTable[] = {
-      {"step", 1, Locality::Local},           {"stage", 1, Locality::Local},
-      {"sensed", 2, Locality::Local},         {"blocked", 2, Locality::Local},
-      {"no_turn", 2, Locality::Local},        {"one_way_against", 2, Locality::Local},
-      {"landmark", 2, Locality::Local},       {"closed_exit", 2, Locality::Local},
-      {"junction", 2, Locality::Local},       {"cross_left", 1, Locality::Local},
-      {"cross_straight", 1, Locality::Local}, {"cross_right", 1, Locality::Local},
-      {"u_turn", 1, Locality::Local},         {"maneuver", 2, Locality::Local},
-      {"take_exit", 2, Locality::Local},      {"detour", 1, Locality::Local},
-      {"detour_side", 2, Locality::Local},    {"detour_turn", 3, Locality::Local},
-      {"enters", 2, Locality::Local},         {"sensed_kind", 1, Locality::Local},
-      {"side_closed", 2, Locality::Local},    {"traffic", 1, Locality::Static},
-      {"traffic_side", 1, Locality::Static},  {"turn", 3, Locality::Static},
-      {"opposite", 2, Locality::Static},      {"exit_direction", 3, Locality::Static},
-      {"detour_pattern", 2, Locality::Static}, {"vertical", 1, Locality::Static},
-      {"horizontal", 1, Locality::Static},    {"start", 3, Locality::RouteWide},
-      {"heading", 2, Locality::RouteWide},    {"arrival_x", 2, Locality::RouteWide},
-      {"arrival_y", 2, Locality::RouteWide},  {"x_after", 2, Locality::RouteWide},
-      {"y_after", 2, Locality::RouteWide},    {"rejoin_x", 2, Locality::RouteWide},
-      {"rejoin_y", 2, Locality::RouteWide},   {"landmark_at", 3, Locality::RouteWide},
-      {"after_landmark", 2, Locality::LandmarkOrder}, {"before_landmark", 2, Locality::LandmarkOrder},
-      {"next_step", 2, Locality::RouteWide},  {"coord_succ", 2, Locality::RouteWide},
-      {"landmark_first", 2, Locality::LandmarkOrder}, {"landmark_x", 2, Locality::RouteWide},
+      {"step", 1, Locality::Local},
+      {"stage", 1, Locality::Local},
+      {"sensed", 2, Locality::Local},
+      {"blocked", 2, Locality::Local},
+      {"no_turn", 2, Locality::Local},
+      {"one_way_against", 2, Locality::Local},
+      {"landmark", 2, Locality::Local},
+      {"closed_exit", 2, Locality::Local},
+      {"junction", 2, Locality::Local},
+      {"cross_left", 1, Locality::Local},
+      {"cross_straight", 1, Locality::Local},
+      {"cross_right", 1, Locality::Local},
+      {"u_turn", 1, Locality::Local},
+      {"maneuver", 2, Locality::Local},
+      {"take_exit", 2, Locality::Local},
+      {"detour", 1, Locality::Local},
+      {"detour_side", 2, Locality::Local},
+      {"detour_turn", 3, Locality::Local},
+      {"enters", 2, Locality::Local},
+      {"sensed_kind", 1, Locality::Local},
+      {"side_closed", 2, Locality::Local},
+      {"traffic", 1, Locality::Static},
+      {"traffic_side", 1, Locality::Static},
+      {"turn", 3, Locality::Static},
+      {"opposite", 2, Locality::Static},
+      {"exit_direction", 3, Locality::Static},
+      {"detour_pattern", 2, Locality::Static},
+      {"vertical", 1, Locality::Static},
+      {"horizontal", 1, Locality::Static},
+      {"start", 3, Locality::RouteWide},
+      {"heading", 2, Locality::RouteWide},
+      {"arrival_x", 2, Locality::RouteWide},
+      {"arrival_y", 2, Locality::RouteWide},
+      {"x_after", 2, Locality::RouteWide},
+      {"y_after", 2, Locality::RouteWide},
+      {"rejoin_x", 2, Locality::RouteWide},
+      {"rejoin_y", 2, Locality::RouteWide},
+      {"landmark_at", 3, Locality::RouteWide},
+      {"after_landmark", 2, Locality::LandmarkOrder},
+      {"before_landmark", 2, Locality::LandmarkOrder},
+      {"next_step", 2, Locality::RouteWide},
+      {"coord_succ", 2, Locality::RouteWide},
+      {"landmark_first", 2, Locality::LandmarkOrder},
+      {"landmark_x", 2, Locality::RouteWide},
       {"landmark_y", 2, Locality::RouteWide},
   };
   for (const Entry& entry : kTable)
@@ -69,8 +91,7 @@ class Analysis {
   RouteBound run() {
     bound_.from = std::max(1, options_.reach);
     if (!options_.builtin_kb) {
-      fail("the bound is proven for the built-in handbook, whose rules are local in time; a --kb file may not be",
-           {});
+      fail("the bound is proven for the built-in handbook, whose rules are local in time; a --kb file may not be", {});
     }
     collectOwnAndConstants();
     for (const ir::Statement* statement : statements_) readsOnlyLocal(*statement);
@@ -128,8 +149,8 @@ class Analysis {
       const ir::Rule& rule = statement->as<ir::Rule>();
       if (rule.head.kind != ir::HeadKind::Disjunction) continue;
       for (const auto& literal : rule.head.disjuncts)
-        if (literal.kind == ir::LiteralKind::Atom && !kb::Schema::builtin().lookup(literal.atom.predicate.str(),
-                                                                                    literal.atom.arity()))
+        if (literal.kind == ir::LiteralKind::Atom &&
+            !kb::Schema::builtin().lookup(literal.atom.predicate.str(), literal.atom.arity()))
           own_[signatureOf(literal.atom)].push_back(statement);
     }
   }
@@ -287,7 +308,9 @@ class Analysis {
     if (statement.kind != ir::StatementKind::Rule) return;
     const ir::Rule& rule = statement.as<ir::Rule>();
     std::set<std::string> steps = stepVariables(statement);
-    auto isStep = [&](const ir::Term& v) { return v.kind == ir::TermKind::Variable && steps.count(std::string(v.name.str())); };
+    auto isStep = [&](const ir::Term& v) {
+      return v.kind == ir::TermKind::Variable && steps.count(std::string(v.name.str()));
+    };
     // Arithmetic on junction numbers, and DLV's built-ins over them. One shape is let through: an
     // offset `T+d` (or #succ, #prec) from a junction T where the statement requires a landmark,
     // "the junction after the bus stop". Such an instance names a landmark's junction and the ones
@@ -403,7 +426,9 @@ class Analysis {
   void analyseAggregate(const ir::Statement& statement, const ir::Literal& literal, const std::set<std::string>& steps,
                         const std::set<std::string>& outer) {
     const ir::Aggregate& aggregate = literal.aggregate;
-    auto stepVar = [&](const ir::Term& v) { return v.kind == ir::TermKind::Variable && steps.count(std::string(v.name.str())); };
+    auto stepVar = [&](const ir::Term& v) {
+      return v.kind == ir::TermKind::Variable && steps.count(std::string(v.name.str()));
+    };
     if (aggregate.function == ir::AggregateFunction::Times) {
       fail(fmt::format("{} multiplies over junctions (#times)", quoted(statement)), statement.range);
       return;
@@ -444,8 +469,9 @@ class Analysis {
       if ((aggregate.function == ir::AggregateFunction::Sum || aggregate.function == ir::AggregateFunction::SumPlus) &&
           !element.tuple.empty()) {
         const ir::Term& w = element.tuple.front();
-        bool ok = (w.kind == ir::TermKind::Integer && w.value >= 0) ||
-                  (aggregate.function == ir::AggregateFunction::SumPlus && !stepVar(w) && w.kind != ir::TermKind::Variable);
+        bool ok =
+            (w.kind == ir::TermKind::Integer && w.value >= 0) ||
+            (aggregate.function == ir::AggregateFunction::SumPlus && !stepVar(w) && w.kind != ir::TermKind::Variable);
         if (!ok) {
           fail(fmt::format("{} sums weights that are not constant non-negative numbers", quoted(statement)),
                statement.range);

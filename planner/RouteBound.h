@@ -18,11 +18,11 @@
 namespace humanav::planner {
 
 struct RouteBound {
-  int from = 1;          // the shortest route checked: the instruction's reach
-  int to = 1;            // the longest route checked
-  bool proven = false;   // no witness on routes from..to implies none on any longer route
-  std::string reason;    // when not proven: why, in words (with the statement's text)
-  SourceRange where;     // the statement the reason is about (may be invalid)
+  int from = 1;         // the shortest route checked: the instruction's reach
+  int to = 1;           // the longest route checked
+  bool proven = false;  // no witness on routes from..to implies none on any longer route
+  std::string reason;   // when not proven: why, in words (with the statement's text)
+  SourceRange where;    // the statement the reason is about (may be invalid)
   // The terms of the bound (for --format json and docs): the largest number the constraints name,
   // the junctions one violated constraint involves, those the counts need.
   std::int64_t largest_number = 0;
@@ -31,7 +31,7 @@ struct RouteBound {
 };
 
 struct RouteBoundOptions {
-  int reach = 1;                          // the junctions the instruction speaks about (|expected|)
+  int reach = 1;                           // the junctions the instruction speaks about (|expected|)
   std::int64_t largest_scenario_step = 0;  // the largest junction a scenario fact names
   bool builtin_kb = true;                  // the proof is about the built-in handbook
   int cap = 64;                            // never check longer routes than this

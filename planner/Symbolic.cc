@@ -137,7 +137,8 @@ std::optional<SymbolicProgram> symbolicProgram(const Problem& problem, const ir:
     const ir::ManeuverStep& step = expected.steps[i];
     std::string t = std::to_string(i + 1);
     conditions.push_back("step(" + t + ")");
-    if (auto predicate = ir::maneuverPredicate(step.action)) conditions.push_back(std::string(*predicate) + "(" + t + ")");
+    if (auto predicate = ir::maneuverPredicate(step.action))
+      conditions.push_back(std::string(*predicate) + "(" + t + ")");
     if (step.action == ir::Action::Exit && step.exit)
       conditions.push_back("take_exit(" + t + "," + std::to_string(*step.exit) + ")");
     if (step.junction != ir::JunctionKind::Unknown)

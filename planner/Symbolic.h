@@ -25,7 +25,7 @@ namespace humanav::planner {
 
 struct SymbolicProgram {
   std::string text;
-  std::vector<std::string> varied;  // the inputs left free, for the scope ("sensed/2", "landmark(_,bank)")
+  std::vector<std::string> varied;        // the inputs left free, for the scope ("sensed/2", "landmark(_,bank)")
   std::vector<std::string> shown_inputs;  // the input signatures shown, to read a witness's report
 };
 

@@ -274,7 +274,8 @@ std::optional<VerifyResult> verify(const Problem& problem, const ir::ManeuverSeq
   const int reach = std::max<int>(1, static_cast<int>(expected.steps.size()));
   scope.every_report = options.vary_reports;
   scope.scenario = !problem.scenarioFacts().empty();
-  for (const SourceRange& range : problem.outsideFragment()) scope.outside_fragment.push_back(conflictEntry(range, sources));
+  for (const SourceRange& range : problem.outsideFragment())
+    scope.outside_fragment.push_back(conflictEntry(range, sources));
   if (options.exact_horizon) {
     scope.exact = true;
     scope.from = std::max(*options.exact_horizon, 1);
@@ -373,9 +374,9 @@ std::string scopeText(const VerifyScope& scope) {
     routes = "routes of " + std::to_string(scope.from) + " junction" + (scope.from == 1 ? "" : "s");
   else
     routes = "routes of " + std::to_string(scope.from) + " to " + std::to_string(*scope.to) + " junctions";
-  std::string reports = !scope.every_report       ? (scope.scenario ? "the scenario's reports only" : "no sensor report")
-                        : scope.scenario ? "every sensor report that agrees with the scenario"
-                                         : "every sensor report";
+  std::string reports = !scope.every_report ? (scope.scenario ? "the scenario's reports only" : "no sensor report")
+                        : scope.scenario    ? "every sensor report that agrees with the scenario"
+                                            : "every sensor report";
   return routes + " and " + reports;
 }
 
@@ -393,7 +394,8 @@ nlohmann::ordered_json scopeToJson(const VerifyScope& scope) {
   j["horizons"] = horizons;
   j["scenarios"] = scenarios;
   j["text"] = scopeText(scope);
-  j["not_proven"] = scope.not_proven.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(scope.not_proven);
+  j["not_proven"] =
+      scope.not_proven.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(scope.not_proven);
   j["outside_fragment"] = conflictToJson(scope.outside_fragment);
   return j;
 }
@@ -407,12 +409,12 @@ std::string verdictLine(const VerifyResult& result) {
     return line + ": correct for " + scopeText(result.scope) + ", not proven " + why;
   }
   if (result.verdict == Verdict::Correct) return line + " for " + scopeText(result.scope);
-  const Witness* witness = result.counterexample_witness  ? &*result.counterexample_witness
-                           : result.missing_witness       ? &*result.missing_witness
-                                                          : nullptr;
+  const Witness* witness = result.counterexample_witness ? &*result.counterexample_witness
+                           : result.missing_witness      ? &*result.missing_witness
+                                                         : nullptr;
   if (witness && !result.scope.exact)
-    return line + " on a route of " + std::to_string(witness->plan.steps.size()) + " junctions (checked: " +
-           scopeText(result.scope) + ")";
+    return line + " on a route of " + std::to_string(witness->plan.steps.size()) +
+           " junctions (checked: " + scopeText(result.scope) + ")";
   return line + " (" + scopeText(result.scope) + ")";
 }
 
@@ -481,7 +483,8 @@ std::string verifyResultToText(const VerifyResult& result) {
     out += "answer sets: " + std::to_string(result.answer_sets) +
            ", expected plans: " + std::to_string(result.expected_plans) + "\n";
   if (!result.scope.not_proven.empty() && result.verdict == Verdict::NotProven)
-    out += "not proven beyond " + std::to_string(result.scope.checked_to) + " junctions: " + result.scope.not_proven + "\n";
+    out += "not proven beyond " + std::to_string(result.scope.checked_to) + " junctions: " + result.scope.not_proven +
+           "\n";
   if (!result.scope.outside_fragment.empty()) {
     out += "outside the constraint fragment (let through by --allow-outside-fragment, meaning not proven):\n";
     for (const auto& entry : result.scope.outside_fragment) out += "  " + conflictEntryToText(entry) + "\n";

@@ -35,21 +35,21 @@ struct ConflictEntry {
 
 // What a verdict covers: the route lengths and the sensor reports.
 struct VerifyScope {
-  int from = 0;                // the shortest route (the instruction's reach, or --horizon N)
-  std::optional<int> to;       // the longest route the verdict covers; nullopt: every longer one
-  int checked_to = 0;          // the longest route the solver tried
-  bool exact = false;          // --horizon N: routes of exactly N junctions
-  bool every_report = true;    // the reports the scenario leaves open were free choices
-  bool scenario = false;       // a scenario fixed some reports
-  std::vector<std::string> varied;  // the sensor inputs varied, e.g. "sensed/2", "landmark(_,gas_station)"
-  std::string not_proven;      // why longer routes are not covered (empty when they are, or exact)
+  int from = 0;                                 // the shortest route (the instruction's reach, or --horizon N)
+  std::optional<int> to;                        // the longest route the verdict covers; nullopt: every longer one
+  int checked_to = 0;                           // the longest route the solver tried
+  bool exact = false;                           // --horizon N: routes of exactly N junctions
+  bool every_report = true;                     // the reports the scenario leaves open were free choices
+  bool scenario = false;                        // a scenario fixed some reports
+  std::vector<std::string> varied;              // the sensor inputs varied, e.g. "sensed/2", "landmark(_,gas_station)"
+  std::string not_proven;                       // why longer routes are not covered (empty when they are, or exact)
   std::vector<ConflictEntry> outside_fragment;  // statements let through by --allow-outside-fragment
 };
 
 // A plan that decides a verdict, with the route and the report that produce it.
 struct Witness {
-  Plan plan;                          // steps 1..route length
-  std::vector<std::string> report;    // the sensor facts beyond the scenario's, sorted ("sensed(1,roundabout)")
+  Plan plan;                            // steps 1..route length
+  std::vector<std::string> report;      // the sensor facts beyond the scenario's, sorted ("sensed(1,roundabout)")
   std::vector<ConflictEntry> violated;  // missing plans: the constraints they violate
 };
 
@@ -62,11 +62,11 @@ struct VerifyOptions {
 struct VerifyResult {
   Verdict verdict = Verdict::Inconsistent;
   VerifyScope scope;
-  std::size_t answer_sets = 0;          // verifyByEnumeration only: |C| (answer sets)
-  std::size_t expected_plans = 0;       // verifyByEnumeration only: |E|
-  bool enumerated = false;              // from verifyByEnumeration (counts, no scope)
-  std::optional<Plan> counterexample;   // a plan of the constraints that breaks the sequence (unsound cases)
-  std::optional<Plan> missing;          // an intended plan that the constraints exclude (incomplete cases)
+  std::size_t answer_sets = 0;                    // verifyByEnumeration only: |C| (answer sets)
+  std::size_t expected_plans = 0;                 // verifyByEnumeration only: |E|
+  bool enumerated = false;                        // from verifyByEnumeration (counts, no scope)
+  std::optional<Plan> counterexample;             // a plan of the constraints that breaks the sequence (unsound cases)
+  std::optional<Plan> missing;                    // an intended plan that the constraints exclude (incomplete cases)
   std::optional<Witness> counterexample_witness;  // the same with its report (symbolic verify)
   std::optional<Witness> missing_witness;
   bool expected_possible = true;        // some route and report in scope realises the sequence

@@ -59,8 +59,9 @@ struct CaseSpec {
   std::vector<std::string> command = {"check"};
   std::vector<std::string> args;
   std::optional<int> exit_code;
-  std::vector<std::string> fix_args;  // humanav-fix-args: for the NAME.fixed sidecar
-  std::string expect;                 // humanav-expect: the sequence `verify` must call NAME.fixed correct for
+  std::vector<std::string> fix_args;     // humanav-fix-args: for the NAME.fixed sidecar
+  std::vector<std::string> verify_args;  // humanav-verify-args: narrow verify's scope (e.g. --horizon 2)
+  std::string expect;                    // humanav-expect: the sequence `verify` must call NAME.fixed correct for
 };
 
 std::string readFile(const fs::path& path) {
@@ -99,6 +100,8 @@ CaseSpec readSpec(const std::string& text) {
     if (line.find("humanav-exit:") != std::string::npos) spec.exit_code = std::stoi(directive(line, "humanav-exit:"));
     if (line.find("humanav-fix-args:") != std::string::npos)
       spec.fix_args = splitWords(directive(line, "humanav-fix-args:"));
+    if (line.find("humanav-verify-args:") != std::string::npos)
+      spec.verify_args = splitWords(directive(line, "humanav-verify-args:"));
     if (line.find("humanav-expect:") != std::string::npos) {
       auto words = splitWords(directive(line, "humanav-expect:"));
       if (!words.empty()) spec.expect = words.front();
@@ -377,8 +380,10 @@ int main(int argc, char** argv) {
       compareSidecar(fixed, r.out, update, failures);
     }
     if (!spec.expect.empty()) {
-      Run v = run({humanav.string(), "verify", "--constraints", fixed.filename().string(), "--expect", spec.expect},
-                  directory);
+      std::vector<std::string> verify = {humanav.string(),          "verify",   "--constraints",
+                                         fixed.filename().string(), "--expect", spec.expect};
+      verify.insert(verify.end(), spec.verify_args.begin(), spec.verify_args.end());
+      Run v = run(verify, directory);
       if (v.status != 0) {
         ++failures;
         std::cout << "FAIL: verify does not call " << fixed.filename().string() << " correct for " << spec.expect

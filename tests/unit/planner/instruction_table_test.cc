@@ -132,7 +132,17 @@ TEST(InstructionTable, EveryPhrasingCompilesVerifiesAndReadsBack) {
       ASSERT_TRUE(problem) << setup.messages() << emitted.text;
       auto verdict = verify(*problem, *expected, setup.sources, setup.diagnostics);
       ASSERT_TRUE(verdict) << setup.messages();
-      EXPECT_EQ(verdict->verdict, Verdict::Correct) << verdict->summary << "\n" << emitted.text;
+      EXPECT_EQ(verdict->verdict, Verdict::Correct) << verifyResultToText(*verdict) << "\n" << emitted.text;
+      EXPECT_FALSE(verdict->scope.to) << "the bound covers every longer route: " << verdict->scope.not_proven;
+      // The oracle: the symbolic check narrowed to the enumerating check's scope (this horizon, the
+      // scenario's reports only) gives the enumerating check's verdict.
+      VerifyOptions narrowed;
+      narrowed.exact_horizon = horizon;
+      narrowed.vary_reports = false;
+      auto symbolic = verify(*problem, *expected, setup.sources, setup.diagnostics, narrowed);
+      auto enumerated = verifyByEnumeration(*problem, *expected, setup.sources, setup.diagnostics);
+      ASSERT_TRUE(symbolic && enumerated) << setup.messages();
+      EXPECT_EQ(symbolic->verdict, enumerated->verdict) << verifyResultToText(*enumerated);
       if (dialect == Dialect::Dlv) continue;
       auto described = describe(*problem, setup.sources, setup.diagnostics);
       ASSERT_TRUE(described);
@@ -181,6 +191,11 @@ TEST(Describe, ThePapersWrongConstraintsAreReportedAsTheyAre) {
     ASSERT_TRUE(d && d->maneuvers);
     EXPECT_EQ(ir::formatManeuverSequence(*d->maneuvers), "left,straight,right");
     EXPECT_EQ(d->answer_sets, 8u);
+    // Listing 1 means left,straight,right on three junctions only: describe does not claim it
+    // proven where verify finds it wrong on four (issue 15: describe and verify disagreed).
+    EXPECT_FALSE(d->proven) << d->reading;
+    EXPECT_NE(d->reading.find("not proven"), std::string::npos) << d->reading;
+    EXPECT_NE(d->not_proven.find("4 junctions"), std::string::npos) << d->not_proven;
   }
   {
     auto loaded = testing::load({"ID1-no-exactly-once.dl"}, 3);
