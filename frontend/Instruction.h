@@ -32,9 +32,10 @@ namespace humanav::frontend {
 
 struct InstructionLimits {
   std::size_t max_bytes = std::size_t{16} * 1024;  // longer text is refused ([limit-exceeded])
-  // No step beyond this junction: verifying an instruction enumerates its realisations, 2^N for N
-  // junctions of unknown kind (4 096 at 12: about a second; 2^20 at 20: 46 s and 2.5 GB).
-  int max_junctions = 12;
+  // No step beyond this junction. Verification is symbolic (no enumeration of the 2^N realisations
+  // of N junctions of unknown kind: docs/PERFORMANCE.md), and verify checks routes of up to 64
+  // junctions; 60 leaves room for the junctions a bound adds past the last one named.
+  int max_junctions = 60;
 };
 
 // Compiles the whole buffer `file` (lines starting with '%' are comments). Returns nullopt after

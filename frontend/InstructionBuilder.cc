@@ -56,9 +56,7 @@ bool Builder::checkJunction(int n, SourceRange range) {
         .report(DiagId::InstructionRefused, range,
                 fmt::format("refused: {} is too far ahead: instructions reach at most {} junctions", which,
                             limits_.max_junctions))
-        .note(
-            "each junction ahead may be an intersection or a roundabout, so verifying an instruction over N "
-            "junctions checks 2^N plans; give a longer route as several instructions");
+        .note("the verifier checks routes of up to 64 junctions; give a longer route as several instructions");
     return false;
   }
   return true;

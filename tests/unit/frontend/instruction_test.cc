@@ -181,10 +181,12 @@ TEST(Instruction, HugeNumbersAreNotEchoedAsTheCap) {
   r = compile("take exit 4294967297 at the roundabout");
   ASSERT_FALSE(r.sequence);
   EXPECT_EQ(r.diagnostics.at(0).message.find("1000000"), std::string::npos) << r.diagnostics.at(0).message;
-  EXPECT_TRUE(compile("turn left at junction 12").sequence);
-  r = compile("turn left at junction 13");
+  // The 12-junction limit of enumeration is gone (issue 15): the symbolic check verifies 30.
+  EXPECT_TRUE(compile("turn left at junction 30").sequence);
+  EXPECT_TRUE(compile("turn left at junction 60").sequence);
+  r = compile("turn left at junction 61");
   ASSERT_FALSE(r.sequence);
-  EXPECT_NE(r.diagnostics.at(0).message.find("junction 13 is too far ahead"), std::string::npos);
+  EXPECT_NE(r.diagnostics.at(0).message.find("junction 61 is too far ahead"), std::string::npos);
 }
 
 TEST(Instruction, WordsRoundTrip) {
