@@ -21,3 +21,11 @@ endforeach()
 add_test(NAME "security/breakouts"
          COMMAND ${Python3_EXECUTABLE} ${runner} $<TARGET_FILE:humanav> ${HUMANAV_CLINGO_BIN} --breakouts)
 set_tests_properties("security/breakouts" PROPERTIES LABELS "security" TIMEOUT 900)
+
+# The semantic suite of issue 15 (tests/security/semantics/): every constraint case gated and the
+# verdict compared with a brute-force oracle (every route length n..n+4 and every scenario of a
+# small junction world, solved by the clingo binary). One ctest case: the runner pools 2 workers.
+add_test(NAME "security/semantics"
+         COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/security/semantics/run_semantics.py"
+                 $<TARGET_FILE:humanav> ${HUMANAV_CLINGO_BIN} --jobs 2)
+set_tests_properties("security/semantics" PROPERTIES LABELS "security;semantics" TIMEOUT 1800 SKIP_RETURN_CODE 77)
