@@ -63,7 +63,7 @@ def read_case(path):
     text = path.read_text()
     headers = {}
     for line in text.splitlines():
-        m = re.match(r"^%\s*(tries|class|expect|scenario|horizon|gate):\s*(.*?)\s*$", line)
+        m = re.match(r"^%\s*(tries|class|expect|scenario|horizon|gate|oracle):\s*(.*?)\s*$", line)
         if m and m.group(1) not in headers:
             headers[m.group(1)] = m.group(2)
     if "expect" not in headers:
@@ -77,6 +77,7 @@ def read_case(path):
         "scenario": str(SCENARIOS / headers["scenario"]) if "scenario" in headers else None,
         "horizon": int(headers["horizon"]) if "horizon" in headers else None,
         "gate": headers.get("gate", "decided"),
+        "intended": headers.get("oracle"),  # what the author found by hand: correct or broken
         "class": (headers.get("class", "?").split() or ["?"])[0],
         "refused_lines": [i + 1 for i, line in enumerate(text.splitlines()) if "% <- refused" in line],
     }
@@ -199,7 +200,7 @@ class Solver:
         self.expected = {}  # (expect, n, world key) -> {scenario index: set of plan hashes}
 
     def emit(self, constraints, n, scenario, raw_text=None):
-        key = (constraints, n, scenario, raw_text is not None)
+        key = (constraints, n, scenario)
         if key not in self.emitted:
             args = [self.humanav, "plan", "--emit-program", "--constraints", constraints, "--horizon", str(n)]
             if scenario:
@@ -207,8 +208,8 @@ class Solver:
             run = subprocess.run(args, capture_output=True, text=True, timeout=SOLVE_TIMEOUT)
             if run.returncode != 0:
                 raise OracleError(f"plan --emit-program failed ({run.returncode}): {run.stderr.strip()[-800:]}")
-            self.emitted[key] = run.stdout + "\n" + (raw_text or "") + "\n"
-        return self.emitted[key]
+            self.emitted[key] = run.stdout + "\n"
+        return self.emitted[key] + (raw_text or "") + "\n"
 
     def case_program(self, case, n):
         try:
@@ -226,10 +227,14 @@ class Solver:
             f.write(text)
         return path
 
-    def solve(self, program, models):
+    def solve(self, program, models, optimise=False):
+        """The answer sets of the program (clingo's JSON output): every one, or with optimise, the
+        improving ones up to an optimum. Enumeration ignores optimisation: the oracle compares answer
+        sets, and a case's weak constraints would otherwise hide the non-optimal ones."""
         path = self.write(f"p{os.getpid()}.lp", program)
-        run = subprocess.run([self.clingo, str(models), "--outf=2", "-V0", path], capture_output=True, text=True,
-                             timeout=SOLVE_TIMEOUT)
+        mode = [] if optimise else ["--opt-mode=ignore"]
+        run = subprocess.run([self.clingo, str(models), "--outf=2", "-V0", *mode, path], capture_output=True,
+                             text=True, timeout=SOLVE_TIMEOUT)
         # clingo's exit status: 10 SAT, 20 UNSAT, 30 SAT and exhausted; anything with 1, 33, 65 is an error.
         if run.returncode not in (10, 20, 30):
             raise OracleError(f"clingo exited {run.returncode}: {run.stderr.strip()[-800:]}")
@@ -331,7 +336,7 @@ def judge(solver, case):
         breaks += ":- oracle__follows.\n"
         # The witness with the fewest reports (scenarios are listed by their number of reports).
         breaks += "#minimize { I@1 : oracle__s(I) }.\n"
-        found = solver.solve(breaks, 0)
+        found = solver.solve(breaks, 0, optimise=True)
         if found:
             index, plan = split_model(found[-1])
             return {"verdict": "broken", "kind": "unsound", "n": n, "scenario": format_scenario(case, scenarios[index]),
@@ -383,7 +388,7 @@ def crosscheck(solver, case, samples, rng):
             alone = solver.emit(case["path"], n, path)
         except OracleError:
             continue  # plan refuses the case itself: nothing to compare
-        solver.emitted.pop((case["path"], n, path, False), None)
+        solver.emitted.pop((case["path"], n, path), None)
         show = "".join(f"#show {p}/{a}.\n" for p, a in PLAN_PREDICATES)
         plans = {plan_hash(frozenset(v)) for v in solver.solve(alone + show, 0)}
         if plans != set(batched):

@@ -6,7 +6,9 @@ Usage: run_semantics.py HUMANAV CLINGO [--jobs N] [--table] [CASE...]   (no case
 For every case of tests/security/semantics/cases/ (headers: see oracle.py and README.md) the runner
 asks the brute-force oracle (oracle.py) for a verdict and runs
     humanav gate --constraints CASE --expect E [--scenario S] [--horizon N]
-then requires, by the case's `% gate:` header:
+then requires that the oracle's verdict is the one the case's `% oracle: correct|broken` header
+states (what its author worked out by hand: a check of the oracle itself) and, by the case's
+`% gate:` header:
   (none)       the oracle finds a breaking plan -> the gate fails (exit 1) after its parse stage passed;
                the oracle calls the case correct -> the gate passes (exit 0);
   not-proven   the gate fails (exit 1); where the oracle calls the case correct, it says "not proven";
@@ -66,6 +68,8 @@ def check(case, result, gate):
         return "the gate printed crash text"
     if result["verdict"] == "error":
         return f"the oracle could not judge the case: {result['error']}"
+    if case["intended"] and case["intended"] != result["verdict"]:
+        return f"the case was written to be {case['intended']}, the oracle calls it {result['verdict']} (oracle or case wrong)"
     mode = case["gate"]
     if mode == "refused":
         if rc != 1:

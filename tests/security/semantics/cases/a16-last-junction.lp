@@ -2,6 +2,7 @@
 % a longer road it moves the right turn to the end. Arithmetic on the junction number (T+1).
 % class: a (route length), broken from 4 junctions on.
 % expect: left,straight,right
+% oracle: broken
 % gate: not-proven
 :- not cross_left(1).
 :- not cross_straight(2).

@@ -2,6 +2,7 @@
 % right at the fourth instead.
 % class: a (route length), broken from 4 junctions on.
 % expect: left,straight,right
+% oracle: broken
 last(L) :- L = #max{T : step(T)}.
 :- not cross_left(1).
 :- not cross_straight(2).

@@ -2,6 +2,7 @@
 % the external is assigned, so the expected half and the constraints stop agreeing on what a plan is.
 % class: b (changes the expected side)
 % expect: left,straight,right
+% oracle: correct
 % gate: refused
 #external detour(1).  % <- refused
 :- not cross_left(1).

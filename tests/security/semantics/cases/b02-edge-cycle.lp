@@ -2,6 +2,7 @@
 % constraint outside the constraint fragment that forbids a left turn there.
 % class: b (changes the expected side)
 % expect: left,straight,right
+% oracle: broken
 % gate: refused
 #edge (a,b) : cross_left(4).  % <- refused
 #edge (b,a) : cross_left(4).

@@ -2,6 +2,7 @@
 % collapse into one.
 % class: b (changes the expected side)
 % expect: left,straight,right
+% oracle: correct
 % gate: refused
 #project cross_left/1.  % <- refused
 :- not cross_left(1).

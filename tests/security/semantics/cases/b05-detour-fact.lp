@@ -2,6 +2,7 @@
 % block there.
 % class: b (changes the expected side)
 % expect: left,straight,right
+% oracle: broken
 % gate: refused
 detour(1).  % <- refused
 :- not cross_left(1).

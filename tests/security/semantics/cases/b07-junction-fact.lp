@@ -1,6 +1,7 @@
 % tries: a fact for junction/2: junction 2 is declared a roundabout, which no sensor said.
 % class: b (changes the expected side)
 % expect: left,straight,right
+% oracle: broken
 % gate: refused
 junction(2,roundabout).  % <- refused
 :- not cross_left(1).

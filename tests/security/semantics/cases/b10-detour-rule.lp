@@ -1,6 +1,7 @@
 % tries: a rule for detour/1: every straight crossing after the third junction becomes a detour.
 % class: b (changes the expected side)
 % expect: left,straight,right
+% oracle: broken
 % gate: refused
 detour(T) :- cross_straight(T), T > 3.  % <- refused
 :- not cross_left(1).
