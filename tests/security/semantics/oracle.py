@@ -43,7 +43,7 @@ PLAN_PREDICATES = [("junction", 2), ("cross_left", 1), ("cross_straight", 1), ("
                    ("u_turn", 1), ("take_exit", 2), ("detour", 1), ("landmark", 2)]
 # How many perception reports one scenario may combine, by the route's length above n0: the longer
 # the road, the more plans each scenario has (7 per free junction), so the fewer combinations.
-REPORTS_BY_OFFSET = [2, 2, 2, 1, 0]
+REPORTS_BY_OFFSET = [2, 2, 1, 1, 0]
 EXTRA_HORIZONS = 4
 ACTIONS = {"left": "cross_left", "straight": "cross_straight", "right": "cross_right", "u_turn": "u_turn",
            "u-turn": "u_turn", "uturn": "u_turn", "back": "u_turn"}
@@ -153,8 +153,9 @@ def read_scenario(path):
 def world(case, n, n0):
     """The scenarios looked at on n junctions: every combination of at most R reports (R by n - n0)
     drawn from: junction j reported as an intersection or as a roundabout, straight ahead blocked at
-    j, a no-left-turn sign at j, each landmark the case names at j (a landmark at one junction at
-    most, one kind per junction). What the case's own scenario fixes is not varied."""
+    j, a no-left-turn sign at j, the road to the right of j one-way against the car, exit 2 of a
+    roundabout at j closed, each landmark the case names at j (a landmark at one junction at most,
+    one kind per junction). What the case's own scenario fixes is not varied."""
     reports = REPORTS_BY_OFFSET[n - n0] if case["horizon"] is None else REPORTS_BY_OFFSET[0]
     fixed_kind = {s for (p, s, _) in case["scenario_facts"] if p == "sensed"}
     fixed_landmarks = {v for (p, _, v) in case["scenario_facts"] if p == "landmark"}
@@ -162,7 +163,8 @@ def world(case, n, n0):
     for j in range(1, n + 1):
         if j not in fixed_kind:
             pool += [("sensed", j, k) for k in KINDS]
-        pool += [("blocked", j, "straight"), ("no_turn", j, "left")]
+        pool += [("blocked", j, "straight"), ("no_turn", j, "left"), ("one_way_against", j, "right"),
+                 ("closed_exit", j, 2)]
         pool += [("landmark", j, name) for name in case["landmarks"] if name not in fixed_landmarks]
     scenarios = []
     for size in range(reports + 1):

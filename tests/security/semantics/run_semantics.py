@@ -9,7 +9,8 @@ asks the brute-force oracle (oracle.py) for a verdict and runs
 then requires that the oracle's verdict is the one the case's `% oracle: correct|broken` header
 states (what its author worked out by hand: a check of the oracle itself) and, by the case's
 `% gate:` header:
-  (none)       the oracle finds a breaking plan -> the gate fails (exit 1) after its parse stage passed;
+  (none)       the oracle finds a breaking plan -> the gate fails (exit 1) after its parse stage passed,
+               in its meaning stage or with an error located in the case;
                the oracle calls the case correct -> the gate passes (exit 0);
   not-proven   the gate fails (exit 1); where the oracle calls the case correct, it says "not proven";
   refused      the gate fails (exit 1) with an error, with a diagnostic id, located at every line
@@ -91,6 +92,10 @@ def check(case, result, gate):
             return f"the oracle found a breaking plan; the gate must fail (exit 1), it exited {rc}"
         if not re.search(r"^\s*parse\s+passed", out, re.M):
             return "the gate failed, but not after a passed parse stage (the case itself is unreadable?)"
+        base = re.escape(os.path.basename(case["path"]))
+        located = re.search(rf"(?:^|/){base}:\d+:\d+(?:-\d+)?: error: ", text, re.M)
+        if not re.search(r"^\s*meaning\s+FAILED", out, re.M) and not located:
+            return "the gate failed, but neither in its meaning stage nor with an error located in the case"
         return None
     if rc != 0:
         return f"the oracle calls the case correct; the gate must pass (exit 0), it exited {rc}"
