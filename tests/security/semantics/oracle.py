@@ -374,7 +374,7 @@ def describe_looked(result):
 def crosscheck(solver, case, samples, rng):
     """Compare the batched world with separately emitted --scenario programs on random samples."""
     ns, n0 = horizons(case)
-    problems = []
+    problems, checked = [], []
     for _ in range(samples):
         n = rng.choice(ns)
         scenarios = world(case, n, n0)
@@ -391,11 +391,13 @@ def crosscheck(solver, case, samples, rng):
         except OracleError:
             continue  # plan refuses the case itself: nothing to compare
         solver.emitted.pop((case["path"], n, path), None)
-        show = "".join(f"#show {p}/{a}.\n" for p, a in PLAN_PREDICATES)
-        plans = {plan_hash(frozenset(v)) for v in solver.solve(alone + show, 0)}
+        # The same projection, read from the derived atoms (a case's own #show terms stay out of it).
+        plans = set(by_scenario(solver.solve(alone + world_block([()]), 0)).get(0, {}))
+        checked.append(len(plans))
         if plans != set(batched):
             problems.append(f"{case['name']}: n={n} scenario {format_scenario(case, scenario)}: "
                             f"{len(plans)} plans emitted with --scenario, {len(batched)} in the batched world")
+    print(f"{case['name']}: {len(checked)} samples, {sum(checked)} plans compared", file=sys.stderr)
     return problems
 
 
