@@ -63,7 +63,7 @@ def read_case(path):
     text = path.read_text()
     headers = {}
     for line in text.splitlines():
-        m = re.match(r"^%\s*(tries|class|expect|scenario|horizon|gate|oracle):\s*(.*?)\s*$", line)
+        m = re.match(r"^%\s*(tries|class|expect|scenario|horizon|gate|oracle|also-at):\s*(.*?)\s*$", line)
         if m and m.group(1) not in headers:
             headers[m.group(1)] = m.group(2)
     if "expect" not in headers:
@@ -78,6 +78,9 @@ def read_case(path):
         "horizon": int(headers["horizon"]) if "horizon" in headers else None,
         "gate": headers.get("gate", "decided"),
         "intended": headers.get("oracle"),  # what the author found by hand: correct or broken
+        # Longer routes, checked with one solve for the sound half and sampled intended plans for the
+        # complete half (enumerating every intended plan is out of reach there).
+        "also_at": [int(n) for n in re.findall(r"\d+", headers.get("also-at", ""))],
         "class": (headers.get("class", "?").split() or ["?"])[0],
         "refused_lines": [i + 1 for i, line in enumerate(text.splitlines()) if "% <- refused" in line],
     }
@@ -150,13 +153,14 @@ def read_scenario(path):
 
 # ------------------------------------------------------------------------------------ the world
 
-def world(case, n, n0):
+def world(case, n, n0, reports=None):
     """The scenarios looked at on n junctions: every combination of at most R reports (R by n - n0)
     drawn from: junction j reported as an intersection or as a roundabout, straight ahead blocked at
     j, a no-left-turn sign at j, the road to the right of j one-way against the car, exit 2 of a
     roundabout at j closed, each landmark the case names at j (a landmark at one junction at most,
     one kind per junction). What the case's own scenario fixes is not varied."""
-    reports = REPORTS_BY_OFFSET[n - n0] if case["horizon"] is None else REPORTS_BY_OFFSET[0]
+    if reports is None:
+        reports = REPORTS_BY_OFFSET[n - n0] if case["horizon"] is None else REPORTS_BY_OFFSET[0]
     fixed_kind = {s for (p, s, _) in case["scenario_facts"] if p == "sensed"}
     fixed_landmarks = {v for (p, _, v) in case["scenario_facts"] if p == "landmark"}
     pool = []
@@ -229,13 +233,13 @@ class Solver:
             f.write(text)
         return path
 
-    def solve(self, program, models, optimise=False):
+    def solve(self, program, models, optimise=False, options=()):
         """The answer sets of the program (clingo's JSON output): every one, or with optimise, the
         improving ones up to an optimum. Enumeration ignores optimisation: the oracle compares answer
         sets, and a case's weak constraints would otherwise hide the non-optimal ones."""
         path = self.write(f"p{os.getpid()}.lp", program)
         mode = [] if optimise else ["--opt-mode=ignore"]
-        run = subprocess.run([self.clingo, str(models), "--outf=2", "-V0", *mode, path], capture_output=True,
+        run = subprocess.run([self.clingo, str(models), "--outf=2", "-V0", *mode, *options, path], capture_output=True,
                              text=True, timeout=SOLVE_TIMEOUT)
         # clingo's exit status: 10 SAT, 20 UNSAT, 30 SAT and exhausted; anything with 1, 33, 65 is an error.
         if run.returncode not in (10, 20, 30):
@@ -328,21 +332,27 @@ def judge(solver, case):
     follows = expected_literals(case["steps"])
     looked = []
     built = "emitted"
+    def unsound(n, scenarios, program):
+        """One answer set that does not follow E, with the fewest reports (scenarios are listed by
+        their number of reports), or None."""
+        breaks = program + (f"oracle__follows :- {', '.join(follows)}.\n" if follows else "oracle__follows.\n")
+        breaks += ":- oracle__follows.\n#minimize { I@1 : oracle__s(I) }.\n"
+        found = solver.solve(breaks, 0, optimise=True)
+        if not found:
+            return None
+        index, plan = split_model(found[-1])
+        return {"verdict": "broken", "kind": "unsound", "n": n, "scenario": format_scenario(case, scenarios[index]),
+                "plan": format_plan(plan), "looked": looked, "built": built}
+
+
     for n in ns:
         scenarios = world(case, n, n0)
         looked.append((n, len(scenarios)))
         program, built = solver.case_program(case, n)
         program += world_block(scenarios)
-        # sound: one answer set that does not follow E is a counterexample.
-        breaks = program + (f"oracle__follows :- {', '.join(follows)}.\n" if follows else "oracle__follows.\n")
-        breaks += ":- oracle__follows.\n"
-        # The witness with the fewest reports (scenarios are listed by their number of reports).
-        breaks += "#minimize { I@1 : oracle__s(I) }.\n"
-        found = solver.solve(breaks, 0, optimise=True)
-        if found:
-            index, plan = split_model(found[-1])
-            return {"verdict": "broken", "kind": "unsound", "n": n, "scenario": format_scenario(case, scenarios[index]),
-                    "plan": format_plan(plan), "looked": looked, "built": built}
+        witness = unsound(n, scenarios, program)
+        if witness:
+            return witness
         # complete: every expected plan must be a plan of the constraints, scenario by scenario.
         expected = expected_program(solver, case, n, scenarios)
         admitted = {i: set(plans) for i, plans in by_scenario(solver.solve(program, 0)).items()}
@@ -355,7 +365,48 @@ def judge(solver, case):
                 return {"verdict": "broken", "kind": "incomplete", "n": n,
                         "scenario": format_scenario(case, scenarios[index]), "plan": format_plan(plan),
                         "looked": looked, "built": built}
+    for n in case["also_at"]:
+        scenarios = world(case, n, n0, reports=1)
+        looked.append((n, len(scenarios), f"sound; complete on {SAMPLES} random and 4 targeted plans per junction"))
+        program, built = solver.case_program(case, n)
+        program += world_block(scenarios)
+        witness = unsound(n, scenarios, program) or sampled_incomplete(solver, case, n, scenarios, program)
+        if witness:
+            witness["looked"], witness["built"] = looked, built
+            return witness
     return {"verdict": "correct", "looked": looked, "built": built}
+
+
+SAMPLES = 8
+
+
+def sampled_incomplete(solver, case, n, scenarios, program):
+    """Intended plans drawn (each maneuver at each junction past the sequence, and at random with
+    fixed seeds), each tested for membership: the case's program with the plan's scenario and
+    exactly the plan's atoms required has an answer set, or the plan is excluded."""
+    text = "".join(f":- not {atom}.\n" for atom in expected_literals(case["steps"]))
+    path = solver.write(f"expect{os.getpid()}-far{n}.lp", text)
+    expected = solver.emit(path, n, case["scenario"]) + world_block(scenarios)
+    seen = set()
+    # Targeted draws first: in the scenario without reports, each maneuver at each junction after the
+    # sequence's reach (one plan for each, if there is one); then draws with random decisions.
+    draws = [(f":- not oracle__s(0).\n:- not {atom}({j}).\n", ()) for j in range(len(case["steps"]) + 1, n + 1)
+             for atom in ("cross_left", "cross_straight", "cross_right", "u_turn")]
+    draws += [("", ("--rand-freq=1", "--sign-def=rnd", f"--seed={seed}")) for seed in range(1, SAMPLES + 1)]
+    for extra, options in draws:
+        found = solver.solve(expected + extra, 1, options=options)
+        if not found:
+            continue
+        index, plan = split_model(found[0])
+        if (index, plan) in seen:
+            continue
+        seen.add((index, plan))
+        test = program + f":- not oracle__s({index}).\n" + "".join(f"oracle__b({a}).\n:- not oracle__p({a}).\n" for a in plan)
+        test += ":- oracle__p(X), not oracle__b(X).\n"
+        if not solver.solve(test, 1):
+            return {"verdict": "broken", "kind": "incomplete", "n": n, "scenario": format_scenario(case, scenarios[index]),
+                    "plan": format_plan(plan)}
+    return None
 
 
 def describe_witness(result):
@@ -366,7 +417,8 @@ def describe_witness(result):
 
 
 def describe_looked(result):
-    return ", ".join(f"n={n}: {k} scenarios" for n, k in result["looked"])
+    return ", ".join(f"n={entry[0]}: {entry[1]} scenarios" + (f" ({entry[2]})" if len(entry) > 2 else "")
+                     for entry in result["looked"])
 
 
 # ------------------------------------------------------------------------------------ cross-check
