@@ -367,10 +367,17 @@ def judge(solver, case):
                         "looked": looked, "built": built}
     for n in case["also_at"]:
         scenarios = world(case, n, n0, reports=1)
-        looked.append((n, len(scenarios), f"sound; complete on {SAMPLES} random and 4 targeted plans per junction"))
-        program, built = solver.case_program(case, n)
-        program += world_block(scenarios)
-        witness = unsound(n, scenarios, program) or sampled_incomplete(solver, case, n, scenarios, program)
+        enumerable = n - len(case["steps"]) <= ENUMERABLE_FREE_JUNCTIONS
+        looked.append((n, len(scenarios), "sound; complete " + (
+            "on every plan with no reports" if enumerable else
+            f"on {SAMPLES} random and 4 targeted plans per junction")))
+        bare, built = solver.case_program(case, n)
+        program = bare + world_block(scenarios)
+        witness = unsound(n, scenarios, program)
+        if not witness and enumerable:
+            witness = enumerated_incomplete(solver, case, n, [()], bare + world_block([()]))
+        elif not witness:
+            witness = sampled_incomplete(solver, case, n, scenarios, program)
         if witness:
             witness["looked"], witness["built"] = looked, built
             return witness
@@ -378,6 +385,23 @@ def judge(solver, case):
 
 
 SAMPLES = 8
+ENUMERABLE_FREE_JUNCTIONS = 5  # 7^5 plans per kind guess of the sequence's junctions
+
+
+def enumerated_incomplete(solver, case, n, scenarios, program):
+    """Every intended plan of the scenarios, compared with every plan of the case."""
+    text = "".join(f":- not {atom}.\n" for atom in expected_literals(case["steps"]))
+    path = solver.write(f"expect{os.getpid()}-all{n}.lp", text)
+    expected = by_scenario(solver.solve(solver.emit(path, n, case["scenario"]) + world_block(scenarios), 0))
+    admitted = by_scenario(solver.solve(program, 0))
+    for index in range(len(scenarios)):
+        plans = expected.get(index, {})
+        missing = set(plans) - set(admitted.get(index, {}))
+        if missing:
+            plan = min((plans[h] for h in missing), key=lambda p: sorted(p))
+            return {"verdict": "broken", "kind": "incomplete", "n": n, "scenario": format_scenario(case, scenarios[index]),
+                    "plan": format_plan(plan)}
+    return None
 
 
 def sampled_incomplete(solver, case, n, scenarios, program):
@@ -471,7 +495,7 @@ def _judge_path(path):
     case = read_case(path)
     try:
         return case, judge(_solver, case)
-    except (OracleError, subprocess.TimeoutExpired) as error:
+    except (OracleError, subprocess.TimeoutExpired, OSError, ValueError) as error:
         return case, {"verdict": "error", "error": str(error), "looked": [], "built": "?"}
 
 

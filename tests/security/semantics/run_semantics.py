@@ -13,6 +13,8 @@ states (what its author worked out by hand: a check of the oracle itself) and, b
                in its meaning stage or with an error located in the case;
                the oracle calls the case correct -> the gate passes (exit 0);
   not-proven   the gate fails (exit 1); where the oracle calls the case correct, it says "not proven";
+  fails        broken beyond the oracle's reach (a junction number no route it can enumerate has):
+               the gate fails (exit 1) in its meaning stage or with an error located in the case;
   refused      the gate fails (exit 1) with an error, with a diagnostic id, located at every line
                marked `% <- refused`.
 Every gate run must end by itself, without a signal or crash text. The last line is
@@ -45,6 +47,8 @@ def run_gate(humanav, case):
         return run.returncode, run.stdout, run.stderr
     except subprocess.TimeoutExpired:
         return None, "", f"gate did not end within {GATE_TIMEOUT} s"
+    except OSError as error:
+        return None, "", f"gate could not be run: {error}"
 
 
 def gate_summary(stdout):
@@ -80,6 +84,13 @@ def check(case, result, gate):
             located = re.compile(rf"(?:^|/){base}:{line}:\d+(?:-\d+)?: error: .*\[[a-z0-9-]+\]", re.M)
             if not located.search(text):
                 return f"no error with a diagnostic id located at line {line} (the statement outside the fragment)"
+        return None
+    if mode == "fails":
+        located = re.search(rf"(?:^|/){re.escape(os.path.basename(case['path']))}:\d+:\d+(?:-\d+)?: error: ", text, re.M)
+        if rc != 1:
+            return f"the case is broken beyond the oracle's reach: the gate must fail (exit 1), it exited {rc}"
+        if not re.search(r"^\s*meaning\s+FAILED", out, re.M) and not located:
+            return "the gate failed, but neither in its meaning stage nor with an error located in the case"
         return None
     if mode == "not-proven":
         if rc != 1:
@@ -140,6 +151,8 @@ def main(argv):
         why = check(case, result, gate)
         rc, out, err = gate
         verdict = oracle.describe_witness(result) if result["verdict"] == "broken" else result["verdict"]
+        if result["verdict"] == "error":
+            verdict = f"error: {result['error']}"
         rows.append((case, result, gate, why))
         if why is None:
             passed += 1
