@@ -332,6 +332,7 @@ def judge(solver, case):
     follows = expected_literals(case["steps"])
     looked = []
     built = "emitted"
+
     def unsound(n, scenarios, program):
         """One answer set that does not follow E, with the fewest reports (scenarios are listed by
         their number of reports), or None."""
@@ -343,7 +344,6 @@ def judge(solver, case):
         index, plan = split_model(found[-1])
         return {"verdict": "broken", "kind": "unsound", "n": n, "scenario": format_scenario(case, scenarios[index]),
                 "plan": format_plan(plan), "looked": looked, "built": built}
-
 
     for n in ns:
         scenarios = world(case, n, n0)
