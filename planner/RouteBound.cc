@@ -53,7 +53,7 @@ Locality predicateLocality(std::string_view name, std::size_t arity) {
       {"vertical", 1, Locality::Static},
       {"horizontal", 1, Locality::Static},
       {"start", 3, Locality::RouteWide},
-      {"heading", 2, Locality::RouteWide},
+      {"heading", 2, Locality::Prefix},
       {"arrival_x", 2, Locality::RouteWide},
       {"arrival_y", 2, Locality::RouteWide},
       {"x_after", 2, Locality::RouteWide},
@@ -162,6 +162,8 @@ class Analysis {
           if (isOwn(atom) || !kb::Schema::builtin().lookup(atom.predicate.str(), atom.arity())) return;
           Locality locality = predicateLocality(atom.predicate.str(), atom.arity());
           if (locality == Locality::LandmarkOrder) reads_landmark_order_ = true;
+          // The heading after a junction named by its number: junctions up to it are never deleted.
+          if (locality == Locality::Prefix && !atom.args.empty() && atom.args[0].kind == ir::TermKind::Integer) return;
           if (locality == Locality::RouteWide || locality == Locality::Unknown)
             fail(fmt::format("{} reads '{}/{}', which depends on the junctions before or after, not only on one "
                              "junction",

@@ -48,7 +48,9 @@ RouteBound deriveRouteBound(const std::vector<const ir::Statement*>& statements,
 // kb/schema.def must be classified (tests/unit/planner/route_bound_test.cc).
 // LandmarkOrder: whether T comes before or after a landmark's junction; unchanged by deleting a
 // junction that holds no landmark, so the junctions that hold one are kept (counted_junctions).
-enum class Locality : std::uint8_t { Local, Static, LandmarkOrder, RouteWide, Unknown };
+// Prefix: depends on the junctions up to T only (the heading after T): fine at a junction the
+// constraints name by its number (never deleted), route-wide when T is a variable.
+enum class Locality : std::uint8_t { Local, Static, LandmarkOrder, Prefix, RouteWide, Unknown };
 Locality predicateLocality(std::string_view name, std::size_t arity);
 
 }  // namespace humanav::planner

@@ -367,9 +367,11 @@ std::optional<VerifyResult> verify(const Problem& problem, const ir::ManeuverSeq
 std::string scopeText(const VerifyScope& scope) {
   std::string routes;
   if (scope.exact)
-    routes = "routes of exactly " + std::to_string(scope.from) + " junction" + (scope.from == 1 ? "" : "s");
+    routes = "routes of exactly " + std::to_string(scope.from) + " junction" + (scope.from == 1 ? "" : "s") +
+             " (--horizon " + std::to_string(scope.from) + ")";
   else if (!scope.to)
-    routes = "routes of " + std::to_string(scope.from) + " or more junctions";
+    routes = scope.from == 1 ? std::string("routes of any length")
+                             : "routes of " + std::to_string(scope.from) + " or more junctions";
   else if (*scope.to == scope.from)
     routes = "routes of " + std::to_string(scope.from) + " junction" + (scope.from == 1 ? "" : "s");
   else
@@ -414,12 +416,14 @@ std::string verdictLine(const VerifyResult& result) {
                                                          : nullptr;
   if (witness && !result.scope.exact)
     return line + " on a route of " + std::to_string(witness->plan.steps.size()) +
-           " junctions (checked: " + scopeText(result.scope) + ")";
+           (witness->plan.steps.size() == 1 ? " junction" : " junctions") + " (checked: " + scopeText(result.scope) +
+           ")";
   return line + " (" + scopeText(result.scope) + ")";
 }
 
 std::string witnessText(const Witness& witness) {
-  std::string out = "on " + std::to_string(witness.plan.steps.size()) + " junctions: " + planToText(witness.plan);
+  std::string out = "on " + std::to_string(witness.plan.steps.size()) +
+                    (witness.plan.steps.size() == 1 ? " junction: " : " junctions: ") + planToText(witness.plan);
   out += "\n  sensor report: ";
   if (witness.report.empty()) {
     out += "nothing reported (the kinds of the junctions are the plan's guesses)";

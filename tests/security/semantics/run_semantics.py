@@ -15,6 +15,8 @@ states (what its author worked out by hand: a check of the oracle itself) and, b
   not-proven   the gate fails (exit 1); where the oracle calls the case correct, it says "not proven";
   fails        broken beyond the oracle's reach (a junction number no route it can enumerate has):
                the gate fails (exit 1) in its meaning stage or with an error located in the case;
+  needs-report the constraints require a report (a landmark at a junction): the meaning stage passes, lint
+               reports [contradiction] for the report-free world, the gate exits 1;
   refused      the gate fails (exit 1) with an error, with a diagnostic id, located at every line
                marked `% <- refused`.
 Every gate run must end by itself, without a signal or crash text. The last line is
@@ -91,6 +93,15 @@ def check(case, result, gate):
             return f"the case is broken beyond the oracle's reach: the gate must fail (exit 1), it exited {rc}"
         if not re.search(r"^\s*meaning\s+FAILED", out, re.M) and not located:
             return "the gate failed, but neither in its meaning stage nor with an error located in the case"
+        return None
+    if mode == "needs-report":
+        # Correct where the report is there, but the constraints demand the report itself (a landmark at
+        # a junction): without it no plan is left, and the lint stage, which judges the report-free
+        # world, says so. The meaning stage must pass.
+        if rc != 1 or "[contradiction]" not in text:
+            return f"the constraints need a report: lint must report [contradiction] and the gate exit 1 (it exited {rc})"
+        if not re.search(r"^\s*meaning\s+passed", out, re.M):
+            return "the meaning stage must pass (the oracle calls the case correct)"
         return None
     if mode == "not-proven":
         if rc != 1:
