@@ -15,8 +15,10 @@
 namespace humanav::cli {
 
 // --constraints, --scenario, --horizon, --traffic, --kb, --format, --stats, the input flags and the
-// limit flags (--time-limit, --memory-limit, --no-isolation: cli/Supervisor.h).
-void addPlannerFlags(ArgParser& args, const std::string& default_horizon);
+// limit flags (--time-limit, --memory-limit, --no-isolation: cli/Supervisor.h). `formats`: the
+// values --format accepts (plan adds svg).
+void addPlannerFlags(ArgParser& args, const std::string& default_horizon,
+                     const std::vector<std::string>& formats = {"text", "json"});
 // Reads the limit flags and starts the supervised work (false: a usage error was written).
 bool startPlannerWork(const ArgParser& args, const InputOptions& input, std::ostream& err);
 

@@ -12,17 +12,20 @@
 #include "frontend/Instruction.h"
 #include "kb/Scenario.h"
 #include "planner/Explain.h"
+#include "planner/PlanPicture.h"
 #include "planner/Planner.h"
 
 namespace humanav::cli {
 
-void addPlannerFlags(ArgParser& args, const std::string& default_horizon) {
+void addPlannerFlags(ArgParser& args, const std::string& default_horizon, const std::vector<std::string>& formats) {
   args.repeated("--constraints", "FILE", "constraints (any dialect, or a raw LLM reply); '-' reads standard input");
   args.repeated("--scenario", "FILE", "sensor facts: ASP facts or JSON lines");
   args.option("--horizon", "N", "number of junctions ahead", default_horizon);
   args.option("--traffic", "SIDE", "traffic side", "right").choices({"right", "left"});
   args.option("--kb", "builtin|FILE", "the knowledge base: the built-in handbook (default) or a file", "builtin");
-  args.option("--format", "FORMAT", "output format", "text").choices({"text", "json"});
+  args.option("--format", "FORMAT",
+              formats.size() > 2 ? "output format (svg: the plans drawn as roads)" : "output format", "text")
+      .choices(formats);
   args.flag("--stats", "time every parse, ground and solve (standard error; with --format json, a \"stats\" member)");
   addInputFlags(args);
   addLimitFlags(args, "stop when grounding and solving take longer than SECONDS (drive: each event)");
@@ -199,7 +202,7 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
                  "constraints rule out the other maneuvers (file:line of each).\n"
                  "Exit status: 0 plans found, 1 no plan or errors (also a limit hit or a solver crash), 2 usage\n"
                  "or I/O error, 3 interrupted (SIGINT/SIGTERM).");
-  addPlannerFlags(args, "3");
+  addPlannerFlags(args, "3", {"text", "json", "svg"});
   // A cap, not "all": a long horizon with unknown junctions has 2^H plans, and plan must not hang.
   args.option("-n", "N", "compute at most N answer sets (0 = all)", "1000").alias("--models");
   args.option("--instruction", "TEXT",
@@ -212,6 +215,10 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
   auto exclusive = [&]() -> std::optional<int> {
     if (args.has("--instruction") && args.has("--constraints"))
       return args.usageError(context.err, "--constraints and --instruction exclude each other; give one of them");
+    if (args.value("--format") == "svg" && (args.has("--explain") || args.has("--emit-program")))
+      return args.usageError(context.err, std::string("--format svg draws plans; it cannot show ") +
+                                              (args.has("--explain") ? "--explain" : "--emit-program") +
+                                              "; use --format text or json with it");
     return std::nullopt;
   };
   auto work = startPlannerWork(args, context.err, exit, exclusive);
@@ -282,7 +289,15 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
   OutputSection output;
   session.finish();
   if (!result) return kExitErrors;
-  if (json) {
+  if (args.value("--format") == "svg") {
+    planner::PictureOptions picture;
+    picture.title = "humanav plan: " + std::to_string(result->plans.size()) + " plan" +
+                    (result->plans.size() == 1 ? "" : "s") + (result->exhausted ? "" : " (stopped at the model limit)");
+    picture.traffic = problem->traffic();
+    picture.signs = planner::roadSigns(problem->scenarioFacts());
+    context.out << planner::plansToSvg(result->plans, picture);
+    if (timing) printStats(stats, context.err);
+  } else if (json) {
     nlohmann::ordered_json j = planner::planResultToJson(*result);
     if (timing) j["stats"] = statsToJson(stats);
     context.out << planner::dumpJson(j) << "\n";

@@ -22,5 +22,5 @@ add_custom_command(
   VERBATIM)
 
 humanav_library(humanav_planner
-  SOURCES Plan.cc Problem.cc Planner.cc Verify.cc Drive.cc Explain.cc Describe.cc CompiledKb.cc "${HUMANAV_COMPILED_KB_CC}"
+  SOURCES Plan.cc PlanPicture.cc Svg.cc HtmlReport.cc Problem.cc Planner.cc Verify.cc Drive.cc Explain.cc Describe.cc CompiledKb.cc "${HUMANAV_COMPILED_KB_CC}"
   DEPS humanav_solver humanav_kb humanav_backend humanav_frontend)
