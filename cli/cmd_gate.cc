@@ -9,7 +9,10 @@
 
 #include "cli/InstructionInput.h"
 #include "cli/KbFlags.h"
+#include "cli/OutputFile.h"
+#include "cli/ReportPage.h"
 #include "ir/Sarif.h"
+#include "planner/HtmlReport.h"
 #include "planner/Planner.h"
 #include "planner/Verify.h"
 #include "solver/MinimalConflict.h"
@@ -221,6 +224,9 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
   args.option("--to", "DIALECT", "the target dialect the constraints must parse in")
       .choices({"clingo", "dlv", "dlv2", "core2"});
   args.option("--format", "FORMAT", "report format", "text").choices({"text", "json", "sarif"});
+  args.option("--report", "FILE.html",
+              "also write one self-contained HTML page: the stages, the diagnostics with their source lines, the "
+              "counterexample and the missing plan drawn beside the intended one");
   addKbFlags(args, "builtin");
   addInputFlags(args);
   if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok)
@@ -234,6 +240,9 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
     return kExitUsage;
   };
   if (!args.has("--constraints")) return usage("--constraints is required");
+  if (args.has("--report"))
+    if (auto problem = clobberProblem(args, {"--report"}, {"--constraints", "--scenario", "--kb"}, false))
+      return usage(*problem);
   if (args.has("--expect") && args.has("--instruction"))
     return usage("give the intended maneuvers with --expect or --instruction, not both");
   std::optional<ir::ManeuverSequence> expected;
@@ -265,6 +274,9 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
     session.useSarifOutput(diagnostics_text);
   else
     session.useTextOutput(diagnostics_text);
+  std::ostringstream report_diagnostics;
+  JsonDiagnosticConsumer report_consumer(report_diagnostics);
+  if (args.has("--report")) session.diagnostics().addConsumer(&report_consumer);
   // Ends a run that stopped with a usage error (`message`) or an I/O error (no message: the
   // diagnostics say it) after the session started: the SARIF log (with the diagnostics so far) to
   // standard output; for the other formats the I/O error's diagnostics to standard error.
@@ -371,6 +383,20 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
   }
   bool passed = std::all_of(stages.begin(), stages.end(), [](const Stage& s) { return s.passed; });
   session.finish();
+  if (args.has("--report")) {
+    planner::ReportInput report;
+    report.title = "humanav gate";
+    report.command = commandLine("gate", argv);
+    report.passed = passed;
+    report.stages = stagesJson(stages);
+    Json diagnostics = Json::parse(report_diagnostics.str(), nullptr, false);
+    if (!diagnostics.is_discarded() && diagnostics.contains("diagnostics"))
+      report.diagnostics = diagnostics["diagnostics"];
+    report.source_line = sourceLines(session.sources());
+    report.expected = expected;
+    if (setup && !setup->problems.empty()) report.picture.traffic = setup->problems.front().traffic();
+    if (!writeReportPage("gate", args.value("--report"), planner::reportToHtml(report), context.err)) return kExitUsage;
+  }
 
   if (format == "text") {
     context.out << diagnostics_text.str();

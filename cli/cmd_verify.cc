@@ -1,10 +1,14 @@
 // `humanav verify`: do the constraints mean the intended maneuver sequence under the knowledge base?
 #ifdef HUMANAV_HAVE_PLANNER
 #include <ostream>
+#include <sstream>
 
 #include "cli/InstructionInput.h"
+#include "cli/OutputFile.h"
 #include "cli/PlannerFlags.h"
+#include "cli/ReportPage.h"
 #include "cli/Supervisor.h"
+#include "planner/HtmlReport.h"
 #include "planner/Verify.h"
 
 namespace humanav::cli {
@@ -26,15 +30,25 @@ int runVerify(const std::vector<std::string>& argv, CommandContext& context) {
   addPlannerFlags(args, "");
   args.option("--expect", "STEPS", "the intended maneuvers, comma-separated");
   args.option("--instruction", "TEXT", "the intended maneuvers as a driving instruction (the built-in compiler)");
+  args.option("--report", "FILE.html",
+              "also write one self-contained HTML page: the verdict, the counterexample and the missing plan drawn "
+              "beside the intended one, the diagnostics with their source lines");
   if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok)
     return args.exitCode(status, context.out);
   if (args.has("--expect") == args.has("--instruction"))
     return args.usageError(context.err, "give the intended maneuvers with --expect or --instruction (one of them)");
   if (!args.has("--constraints")) return args.usageError(context.err, "--constraints is required");
+  if (args.has("--report"))
+    if (auto problem = clobberProblem(args, {"--report"}, {"--constraints", "--scenario", "--kb"}, false))
+      return args.usageError(context.err, *problem);
   auto input = readInputFlags(args, context.err);
   if (!input) return kExitUsage;
   if (!startPlannerWork(args, *input, context.err)) return kExitUsage;
   Session session(context, *input);
+  // The report's diagnostics, beside the ones printed.
+  std::ostringstream report_diagnostics;
+  JsonDiagnosticConsumer report_consumer(report_diagnostics);
+  if (args.has("--report")) session.diagnostics().addConsumer(&report_consumer);
   std::string error;
   std::optional<ir::ManeuverSequence> expected;
   if (args.has("--expect")) {
@@ -76,6 +90,38 @@ int runVerify(const std::vector<std::string>& argv, CommandContext& context) {
   reportIdle();
   OutputSection output;
   session.finish();
+  if (args.has("--report")) {
+    planner::ReportInput report;
+    report.title = "humanav verify";
+    report.command = commandLine("verify", argv);
+    report.passed = result && result->verdict == planner::Verdict::Correct;
+    nlohmann::ordered_json stage;
+    stage["name"] = "meaning";
+    stage["passed"] = report.passed;
+    if (result) {
+      stage["summary"] = result->summary;
+      nlohmann::ordered_json detail = planner::verifyResultToJson(*result);
+      // What the proof ranged over, as far as this command knows it.
+      detail["horizon"] = problem->horizon();
+      detail["traffic"] = problem->traffic() == planner::Traffic::Left ? "left" : "right";
+      detail["knowledge base"] = args.value("--kb");
+      detail["scenarios"] = args.values("--scenario");
+      stage["detail"] = nlohmann::ordered_json::array({detail});
+    } else {
+      stage["summary"] = "the verification could not be completed (see the diagnostics)";
+      stage["detail"] = nullptr;
+    }
+    report.stages.push_back(stage);
+    nlohmann::ordered_json diagnostics = nlohmann::ordered_json::parse(report_diagnostics.str(), nullptr, false);
+    if (!diagnostics.is_discarded() && diagnostics.contains("diagnostics"))
+      report.diagnostics = diagnostics["diagnostics"];
+    report.source_line = sourceLines(session.sources());
+    report.expected = expected;
+    report.picture.traffic = problem->traffic();
+    report.picture.signs = planner::roadSigns(problem->scenarioFacts());
+    if (!writeReportPage("verify", args.value("--report"), planner::reportToHtml(report), context.err))
+      return kExitUsage;
+  }
   if (!result) return kExitErrors;
   if (args.value("--format") == "json") {
     nlohmann::ordered_json j = planner::verifyResultToJson(*result);

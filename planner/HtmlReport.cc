@@ -189,9 +189,18 @@ class HtmlWriter {
             out_ += "<p>note: " + htmlEscape(scalarText(note.value("message", Json("")))) + "</p>\n";
       if (d.contains("fixits") && d["fixits"].is_array())
         for (const auto& fix : d["fixits"])
-          if (fix.is_object())
-            out_ += "<p>fix-it: replace with <code>" + htmlEscape(scalarText(fix.value("replacement", Json("")))) +
-                    "</code></p>\n";
+          if (fix.is_object()) {
+            std::string replacement = scalarText(fix.value("replacement", Json("")));
+            bool insert = fix.value("line", Json()) == fix.value("end_line", Json()) &&
+                          fix.value("column", Json()) == fix.value("end_column", Json());
+            std::string at = scalarText(fix.value("line", Json())) + ":" + scalarText(fix.value("column", Json()));
+            out_ += "<p>fix-it: " +
+                    std::string(insert                ? "insert "
+                                : replacement.empty() ? "delete"
+                                                      : "replace with ") +
+                    (replacement.empty() ? "" : "<code>" + htmlEscape(replacement) + "</code>") + " at " +
+                    htmlEscape(at) + "</p>\n";
+          }
       out_ += "</div>\n";
     }
   }
@@ -233,11 +242,11 @@ class HtmlWriter {
     if (missing) panels.push_back({"missing (intended, excluded by the constraints)", *missing});
     PictureOptions options = input_.picture;
     options.xml_declaration = false;
-    options.title = "verdict " + scalarText(entry["verdict"]) +
+    options.title = "verdict: " + scalarText(entry["verdict"]) +
                     (entry.contains("scenario") && entry["scenario"].is_string()
-                         ? " in scenario " + entry["scenario"].get<std::string>()
-                         : std::string()) +
-                    " #" + std::to_string(++pictures_);
+                         ? " (scenario " + entry["scenario"].get<std::string>() + ")"
+                         : std::string());
+    options.id = "hv" + std::to_string(++pictures_);
     out_ += "<div class=\"picture\">\n" + plansToSvg(panels, options) + "</div>\n";
   }
 

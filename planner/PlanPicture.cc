@@ -394,7 +394,7 @@ std::string plansToSvg(const std::vector<PlanPanel>& panels, const PictureOption
   const double height = kLegendHeight + static_cast<double>(rows) * (kPanelHeight + 10) + 10;
   SvgWriter svg(width, height, options.title, options.xml_declaration);
   // One id per drawing, so that several drawings can stand in one HTML page.
-  const std::string arrow = "hv-arrow-" + std::to_string(std::hash<std::string>{}(options.title) % 100000);
+  const std::string arrow = options.id + "-arrow";
   svg.open("defs");
   svg.open("marker", {{"id", arrow},
                       {"viewBox", "0 0 10 10"},

@@ -34,6 +34,7 @@ struct PictureOptions {
   Traffic traffic = Traffic::Right;
   std::vector<RoadSign> signs;
   bool xml_declaration = true;  // false: an <svg> element to stand inside HTML
+  std::string id = "hv";        // prefix of the ids in the drawing: distinct for drawings in one page
   int max_columns = 0;          // panels side by side at most (0: as many as fit 1130 px)
 };
 
