@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <ostream>
 #include <string_view>
 
@@ -82,8 +83,11 @@ void listPasses(std::ostream& out) {
   }
 }
 
-CheckRun runChecks(Session& session, const CheckFlags& flags, const std::vector<std::string>& paths,
-                   bool keep_program) {
+namespace {
+// `inputs` gives the buffer of input i (nullopt: it could not be read, already reported).
+CheckRun runChecksOn(Session& session, const CheckFlags& flags, std::size_t count,
+                     const std::function<std::optional<FileId>(std::size_t)>& inputs, bool keep_program,
+                     bool solver_checks) {
   CheckRun run;
   passes::PassManagerOptions options = flags.passes;
   options.diagnostics = &session.options().diagnostics;
@@ -137,8 +141,8 @@ CheckRun runChecks(Session& session, const CheckFlags& flags, const std::vector<
   const bool keep = keep_program || manager->needsProgram();
   const bool check = !manager->empty();
 
-  for (const auto& path : paths) {
-    std::optional<FileId> file = session.read(path);
+  for (std::size_t i = 0; i < count; ++i) {
+    std::optional<FileId> file = inputs(i);
     if (!file) {
       run.io_failed = true;
       continue;
@@ -157,7 +161,7 @@ CheckRun runChecks(Session& session, const CheckFlags& flags, const std::vector<
   // The solver-backed checks: with --kb and a program without errors, the KB problems (one per
   // scenario) holding the whole program (cli/KbFlags.h).
   std::optional<KbSetup> setup;
-  if (keep && run.knowledge && !session.diagnostics().hasErrors() && !run.io_failed) {
+  if (solver_checks && keep && run.knowledge && !session.diagnostics().hasErrors() && !run.io_failed) {
     KbRequest request;
     request.kb = flags.kb;
     request.horizon = horizonOf(flags.horizon, run.program);
@@ -170,6 +174,20 @@ CheckRun runChecks(Session& session, const CheckFlags& flags, const std::vector<
   context.solver = nullptr;
   if (flags.passes.time_passes) run.timings = manager->timings();
   return run;
+}
+}  // namespace
+
+CheckRun runChecks(Session& session, const CheckFlags& flags, const std::vector<std::string>& paths,
+                   bool keep_program) {
+  return runChecksOn(
+      session, flags, paths.size(), [&](std::size_t i) { return session.read(paths[i]); }, keep_program, true);
+}
+
+CheckRun runChecksOnBuffers(Session& session, const CheckFlags& flags, const std::vector<FileId>& files,
+                            bool keep_program, bool solver_checks) {
+  return runChecksOn(
+      session, flags, files.size(), [&](std::size_t i) { return std::optional<FileId>(files[i]); }, keep_program,
+      solver_checks);
 }
 
 void printTimings(const std::vector<passes::PassTiming>& timings, std::ostream& err) {

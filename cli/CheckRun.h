@@ -48,6 +48,11 @@ struct CheckRun {
 // check needs the whole program or `keep_program` is set), and leaves the diagnostics in `session`.
 CheckRun runChecks(Session& session, const CheckFlags& flags, const std::vector<std::string>& paths,
                    bool keep_program = false);
+// The same over buffers already in the session's sources (the language server's open documents).
+// Without `solver_checks` the checks that need the solver (a grounding of the KB with the program)
+// are left out: the static checks alone, what an editor shows while the user types.
+CheckRun runChecksOnBuffers(Session& session, const CheckFlags& flags, const std::vector<FileId>& files,
+                            bool keep_program, bool solver_checks);
 // The --time-passes table (like clang's -ftime-report), to standard error.
 void printTimings(const std::vector<passes::PassTiming>& timings, std::ostream& err);
 

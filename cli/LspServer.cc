@@ -1,0 +1,673 @@
+#include "cli/LspServer.h"
+
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "cli/CheckRun.h"
+#include "cli/JsonRpc.h"
+#include "cli/Session.h"
+#include "ir/Ir.h"
+#include "ir/JsonDepth.h"
+#include "kb/Schema.h"
+
+namespace humanav::cli {
+
+namespace {
+
+using Json = nlohmann::json;
+
+// A request whose params are not what the method needs: answered with InvalidParams.
+struct ParamsError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+const Json& member(const Json& object, const char* name) {
+  if (!object.is_object() || !object.contains(name)) throw ParamsError(std::string("missing '") + name + "'");
+  return object[name];
+}
+std::string stringMember(const Json& object, const char* name) {
+  const Json& value = member(object, name);
+  if (!value.is_string()) throw ParamsError(std::string("'") + name + "' is not a string");
+  return value.get<std::string>();
+}
+std::int64_t intMember(const Json& object, const char* name) {
+  const Json& value = member(object, name);
+  if (!value.is_number_integer()) throw ParamsError(std::string("'") + name + "' is not an integer");
+  return value.get<std::int64_t>();
+}
+
+// Line starts of a text, and conversions between byte offsets and LSP positions (UTF-16 units).
+class LineIndex {
+ public:
+  explicit LineIndex(const std::string& text) : text_(text) {
+    starts_.push_back(0);
+    for (std::size_t i = 0; i < text.size(); ++i)
+      if (text[i] == '\n') starts_.push_back(i + 1);
+  }
+  Json position(std::size_t offset) const {
+    offset = std::min(offset, text_.size());
+    std::size_t line =
+        static_cast<std::size_t>(std::upper_bound(starts_.begin(), starts_.end(), offset) - starts_.begin()) - 1;
+    std::size_t units = 0;
+    for (std::size_t i = starts_[line]; i < offset;) {
+      auto byte = static_cast<unsigned char>(text_[i]);
+      std::size_t length = byte < 0x80 ? 1 : byte >> 5 == 6 ? 2 : byte >> 4 == 14 ? 3 : byte >> 3 == 30 ? 4 : 1;
+      units += length == 4 ? 2 : 1;
+      i += length;
+    }
+    return {{"line", line}, {"character", units}};
+  }
+  Json range(std::size_t begin, std::size_t end) const { return {{"start", position(begin)}, {"end", position(end)}}; }
+  // The byte offset of an LSP position (clamped to its line).
+  std::size_t offset(const Json& position) const {
+    std::int64_t line = intMember(position, "line"), character = intMember(position, "character");
+    if (line < 0 || character < 0) throw ParamsError("a negative position");
+    if (static_cast<std::size_t>(line) >= starts_.size()) return text_.size();
+    std::size_t at = starts_[static_cast<std::size_t>(line)];
+    std::size_t end = static_cast<std::size_t>(line) + 1 < starts_.size()
+                          ? starts_[static_cast<std::size_t>(line) + 1] - 1
+                          : text_.size();
+    std::int64_t units = 0;
+    while (at < end && units < character) {
+      auto byte = static_cast<unsigned char>(text_[at]);
+      std::size_t length = byte < 0x80 ? 1 : byte >> 5 == 6 ? 2 : byte >> 4 == 14 ? 3 : byte >> 3 == 30 ? 4 : 1;
+      units += length == 4 ? 2 : 1;
+      at += length;
+    }
+    return std::min(at, end);
+  }
+
+ private:
+  const std::string& text_;
+  std::vector<std::size_t> starts_;
+};
+
+struct AtomUse {
+  std::string name;
+  std::size_t arity = 0;
+  std::size_t begin = 0, end = 0;  // byte offsets in the document
+  bool in_head = false;
+};
+
+struct StatementInfo {
+  std::size_t begin = 0, end = 0;
+  std::string name;
+  int kind = 12;  // LSP SymbolKind
+  std::string detail;
+};
+
+struct FixEdit {
+  std::size_t begin = 0, end = 0;
+  std::string replacement;
+};
+
+struct CheckedDiagnostic {
+  Json lsp;  // the Diagnostic object as published
+  std::string id;
+  std::string message;
+  std::size_t begin = 0, end = 0;
+  std::vector<FixEdit> fixes;
+};
+
+struct Document {
+  std::string uri;
+  std::string name;  // the file path the URI names (decides .md replies)
+  std::string text;
+  std::int64_t version = 0;
+  bool dirty = true;  // changed since its diagnostics were published
+  std::vector<CheckedDiagnostic> diagnostics;
+  std::vector<AtomUse> atoms;
+  std::vector<StatementInfo> statements;
+};
+
+std::string uriToPath(const std::string& uri) {
+  std::string path = uri.starts_with("file://") ? uri.substr(7) : uri;
+  std::string decoded;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    auto hex = [](char c) {
+      return c >= '0' && c <= '9'   ? c - '0'
+             : c >= 'a' && c <= 'f' ? c - 'a' + 10
+             : c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                    : -1;
+    };
+    if (path[i] == '%' && i + 2 < path.size() && hex(path[i + 1]) >= 0 && hex(path[i + 2]) >= 0) {
+      decoded += static_cast<char>(hex(path[i + 1]) * 16 + hex(path[i + 2]));
+      i += 2;
+    } else {
+      decoded += path[i];
+    }
+  }
+  return decoded;
+}
+
+std::string pathToUri(const std::string& path) {
+  std::string uri = "file://";
+  for (char c : path) {
+    auto byte = static_cast<unsigned char>(c);
+    if (std::isalnum(byte) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') {
+      uri += c;
+    } else {
+      static constexpr char kHex[] = "0123456789ABCDEF";
+      uri += '%';
+      uri += kHex[byte >> 4];
+      uri += kHex[byte & 15];
+    }
+  }
+  return uri;
+}
+
+int lspSeverity(Severity severity) {
+  switch (severity) {
+    case Severity::Error:
+    case Severity::Fatal: return 1;
+    case Severity::Warning: return 2;
+    default: return 3;
+  }
+}
+
+std::string oneLine(std::string_view text, std::size_t limit) {
+  std::string line;
+  bool space = false;
+  for (char c : text) {
+    if (c == '\n' || c == '\r' || c == '\t' || c == ' ') {
+      space = !line.empty();
+      continue;
+    }
+    if (space) line += ' ';
+    space = false;
+    line += c;
+    if (line.size() >= limit) {
+      line += "...";
+      break;
+    }
+  }
+  return line;
+}
+
+class Server {
+ public:
+  Server(int in_fd, int out_fd, std::ostream& log, const LspServerOptions& options)
+      : reader_(in_fd, options.max_message_bytes), writer_(out_fd), log_(log), options_(options) {}
+
+  int run() {
+    for (;;) {
+      // Debounce: check only when no message waits, so a burst of changes is checked once.
+      if (!reader_.pending(0)) checkDirty();
+      std::string body, error;
+      ReadStatus status = reader_.read(body, error);
+      if (status == ReadStatus::End) {
+        log_ << "humanav lsp: the client closed the connection" << (shutdown_ ? "" : " without shutdown") << "\n";
+        return shutdown_ ? 0 : 1;
+      }
+      if (status != ReadStatus::Message) {
+        log_ << "humanav lsp: " << error << "; the session ends\n";
+        return 1;
+      }
+      if (ir::jsonDepth(body) > ir::kMaxJsonDepth) {
+        // LSP messages are a few levels deep; refusing early keeps every walk over them shallow.
+        respondError(Json(nullptr), kInvalidRequest,
+                     "the message nests deeper than " + std::to_string(ir::kMaxJsonDepth) + " levels");
+        continue;
+      }
+      Json message = Json::parse(body, nullptr, /*allow_exceptions=*/false);
+      if (message.is_discarded()) {
+        respondError(Json(nullptr), kParseError, "the message is not valid JSON");
+        continue;
+      }
+      if (auto code = dispatch(message)) return *code;
+      if (writer_.failed()) {
+        log_ << "humanav lsp: the client does not read its input any more; the session ends\n";
+        return 1;
+      }
+    }
+  }
+
+ private:
+  // The exit status when the session ends with this message.
+  std::optional<int> dispatch(const Json& message) {
+    if (!message.is_object()) {
+      respondError(Json(nullptr), kInvalidRequest, "a message is a JSON object");
+      return std::nullopt;
+    }
+    Json id = message.contains("id") ? message["id"] : Json();
+    bool request = message.contains("id");
+    if (request && !id.is_string() && !id.is_number_integer()) {
+      respondError(Json(nullptr), kInvalidRequest, "the id is neither a number nor a string");
+      return std::nullopt;
+    }
+    if (!message.contains("method")) {
+      if (!request) respondError(Json(nullptr), kInvalidRequest, "a message without method nor id");
+      return std::nullopt;  // a response to a request of ours: the server sends none
+    }
+    if (!message["method"].is_string()) {
+      if (request) respondError(id, kInvalidRequest, "the method is not a string");
+      return std::nullopt;
+    }
+    std::string method = message["method"].get<std::string>();
+    const Json params = message.contains("params") ? message["params"] : Json::object();
+    if (method == "exit") return shutdown_ ? 0 : 1;
+    if (!initialized_ && method != "initialize") {
+      if (request) respondError(id, kServerNotInitialized, "'" + method + "' before 'initialize'");
+      return std::nullopt;
+    }
+    if (shutdown_ && request) {
+      respondError(id, kInvalidRequest, "'" + method + "' after 'shutdown'");
+      return std::nullopt;
+    }
+    try {
+      if (request) {
+        std::optional<Json> result = handleRequest(method, params);
+        if (result)
+          writer_.write({{"jsonrpc", "2.0"}, {"id", id}, {"result", *result}});
+        else
+          respondError(id, kMethodNotFound, "the server has no method '" + method + "'");
+      } else {
+        handleNotification(method, params);
+      }
+    } catch (const ParamsError& e) {
+      if (request)
+        respondError(id, kInvalidParams, std::string("invalid params of '") + method + "': " + e.what());
+      else
+        log_ << "humanav lsp: invalid params of '" << method << "': " << e.what() << "\n";
+    } catch (const std::exception& e) {
+      // A JSON type error on params, or an allocation that failed: the session goes on.
+      if (request)
+        respondError(id, kInvalidParams, std::string("'") + method + "' failed: " + e.what());
+      else
+        log_ << "humanav lsp: '" << method << "' failed: " << e.what() << "\n";
+    }
+    return std::nullopt;
+  }
+
+  void respondError(const Json& id, int code, const std::string& text) {
+    writer_.write({{"jsonrpc", "2.0"}, {"id", id}, {"error", {{"code", code}, {"message", text}}}});
+  }
+
+  std::optional<Json> handleRequest(const std::string& method, const Json& params) {
+    if (method == "initialize") return initialize(params);
+    if (method == "shutdown") {
+      shutdown_ = true;
+      return Json(nullptr);
+    }
+    if (method == "textDocument/hover") return hover(params);
+    if (method == "textDocument/definition") return definition(params);
+    if (method == "textDocument/documentSymbol") return documentSymbols(params);
+    if (method == "textDocument/codeAction") return codeActions(params);
+    return std::nullopt;
+  }
+
+  void handleNotification(const std::string& method, const Json& params) {
+    if (method == "textDocument/didOpen") {
+      const Json& item = member(params, "textDocument");
+      Document& doc = documents_[stringMember(item, "uri")];
+      doc.uri = stringMember(item, "uri");
+      doc.name = uriToPath(doc.uri);
+      doc.text = stringMember(item, "text");
+      doc.version =
+          item.contains("version") && item["version"].is_number_integer() ? item["version"].get<std::int64_t>() : 0;
+      doc.dirty = true;
+    } else if (method == "textDocument/didChange") {
+      Document& doc = document(params);
+      const Json& changes = member(params, "contentChanges");
+      if (!changes.is_array()) throw ParamsError("'contentChanges' is not an array");
+      for (const auto& change : changes) {
+        if (change.contains("range")) {
+          // Incremental, though the server asked for full sync: applied all the same.
+          LineIndex index(doc.text);
+          std::size_t begin = index.offset(member(change["range"], "start"));
+          std::size_t end = std::max(begin, index.offset(member(change["range"], "end")));
+          doc.text.replace(begin, end - begin, stringMember(change, "text"));
+        } else {
+          doc.text = stringMember(change, "text");
+        }
+      }
+      const Json& item = member(params, "textDocument");
+      if (item.contains("version") && item["version"].is_number_integer())
+        doc.version = item["version"].get<std::int64_t>();
+      doc.dirty = true;
+    } else if (method == "textDocument/didClose") {
+      std::string uri = stringMember(member(params, "textDocument"), "uri");
+      if (documents_.erase(uri)) publish(uri, Json::array(), std::nullopt);
+    } else if (method == "workspace/didChangeConfiguration") {
+      if (params.contains("settings") && params["settings"].is_object()) {
+        const Json& settings = params["settings"];
+        configure(settings.contains("humanav") ? settings["humanav"] : settings);
+        for (auto& [uri, doc] : documents_) doc.dirty = true;
+      }
+    }
+    // Every other notification ($/cancelRequest, initialized, $/setTrace, ...) needs nothing.
+  }
+
+  Json initialize(const Json& params) {
+    if (initialized_) throw ParamsError("'initialize' was sent twice");
+    initialized_ = true;
+    if (params.is_object() && params.contains("initializationOptions")) configure(params["initializationOptions"]);
+    Json capabilities = {
+        {"textDocumentSync", {{"openClose", true}, {"change", 1}}},
+        {"hoverProvider", true},
+        {"definitionProvider", true},
+        {"documentSymbolProvider", true},
+        {"codeActionProvider", {{"codeActionKinds", Json::array({"quickfix"})}}},
+    };
+    return {{"capabilities", capabilities}, {"serverInfo", {{"name", "humanav"}, {"version", HUMANAV_VERSION}}}};
+  }
+
+  // dialect, kb ("auto", "none", "builtin" or a file), horizon, solverChecks.
+  void configure(const Json& settings) {
+    if (!settings.is_object()) return;
+    if (settings.contains("dialect") && settings["dialect"].is_string()) {
+      auto dialect = parseDialect(settings["dialect"].get<std::string>());
+      if (!dialect) throw ParamsError("unknown dialect '" + settings["dialect"].get<std::string>() + "'");
+      dialect_ = *dialect;
+    }
+    if (settings.contains("kb") && settings["kb"].is_string()) kb_ = settings["kb"].get<std::string>();
+    if (settings.contains("horizon") && settings["horizon"].is_number_integer()) {
+      auto horizon = settings["horizon"].get<std::int64_t>();
+      if (horizon < 0 || horizon > 10000) throw ParamsError("horizon must be a number of junctions from 1 to 10000");
+      horizon_ = static_cast<int>(horizon);
+    }
+    if (settings.contains("solverChecks") && settings["solverChecks"].is_boolean())
+      solver_checks_ = settings["solverChecks"].get<bool>();
+  }
+
+  Document& document(const Json& params) {
+    std::string uri = stringMember(member(params, "textDocument"), "uri");
+    auto it = documents_.find(uri);
+    if (it == documents_.end()) throw ParamsError("the document '" + uri + "' is not open");
+    return it->second;
+  }
+
+  void checkDirty() {
+    for (auto& [uri, doc] : documents_) {
+      if (!doc.dirty) continue;
+      if (reader_.pending(0)) return;  // a newer message first
+      bool solver = check(doc, false);
+      doc.dirty = false;
+      publishDocument(doc);
+      if (solver && !reader_.pending(0)) {
+        check(doc, true);
+        publishDocument(doc);
+      }
+    }
+  }
+
+  void publishDocument(const Document& doc) {
+    Json list = Json::array();
+    for (const auto& d : doc.diagnostics) list.push_back(d.lsp);
+    publish(doc.uri, list, doc.version);
+  }
+
+  void publish(const std::string& uri, const Json& diagnostics, std::optional<std::int64_t> version) {
+    Json params = {{"uri", uri}, {"diagnostics", diagnostics}};
+    if (version) params["version"] = *version;
+    writer_.write({{"jsonrpc", "2.0"}, {"method", "textDocument/publishDiagnostics"}, {"params", params}});
+  }
+
+  // Runs the checks on `doc`; true when the solver-backed checks would add to them.
+  bool check(Document& doc, bool with_solver) {
+    doc.diagnostics.clear();
+    doc.atoms.clear();
+    doc.statements.clear();
+    LineIndex index(doc.text);
+    if (doc.text.size() > options_.max_document_bytes) {
+      CheckedDiagnostic d;
+      d.id = "limit-exceeded";
+      d.message = "the document is " + std::to_string(doc.text.size()) + " bytes; the editor's checks stop at " +
+                  std::to_string(options_.max_document_bytes) + " bytes: run 'humanav check' on the file";
+      d.lsp = {
+          {"range", index.range(0, 0)}, {"severity", 2}, {"code", d.id}, {"source", "humanav"}, {"message", d.message}};
+      doc.diagnostics.push_back(std::move(d));
+      return false;
+    }
+    std::string kb = kb_ == "none" ? "" : kb_;
+    if (kb == "auto") kb = readsKnowledgeBase(doc) ? "builtin" : "";
+    std::istringstream in;
+    std::ostringstream out, err;
+    CommandContext context{in, out, err};
+    InputOptions input;
+    input.parse.dialect = dialect_;
+    Session session(context, input);
+    session.useTextOutput(out);
+    CollectingDiagnosticConsumer collected;
+    session.diagnostics().addConsumer(&collected);
+    FileId file = session.sources().addBuffer(doc.name, doc.text);
+    CheckFlags flags;
+    flags.kb = kb;
+    flags.horizon = horizon_;
+    CheckRun run = runChecksOnBuffers(session, flags, {file}, /*keep_program=*/true, with_solver);
+    session.finish();
+    const SourceManager& sources = session.sources();
+    auto inDocument = [&](const SourceRange& range, std::size_t& begin, std::size_t& end) {
+      if (!range.valid()) return false;
+      SourceRange spelled = sources.spelling(range);
+      if (spelled.file != file) return false;
+      begin = spelled.begin;
+      end = std::max(spelled.begin, spelled.end);
+      return true;
+    };
+    for (const Diagnostic& diagnostic : collected.diagnostics) {
+      if (diagnostic.severity == Severity::Ignored) continue;
+      CheckedDiagnostic d;
+      d.id = std::string(diagInfo(diagnostic.diag).id);
+      d.message = diagnostic.message;
+      if (!inDocument(diagnostic.range, d.begin, d.end)) {
+        PresumedLocation where = sources.presumedBegin(diagnostic.range);
+        if (where.valid()) d.message += " (at " + std::string(where.file) + ":" + std::to_string(where.line) + ")";
+      }
+      d.lsp = {{"range", index.range(d.begin, d.end)},
+               {"severity", lspSeverity(diagnostic.severity)},
+               {"code", d.id},
+               {"source", "humanav"},
+               {"message", d.message}};
+      if (!options_.docs_root.empty())
+        d.lsp["codeDescription"] = {{"href", pathToUri(options_.docs_root + "/" + d.id + ".md")}};
+      Json related = Json::array();
+      for (const DiagNote& note : diagnostic.notes) {
+        std::size_t begin = d.begin, end = d.end;
+        inDocument(note.range, begin, end);
+        related.push_back(
+            {{"location", {{"uri", doc.uri}, {"range", index.range(begin, end)}}}, {"message", note.message}});
+      }
+      if (!related.empty()) d.lsp["relatedInformation"] = related;
+      for (const FixIt& fix : diagnostic.fixits) {
+        FixEdit edit;
+        if (inDocument(fix.range, edit.begin, edit.end)) {
+          edit.replacement = fix.replacement;
+          d.fixes.push_back(std::move(edit));
+        }
+      }
+      doc.diagnostics.push_back(std::move(d));
+    }
+    for (const ir::Statement& statement : run.program.statements) {
+      StatementInfo info;
+      if (!inDocument(statement.range, info.begin, info.end)) continue;
+      info.name = oneLine(std::string_view(doc.text).substr(info.begin, info.end - info.begin), 80);
+      info.detail = std::string(ir::statementKindName(statement.kind));
+      if (statement.kind == ir::StatementKind::Rule) {
+        const auto& rule = statement.as<ir::Rule>();
+        info.kind = rule.isFact() ? 14 : rule.head.kind == ir::HeadKind::None ? 24 : 12;  // Constant, Event, Function
+        info.detail = rule.isFact() ? "fact" : rule.head.kind == ir::HeadKind::None ? "constraint" : "rule";
+      } else if (statement.kind == ir::StatementKind::WeakConstraint) {
+        info.kind = 24;
+      } else {
+        info.kind = 20;  // Key: a directive
+      }
+      doc.statements.push_back(std::move(info));
+      ir::forEachAtom(statement, [&](const ir::Atom& atom, bool in_head, bool) {
+        AtomUse use;
+        if (!inDocument(atom.range, use.begin, use.end)) return;
+        use.name = std::string(atom.predicate.str());
+        use.arity = atom.arity();
+        use.in_head = in_head;
+        doc.atoms.push_back(std::move(use));
+      });
+    }
+    return with_solver ? false : solver_checks_ && !kb.empty() && !session.diagnostics().hasErrors();
+  }
+
+  // Whether the document names a predicate of the built-in knowledge base (a cheap scan of names).
+  static bool readsKnowledgeBase(const Document& doc) {
+    const kb::Schema& schema = kb::Schema::builtin();
+    const std::string& text = doc.text;
+    for (std::size_t i = 0; i < text.size();) {
+      if (!(std::islower(static_cast<unsigned char>(text[i])))) {
+        ++i;
+        continue;
+      }
+      std::size_t start = i;
+      while (i < text.size() && (std::isalnum(static_cast<unsigned char>(text[i])) || text[i] == '_')) ++i;
+      if (start > 0 && (std::isalnum(static_cast<unsigned char>(text[start - 1])) || text[start - 1] == '_')) continue;
+      if (i < text.size() && text[i] == '(' &&
+          !schema.lookupName(std::string_view(text).substr(start, i - start)).empty())
+        return true;
+    }
+    return false;
+  }
+
+  const AtomUse* atomAt(const Document& doc, std::size_t offset) {
+    for (const auto& atom : doc.atoms)
+      if (offset >= atom.begin && offset < std::max(atom.end, atom.begin + atom.name.size())) return &atom;
+    return nullptr;
+  }
+
+  std::string wordAt(const Document& doc, std::size_t offset) {
+    auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; };
+    std::size_t begin = offset, end = offset;
+    while (begin > 0 && word(doc.text[begin - 1])) --begin;
+    while (end < doc.text.size() && word(doc.text[end])) ++end;
+    return doc.text.substr(begin, end - begin);
+  }
+
+  std::string pageOf(const std::string& id) {
+    if (options_.docs_root.empty()) return "docs/diagnostics/" + id + ".md";
+    return "[docs/diagnostics/" + id + ".md](" + pathToUri(options_.docs_root + "/" + id + ".md") + ")";
+  }
+
+  Json hover(const Json& params) {
+    Document& doc = document(params);
+    LineIndex index(doc.text);
+    std::size_t offset = index.offset(member(params, "position"));
+    std::vector<std::string> parts;
+    if (const AtomUse* atom = atomAt(doc, offset)) {
+      const kb::Schema& schema = kb::Schema::builtin();
+      const ir::PredicateSignature* signature = schema.lookup(atom->name, atom->arity);
+      if (signature) {
+        std::string text = "```\n" + signature->typed() + "\n```\n" +
+                           std::string(ir::predicateRoleName(signature->role)) +
+                           " predicate of the knowledge base: " + signature->doc;
+        for (std::size_t i = 0; i < signature->arguments.size(); ++i)
+          text += "\n- argument " + std::to_string(i + 1) + ": " + std::string(ir::sortName(signature->arguments[i])) +
+                  " (" + std::string(ir::sortDescription(signature->arguments[i])) + ")";
+        parts.push_back(text);
+      } else {
+        std::string text = "`" + atom->name + "/" + std::to_string(atom->arity) + "`";
+        auto others = schema.lookupName(atom->name);
+        if (!others.empty()) text += ": the knowledge base has " + others.front()->display() + ", not this arity";
+        std::vector<std::size_t> lines;
+        for (const auto& use : doc.atoms)
+          if (use.in_head && use.name == atom->name && use.arity == atom->arity)
+            lines.push_back(static_cast<std::size_t>(index.position(use.begin)["line"].get<std::size_t>()) + 1);
+        if (lines.empty()) {
+          text += others.empty() ? ": no rule of this file defines it" : "";
+        } else {
+          text += ": defined on line";
+          text += lines.size() > 1 ? "s" : "";
+          for (std::size_t i = 0; i < lines.size() && i < 10; ++i) text += (i ? ", " : " ") + std::to_string(lines[i]);
+        }
+        parts.push_back(text);
+      }
+    }
+    std::string word = wordAt(doc, offset);
+    if (const DiagInfo* info = findDiagnostic(word))
+      parts.push_back("`" + std::string(info->id) + "` (" + std::string(severityName(info->default_severity)) +
+                      "): " + std::string(info->summary) + ". " + pageOf(std::string(info->id)));
+    for (const auto& d : doc.diagnostics)
+      if (offset >= d.begin && offset <= std::max(d.end, d.begin + 1))
+        parts.push_back("[" + d.id + "] " + d.message + " — " + pageOf(d.id));
+    if (parts.empty()) return Json(nullptr);
+    std::string value;
+    for (const auto& part : parts) value += (value.empty() ? "" : "\n\n---\n\n") + part;
+    return {{"contents", {{"kind", "markdown"}, {"value", value}}}};
+  }
+
+  Json definition(const Json& params) {
+    Document& doc = document(params);
+    LineIndex index(doc.text);
+    const AtomUse* atom = atomAt(doc, index.offset(member(params, "position")));
+    if (!atom) return Json(nullptr);
+    Json locations = Json::array();
+    for (const auto& use : doc.atoms)
+      if (use.in_head && use.name == atom->name && use.arity == atom->arity)
+        locations.push_back({{"uri", doc.uri}, {"range", index.range(use.begin, use.end)}});
+    return locations.empty() ? Json(nullptr) : locations;
+  }
+
+  Json documentSymbols(const Json& params) {
+    Document& doc = document(params);
+    LineIndex index(doc.text);
+    Json symbols = Json::array();
+    for (const auto& s : doc.statements) {
+      Json range = index.range(s.begin, s.end);
+      symbols.push_back({{"name", s.name.empty() ? s.detail : s.name},
+                         {"detail", s.detail},
+                         {"kind", s.kind},
+                         {"range", range},
+                         {"selectionRange", range}});
+    }
+    return symbols;
+  }
+
+  Json codeActions(const Json& params) {
+    Document& doc = document(params);
+    LineIndex index(doc.text);
+    const Json& range = member(params, "range");
+    std::size_t begin = index.offset(member(range, "start")), end = index.offset(member(range, "end"));
+    Json actions = Json::array();
+    for (const auto& d : doc.diagnostics) {
+      if (d.fixes.empty() || d.end < begin || d.begin > end) continue;
+      Json edits = Json::array();
+      std::string title;
+      for (const auto& fix : d.fixes) {
+        edits.push_back({{"range", index.range(fix.begin, fix.end)}, {"newText", fix.replacement}});
+        std::string old = doc.text.substr(fix.begin, fix.end - fix.begin);
+        std::string what = fix.begin == fix.end ? "insert '" + fix.replacement + "'"
+                           : fix.replacement.empty()
+                               ? "delete '" + oneLine(old, 40) + "'"
+                               : "replace '" + oneLine(old, 40) + "' with '" + oneLine(fix.replacement, 40) + "'";
+        title += (title.empty() ? "" : ", ") + what;
+      }
+      actions.push_back({{"title", title + " [" + d.id + "]"},
+                         {"kind", "quickfix"},
+                         {"diagnostics", Json::array({d.lsp})},
+                         {"isPreferred", true},
+                         {"edit", {{"changes", {{doc.uri, edits}}}}}});
+    }
+    return actions;
+  }
+
+  MessageReader reader_;
+  MessageWriter writer_;
+  std::ostream& log_;
+  LspServerOptions options_;
+  bool initialized_ = false;
+  bool shutdown_ = false;
+  Dialect dialect_ = Dialect::Auto;
+  std::string kb_ = "auto";
+  int horizon_ = 0;
+  bool solver_checks_ = true;
+  std::map<std::string, Document> documents_;
+};
+
+}  // namespace
+
+int serveLanguageClient(int in_fd, int out_fd, std::ostream& log, const LspServerOptions& options) {
+  Server server(in_fd, out_fd, log, options);
+  return server.run();
+}
+
+}  // namespace humanav::cli
