@@ -125,12 +125,13 @@ class HtmlWriter {
         "pre{background:#f5f5f5;padding:.4em;overflow-x:auto}code{font-family:monospace}\n"
         ".error{border-left:4px solid #b71c1c;padding-left:.6em}.warning{border-left:4px dashed #8d6e00;"
         "padding-left:.6em}.note{border-left:4px dotted #555;padding-left:.6em}\n"
-        ".picture{overflow-x:auto}\n"
+        ".picture svg{max-width:100%;height:auto}\n"
         "</style>\n</head>\n<body>\n";
     out_ += "<h1>" + htmlEscape(input_.title) + ": <span class=\"" + std::string(input_.passed ? "passed" : "failed") +
             "\">" + (input_.passed ? "passed" : "FAILED") + "</span></h1>\n";
     if (!input_.command.empty()) out_ += "<p>command: <code>" + htmlEscape(input_.command) + "</code></p>\n";
     writeStages();
+    writePlans();
     writeDiagnostics();
     for (const auto& stage : input_.stages)
       if (stage.is_object() && stage.contains("detail") && !stage["detail"].is_null()) writeStageDetail(stage);
@@ -205,6 +206,24 @@ class HtmlWriter {
     }
   }
 
+  // The verdicts' plans first: what the car would do, beside what was intended.
+  void writePlans() {
+    std::size_t before = out_.size();
+    out_ += "<h2>What the car would do</h2>\n";
+    std::size_t heading = out_.size();
+    for (const auto& stage : input_.stages) {
+      if (!stage.is_object() || !stage.contains("detail")) continue;
+      const Json& detail = stage["detail"];
+      if (detail.is_array()) {
+        for (const auto& entry : detail)
+          if (entry.is_object() && entry.contains("verdict")) writePictures(entry);
+      } else if (detail.is_object() && detail.contains("verdict")) {
+        writePictures(detail);
+      }
+    }
+    if (out_.size() == heading) out_.resize(before);
+  }
+
   void writeStageDetail(const Json& stage) {
     out_ += "<h2>Stage " + htmlEscape(scalarText(stage.value("name", Json()))) + "</h2>\n";
     const Json& detail = stage["detail"];
@@ -221,7 +240,6 @@ class HtmlWriter {
       writeValue(entry, 0);
       return;
     }
-    if (entry.contains("verdict")) writePictures(entry);
     if (entry.contains("scope")) {
       out_ += "<h3>Scope of the proof</h3>\n";
       writeValue(entry["scope"], 0);

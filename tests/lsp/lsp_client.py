@@ -99,3 +99,29 @@ class Server:
 
     def stderr(self):
         return self.proc.stderr.read().decode(errors="replace")
+
+
+def main():
+    """python3 tests/lsp/lsp_client.py HUMANAV FILE [LINE:COL]: opens FILE in `humanav lsp`, prints
+    the diagnostics it publishes (and the hover at LINE:COL, 1-based) as JSON lines, shuts down."""
+    import sys
+    humanav, path = sys.argv[1], sys.argv[2]
+    server = Server(humanav)
+    server.initialize({"kb": "auto"})
+    uri = "file://" + os.path.abspath(path)
+    server.notify("textDocument/didOpen", {"textDocument": {"uri": uri, "languageId": "asp", "version": 1,
+                                                             "text": open(path, encoding="utf-8", errors="replace").read()}})
+    for diagnostic in server.diagnostics(uri, 1):
+        print(json.dumps({k: diagnostic[k] for k in ("range", "severity", "code", "message") if k in diagnostic}))
+    if len(sys.argv) > 3:
+        line, column = (int(x) for x in sys.argv[3].split(":"))
+        hover = server.request("textDocument/hover", {"textDocument": {"uri": uri},
+                                                      "position": {"line": line - 1, "character": column - 1}})
+        print(json.dumps(hover["result"]))
+    server.request("shutdown")
+    server.notify("exit")
+    sys.exit(server.close())
+
+
+if __name__ == "__main__":
+    main()
