@@ -412,7 +412,8 @@ std::string plansToSvg(const std::vector<PlanPanel>& panels, const PictureOption
   PanelDrawer drawer(svg, options, arrow);
   for (std::size_t i = 0; i < panels.size(); ++i) {
     double left = 10 + static_cast<double>(i % columns) * (panel_width + 10);
-    double top = kLegendHeight + static_cast<double>(i / columns) * (kPanelHeight + 10);
+    const std::size_t row = i / columns;  // a whole number of rows
+    double top = kLegendHeight + static_cast<double>(row) * (kPanelHeight + 10);
     drawer.draw(panels[i], &panels.front(), left, top, panel_width);
   }
   return svg.finish();
