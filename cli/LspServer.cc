@@ -13,7 +13,9 @@
 #include "cli/Session.h"
 #include "ir/Ir.h"
 #include "ir/JsonDepth.h"
+#include "kb/KnowledgeBase.h"
 #include "kb/Schema.h"
+#include "passes/Repair.h"
 
 namespace humanav::cli {
 
@@ -123,6 +125,9 @@ struct Document {
   std::vector<CheckedDiagnostic> diagnostics;
   std::vector<AtomUse> atoms;
   std::vector<StatementInfo> statements;
+  Dialect dialect = Dialect::Auto;                       // what the document was read as
+  std::string kb;                                        // the knowledge base its checks used ("" none)
+  std::optional<std::pair<std::int64_t, Json>> fix_all;  // the "fix all" action of a version, once computed
 };
 
 std::string uriToPath(const std::string& uri) {
@@ -298,6 +303,7 @@ class Server {
     if (method == "textDocument/definition") return definition(params);
     if (method == "textDocument/documentSymbol") return documentSymbols(params);
     if (method == "textDocument/codeAction") return codeActions(params);
+    if (method == "textDocument/completion") return completion(params);
     return std::nullopt;
   }
 
@@ -352,7 +358,8 @@ class Server {
         {"hoverProvider", true},
         {"definitionProvider", true},
         {"documentSymbolProvider", true},
-        {"codeActionProvider", {{"codeActionKinds", Json::array({"quickfix"})}}},
+        {"codeActionProvider", {{"codeActionKinds", Json::array({"quickfix", "source.fixAll"})}}},
+        {"completionProvider", {{"triggerCharacters", Json::array({"#"})}}},
     };
     return {{"capabilities", capabilities}, {"serverInfo", {{"name", "humanav"}, {"version", HUMANAV_VERSION}}}};
   }
@@ -441,6 +448,9 @@ class Server {
     flags.horizon = horizon_;
     CheckRun run = runChecksOnBuffers(session, flags, {file}, /*keep_program=*/true, with_solver);
     session.finish();
+    doc.dialect = run.program.dialect;
+    doc.kb = kb;
+    doc.fix_all.reset();
     const SourceManager& sources = session.sources();
     auto inDocument = [&](const SourceRange& range, std::size_t& begin, std::size_t& end) {
       if (!range.valid()) return false;
@@ -647,7 +657,93 @@ class Server {
                          {"isPreferred", true},
                          {"edit", {{"changes", {{doc.uri, edits}}}}}});
     }
+    if (!actions.empty() || hasFixes(doc)) {
+      Json all = fixAll(doc);
+      if (!all.is_null()) actions.push_back(all);
+    }
     return actions;
+  }
+
+  static bool hasFixes(const Document& doc) {
+    return std::any_of(doc.diagnostics.begin(), doc.diagnostics.end(), [](const auto& d) { return !d.fixes.empty(); });
+  }
+
+  // What `humanav fix` would do to the document (passes/Repair.h, with the document's knowledge
+  // base): the whole text replaced by the repaired program. Computed once per version.
+  Json fixAll(Document& doc) {
+    if (doc.fix_all && doc.fix_all->first == doc.version) return doc.fix_all->second;
+    std::istringstream in;
+    std::ostringstream out, err;
+    CommandContext context{in, out, err};
+    InputOptions input;
+    input.parse.dialect = dialect_;
+    Session session(context, input);
+    session.useTextOutput(out);
+    FileId file = session.sources().addBuffer(doc.name, doc.text);
+    passes::RepairOptions options;
+    options.parse.dialect = dialect_;
+    std::optional<passes::Knowledge> knowledge;
+    if (doc.kb == "builtin") {
+      knowledge = passes::Knowledge::builtin();
+    } else if (!doc.kb.empty()) {
+      auto program = kb::loadHandbook(session.sources(), session.diagnostics(), doc.kb, Dialect::Auto);
+      if (program) knowledge = passes::Knowledge::fromProgram(*program, doc.kb);
+    }
+    options.knowledge = knowledge ? &*knowledge : nullptr;
+    options.horizon = horizon_;
+    passes::RepairResult repaired = passes::repair(file, session.sources(), session.diagnostics(), options);
+    session.finish();
+    Json action(nullptr);
+    if (repaired.failure == passes::RepairResult::Failure::None && !repaired.changes.empty() &&
+        repaired.text != doc.text) {
+      LineIndex index(doc.text);
+      std::string title = "fix all: " + std::to_string(repaired.changes.size()) + " repair" +
+                          (repaired.changes.size() == 1 ? "" : "s") + " (what humanav fix does)";
+      action = {
+          {"title", title},
+          {"kind", "source.fixAll"},
+          {"edit",
+           {{"changes",
+             {{doc.uri, Json::array({{{"range", index.range(0, doc.text.size())}, {"newText", repaired.text}}})}}}}}};
+    }
+    doc.fix_all = std::make_pair(doc.version, action);
+    return action;
+  }
+
+  // Knowledge-base predicates as snippets with their sorts, and the directives of the dialect.
+  Json completion(const Json& params) {
+    Document& doc = document(params);
+    Json items = Json::array();
+    for (const auto& signature : kb::Schema::builtin().signatures()) {
+      if (signature.role == ir::PredicateRole::Internal) continue;
+      std::string name(signature.name.str());
+      std::string snippet = name;
+      if (!signature.arguments.empty()) {
+        snippet += "(";
+        for (std::size_t i = 0; i < signature.arguments.size(); ++i) {
+          std::string sort(ir::sortName(signature.arguments[i]));
+          snippet += (i ? ", " : "") + std::string("${") + std::to_string(i + 1) + ":" + sort + "}";
+        }
+        snippet += ")";
+      }
+      items.push_back({{"label", name},
+                       {"kind", 3},  // Function
+                       {"detail", signature.typed()},
+                       {"documentation", std::string(ir::predicateRoleName(signature.role)) + ": " + signature.doc},
+                       {"insertText", snippet},
+                       {"insertTextFormat", 2}});
+    }
+    static const std::vector<std::string> kClingo = {"#show",    "#const",   "#external",  "#minimize", "#maximize",
+                                                     "#count",   "#sum",     "#min",       "#max",      "#program",
+                                                     "#defined", "#include", "#heuristic", "#project"};
+    static const std::vector<std::string> kDlv = {"#maxint", "#int", "#succ",  "#prec", "#count",   "#sum",
+                                                  "#min",    "#max", "#times", "#mod",  "#absdiff", "#rand"};
+    static const std::vector<std::string> kCore2 = {"#count", "#sum", "#min", "#max", "#show", "#const"};
+    const auto& directives = doc.dialect == Dialect::Dlv ? kDlv : doc.dialect == Dialect::Clingo ? kClingo : kCore2;
+    for (const auto& directive : directives)
+      items.push_back(
+          {{"label", directive}, {"kind", 14}, {"detail", std::string(dialectName(doc.dialect)) + " directive"}});
+    return {{"isIncomplete", false}, {"items", items}};
   }
 
   MessageReader reader_;

@@ -8,6 +8,7 @@ reading). Every read has a timeout: a server that hangs fails the test.
 usage: lsp_test.py HUMANAV ROOT"""
 import json
 import os
+import subprocess
 import sys
 import time
 
@@ -65,7 +66,7 @@ def protocol():
     check(os.path.exists(d["codeDescription"]["href"][len("file://"):]), "the doc page exists")
     check(d["relatedInformation"][0]["message"] == "every fact, rule and directive ends with '.'", d)
     actions = s.request("textDocument/codeAction", {**doc(uri), "range": d["range"], "context": {"diagnostics": [d]}})["result"]
-    check(len(actions) == 1 and actions[0]["kind"] == "quickfix", actions)
+    check([a["kind"] for a in actions] == ["quickfix", "source.fixAll"], actions)
     edit = actions[0]["edit"]["changes"][uri][0]
     check(edit == {"range": {"start": {"line": 4, "character": 17}, "end": {"line": 4, "character": 17}}, "newText": "."}, edit)
     hover = s.request("textDocument/hover", at(uri, 4, 3))["result"]["contents"]["value"]
@@ -116,6 +117,35 @@ def definition_hover_and_prolog_fix():
     s.diagnostics(uri, 9)
     hover = s.request("textDocument/hover", at(uri, 0, 20))["result"]["contents"]["value"]
     check("`unsafe-variable`" in hover and "unsafe-variable.md" in hover, hover)
+    s.request("shutdown")
+    s.notify("exit")
+    check(s.close() == 0, "exit 0")
+
+
+@case
+def completion_and_fix_all():
+    s = Server(HUMANAV)
+    s.initialize()
+    uri = "file:///w/rename-go-straight.md"
+    text = open(os.path.join(ROOT, "tests/golden/repair/rename-go-straight.md")).read()
+    s.notify("textDocument/didOpen", {"textDocument": {"uri": uri, "languageId": "markdown", "version": 1, "text": text}})
+    diags = s.diagnostics(uri, 1)
+    check("undefined-predicate" in [d["code"] for d in diags], diags)
+    actions = s.request("textDocument/codeAction", {**doc(uri), "range": diags[0]["range"], "context": {"diagnostics": []}})["result"]
+    fix_all = [a for a in actions if a["kind"] == "source.fixAll"]
+    check(len(fix_all) == 1, actions)
+    edit = fix_all[0]["edit"]["changes"][uri][0]
+    # What `humanav fix --kb builtin` writes: the code cut out of the reply, go_straight renamed.
+    fixed = subprocess.run([HUMANAV, "fix", "--kb", "builtin", os.path.join(ROOT, "tests/golden/repair/rename-go-straight.md")],
+                           capture_output=True, text=True).stdout
+    check(edit["newText"] == fixed and "cross_straight(1)" in fixed, (edit, fixed))
+    check(edit["range"]["start"] == {"line": 0, "character": 0}, edit)
+    items = s.request("textDocument/completion", at(uri, 8, 0))["result"]["items"]
+    labels = [i["label"] for i in items]
+    check("cross_left" in labels and "#show" in labels, labels)
+    check("turn" not in labels and "opposite" not in labels, "internal predicates are not offered")
+    cross = [i for i in items if i["label"] == "take_exit"][0]
+    check(cross["insertText"] == "take_exit(${1:step}, ${2:exit})" and cross["insertTextFormat"] == 2, cross)
     s.request("shutdown")
     s.notify("exit")
     check(s.close() == 0, "exit 0")
