@@ -23,9 +23,11 @@
 
 #include "cli/Args.h"
 #include "cli/Command.h"
+#include "cli/EvalHtml.h"
 #include "cli/EvalPool.h"
 #include "cli/EvalReport.h"
 #include "cli/OutputFile.h"
+#include "cli/ReportPage.h"
 #include "cli/Supervisor.h"
 #include "cli/TranslateLlm.h"
 #include "ir/InputFile.h"
@@ -82,6 +84,8 @@ int runEval(const std::vector<std::string>& argv, CommandContext& context) {
   args.option("--format", "FORMAT", "md (the paper's tables), csv (one row per reply) or json", "md")
       .choices({"md", "csv", "json"});
   args.option("-o", "OUT", "write the table to OUT (default: standard output)").alias("--output");
+  args.option("--report", "FILE.html",
+              "also write the tables as one self-contained HTML page, each row's plans drawn on demand");
   args.option("--jobs", "N", "worker processes (default: the number of cores)").alias("-j");
   args.option("--from", "DIALECT", "the dialect the replies are read as (recorded replies)", "auto")
       .choices({"auto", "dlv", "dlv2", "clingo", "core2"});
@@ -223,7 +227,7 @@ int runEval(const std::vector<std::string>& argv, CommandContext& context) {
   std::vector<std::string> models = source.models();
   // Before anything is asked or written: -o and --transcript replace neither the suite, a reply, the
   // replayed transcript nor each other.
-  if (auto clobbers = clobberProblem(args, {"-o", "--transcript"}, {"--responses", "--replay"}, true))
+  if (auto clobbers = clobberProblem(args, {"-o", "--transcript", "--report"}, {"--responses", "--replay"}, true))
     return fail(*clobbers);
 
   // --save-responses DIR: one directory per model, named so that it never leaves DIR.
@@ -295,6 +299,12 @@ int runEval(const std::vector<std::string>& argv, CommandContext& context) {
   std::string text = format == "csv"    ? renderEvalCsv(rows)
                      : format == "json" ? renderEvalJson(suite, rows, models, suite_path, origin)
                                         : renderEvalMarkdown(suite, rows, suite_path, origin);
+  if (args.has("--report")) {
+    Json document =
+        format == "json" ? Json::parse(text) : Json::parse(renderEvalJson(suite, rows, models, suite_path, origin));
+    if (auto failed = writeFileAtomically(args.value("--report"), renderEvalHtml(document, commandLine("eval", argv))))
+      return fail("cannot write the report '" + args.value("--report") + "': " + *failed);
+  }
   if (args.has("-o") && args.value("-o") != "-") {
     if (auto failed = writeFileAtomically(args.value("-o"), text)) return fail(*failed);
   } else {

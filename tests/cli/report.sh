@@ -24,7 +24,39 @@ expect_exit 2 "$HUMANAV" gate --constraints "$WORK/in.dl" --expect left,straight
 expect_exit 2 "$HUMANAV" verify --constraints "$WORK/in.dl" --expect left,straight,right --report "$WORK/no/such/dir/r.html"
 expect_contains "$WORK/err" "cannot write the report"
 
+# eval --report: the tables as a page, the plans of a wrong row on demand; never inside --responses.
+expect_exit 0 "$HUMANAV" eval "$ROOT/tests/data/paper-suite.tsv" --responses "$ROOT/tests/data/replies" --report "$WORK/eval.html"
+expect_contains "$WORK/out" "| fixture-good |"   # the markdown tables as without --report
+cp -r "$ROOT/tests/data/replies" "$WORK/replies"
+expect_exit 2 "$HUMANAV" eval "$ROOT/tests/data/paper-suite.tsv" --responses "$WORK/replies" --report "$WORK/replies/fixture-good/r.html"
+[ ! -e "$WORK/replies/fixture-good/r.html" ] || fail "eval --report wrote inside --responses"
+
 if have_python; then
+  python3 - "$WORK/eval.html" <<'PY' || fail "eval report structure"
+import sys
+from html.parser import HTMLParser
+class Page(HTMLParser):
+    def __init__(self):
+        super().__init__(convert_charrefs=True)
+        self.tags, self.classes, self.text = [], [], []
+    def handle_starttag(self, tag, attrs):
+        self.tags.append(tag)
+        self.classes.extend((dict(attrs).get("class") or "").split())
+    def handle_data(self, data):
+        self.text.append(data)
+raw = open(sys.argv[1], encoding="utf-8").read()
+page = Page()
+page.feed(raw)
+text = "".join(page.text)
+assert "script" not in page.tags and "link" not in page.tags and "img" not in page.tags
+assert page.classes.count("eval") == 4 and page.classes.count("summary") == 1
+assert page.classes.count("row") == 12, page.classes.count("row")
+# The one wrong reply of ID1: as written and after the repairs, three panels each.
+assert page.tags.count("details") == 1 and page.tags.count("svg") == 2
+assert "ID1: Turn left at the next junction, then go straight, then turn right." in text
+assert "missing-period" in text and "missing: no reply file" in text
+assert page.classes.count("plan") == 6
+PY
   python3 - "$WORK/verify.html" "$WORK/gate.html" "$WORK/parse.html" "$WORK/correct.html" <<'PY' || fail "report structure"
 import sys
 from html.parser import HTMLParser
