@@ -1,6 +1,14 @@
 #include "cli/LspServer.h"
 
+#include <poll.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
 #include <map>
 #include <optional>
 #include <ostream>
@@ -116,6 +124,24 @@ struct CheckedDiagnostic {
   std::vector<FixEdit> fixes;
 };
 
+Json checkedToJson(const CheckedDiagnostic& d) {
+  Json fixes = Json::array();
+  for (const auto& f : d.fixes) fixes.push_back({f.begin, f.end, f.replacement});
+  return {{"lsp", d.lsp}, {"id", d.id}, {"message", d.message}, {"begin", d.begin}, {"end", d.end}, {"fixes", fixes}};
+}
+
+CheckedDiagnostic checkedFromJson(const Json& j) {
+  CheckedDiagnostic d;
+  d.lsp = j.at("lsp");
+  d.id = j.at("id").get<std::string>();
+  d.message = j.at("message").get<std::string>();
+  d.begin = j.at("begin").get<std::size_t>();
+  d.end = j.at("end").get<std::size_t>();
+  for (const auto& f : j.at("fixes"))
+    d.fixes.push_back({f.at(0).get<std::size_t>(), f.at(1).get<std::size_t>(), f.at(2).get<std::string>()});
+  return d;
+}
+
 struct Document {
   std::string uri;
   std::string name;  // the file path the URI names (decides .md replies)
@@ -197,12 +223,15 @@ std::string oneLine(std::string_view text, std::size_t limit) {
 class Server {
  public:
   Server(int in_fd, int out_fd, std::ostream& log, const LspServerOptions& options)
-      : reader_(in_fd, options.max_message_bytes), writer_(out_fd), log_(log), options_(options) {}
+      : reader_(in_fd, options.max_message_bytes), reader_fd_(in_fd), writer_(out_fd), log_(log), options_(options) {}
+
+  ~Server() { stopSolverRun(); }
 
   int run() {
     for (;;) {
       // Debounce: check only when no message waits, so a burst of changes is checked once.
       if (!reader_.pending(0)) checkDirty();
+      if (solver_run_ && !waitForMessage()) continue;  // the solver-backed run ended first
       std::string body, error;
       ReadStatus status = reader_.read(body, error);
       if (status == ReadStatus::End) {
@@ -319,6 +348,7 @@ class Server {
       doc.dirty = true;
     } else if (method == "textDocument/didChange") {
       Document& doc = document(params);
+      if (solver_run_ && solver_run_->uri == doc.uri) stopSolverRun();  // stale: a newer version comes
       const Json& changes = member(params, "contentChanges");
       if (!changes.is_array()) throw ParamsError("'contentChanges' is not an array");
       for (const auto& change : changes) {
@@ -338,6 +368,7 @@ class Server {
       doc.dirty = true;
     } else if (method == "textDocument/didClose") {
       std::string uri = stringMember(member(params, "textDocument"), "uri");
+      if (solver_run_ && solver_run_->uri == uri) stopSolverRun();
       if (documents_.erase(uri)) publish(uri, Json::array(), std::nullopt);
     } else if (method == "workspace/didChangeConfiguration") {
       if (params.contains("settings") && params["settings"].is_object()) {
@@ -380,6 +411,16 @@ class Server {
     }
     if (settings.contains("solverChecks") && settings["solverChecks"].is_boolean())
       solver_checks_ = settings["solverChecks"].get<bool>();
+    if (settings.contains("timeLimit") && settings["timeLimit"].is_number_integer()) {
+      auto seconds = settings["timeLimit"].get<std::int64_t>();
+      if (seconds < 1 || seconds > 86400) throw ParamsError("timeLimit must be a number of seconds from 1 to 86400");
+      time_limit_seconds_ = seconds;
+    }
+    if (settings.contains("memoryLimit") && settings["memoryLimit"].is_number_integer()) {
+      auto mib = settings["memoryLimit"].get<std::int64_t>();
+      if (mib < 64 || mib > (1 << 20)) throw ParamsError("memoryLimit must be a number of MiB from 64 to 1048576");
+      memory_limit_mib_ = static_cast<rlim_t>(mib);
+    }
   }
 
   Document& document(const Json& params) {
@@ -396,11 +437,155 @@ class Server {
       bool solver = check(doc, false);
       doc.dirty = false;
       publishDocument(doc);
-      if (solver && !reader_.pending(0)) {
+      if (solver) startSolverRun(doc);
+    }
+  }
+
+  // The solver-backed checks run in a child process: typing is never blocked by them, a newer
+  // version of the document ends them, and the time and memory limits (and a crash in libclingo)
+  // end only the child. Its diagnostics come back as JSON over a pipe.
+  struct SolverRun {
+    pid_t pid = -1;
+    int fd = -1;
+    std::string uri;
+    std::int64_t version = 0;
+    std::string output;
+    std::chrono::steady_clock::time_point deadline;
+  };
+
+  void startSolverRun(Document& doc) {
+    stopSolverRun();
+    int fds[2];
+    if (::pipe(fds) != 0) return;
+    pid_t pid = ::fork();
+    if (pid < 0) {
+      ::close(fds[0]);
+      ::close(fds[1]);
+      return;
+    }
+    if (pid == 0) {
+      ::close(fds[0]);
+      rlimit memory{memory_limit_mib_ << 20, memory_limit_mib_ << 20};
+      ::setrlimit(RLIMIT_AS, &memory);
+      Json list = Json::array();
+      try {
         check(doc, true);
-        publishDocument(doc);
+        for (const auto& d : doc.diagnostics) list.push_back(checkedToJson(d));
+      } catch (...) {
+        ::_exit(3);
+      }
+      std::string bytes = list.dump(-1, ' ', false, Json::error_handler_t::replace);
+      const char* at = bytes.data();
+      std::size_t left = bytes.size();
+      while (left > 0) {
+        ssize_t wrote = ::write(fds[1], at, left);
+        if (wrote < 0 && errno == EINTR) continue;
+        if (wrote <= 0) ::_exit(4);
+        at += wrote;
+        left -= static_cast<std::size_t>(wrote);
+      }
+      ::_exit(0);
+    }
+    ::close(fds[1]);
+    solver_run_ =
+        SolverRun{pid,         fds[0], doc.uri,
+                  doc.version, "",     std::chrono::steady_clock::now() + std::chrono::seconds(time_limit_seconds_)};
+  }
+
+  void stopSolverRun() {
+    if (!solver_run_) return;
+    ::kill(solver_run_->pid, SIGKILL);
+    ::waitpid(solver_run_->pid, nullptr, 0);
+    ::close(solver_run_->fd);
+    solver_run_.reset();
+  }
+
+  // Waits for a message or the solver-backed run, whichever comes first; true when a message waits.
+  bool waitForMessage() {
+    while (solver_run_) {
+      if (reader_.pending(0)) return true;
+      auto left = std::chrono::duration_cast<std::chrono::milliseconds>(solver_run_->deadline -
+                                                                        std::chrono::steady_clock::now());
+      if (left.count() <= 0) {
+        endSolverRun("the solver-backed checks stopped at the time limit of " + std::to_string(time_limit_seconds_) +
+                         " s (initializationOptions.timeLimit); the static checks are shown",
+                     "solver-timeout", 2);
+        return false;
+      }
+      pollfd fds[2] = {{STDIN_FILENO, POLLIN, 0}, {solver_run_->fd, POLLIN, 0}};
+      fds[0].fd = reader_fd_;
+      int ready = ::poll(fds, 2, static_cast<int>(std::min<std::int64_t>(left.count(), 1000)));
+      if (ready < 0 && errno != EINTR) return true;
+      if (fds[1].revents != 0) {
+        char chunk[1 << 16];
+        ssize_t got = ::read(solver_run_->fd, chunk, sizeof chunk);
+        if (got > 0) {
+          solver_run_->output.append(chunk, static_cast<std::size_t>(got));
+          continue;
+        }
+        if (got < 0 && errno == EINTR) continue;
+        finishSolverRun();
+        return false;
+      }
+      if (fds[0].revents != 0) return true;
+    }
+    return true;
+  }
+
+  void finishSolverRun() {
+    int status = 0;
+    ::waitpid(solver_run_->pid, &status, 0);
+    ::close(solver_run_->fd);
+    SolverRun run = std::move(*solver_run_);
+    solver_run_.reset();
+    auto it = documents_.find(run.uri);
+    if (it == documents_.end() || it->second.version != run.version || it->second.dirty) return;  // stale
+    Document& doc = it->second;
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) {
+      Json list = Json::parse(run.output, nullptr, false);
+      if (list.is_array()) {
+        try {
+          std::vector<CheckedDiagnostic> diagnostics;
+          for (const auto& j : list) diagnostics.push_back(checkedFromJson(j));
+          doc.diagnostics = std::move(diagnostics);
+          doc.fix_all.reset();
+          publishDocument(doc);
+          return;
+        } catch (const std::exception&) {
+        }
       }
     }
+    std::string why = WIFSIGNALED(status) ? "died by signal " + std::to_string(WTERMSIG(status))
+                                          : "ended with status " + std::to_string(WEXITSTATUS(status));
+    addRunDiagnostic(doc,
+                     "the solver-backed checks " + why + " (a crash, or the memory limit of " +
+                         std::to_string(memory_limit_mib_) + " MiB); the static checks are shown",
+                     "solver-crashed", 1);
+  }
+
+  void endSolverRun(const std::string& message, const std::string& id, int severity) {
+    std::string uri = solver_run_->uri;
+    std::int64_t version = solver_run_->version;
+    stopSolverRun();
+    auto it = documents_.find(uri);
+    if (it == documents_.end() || it->second.version != version || it->second.dirty) return;
+    addRunDiagnostic(it->second, message, id, severity);
+  }
+
+  void addRunDiagnostic(Document& doc, const std::string& message, const std::string& id, int severity) {
+    CheckedDiagnostic d;
+    d.id = id;
+    d.message = message;
+    LineIndex index(doc.text);
+    d.lsp = {{"range", index.range(0, 0)},
+             {"severity", severity},
+             {"code", id},
+             {"source", "humanav"},
+             {"message", message}};
+    if (!options_.docs_root.empty())
+      d.lsp["codeDescription"] = {{"href", pathToUri(options_.docs_root + "/" + id + ".md")}};
+    doc.diagnostics.push_back(std::move(d));
+    publishDocument(doc);
   }
 
   void publishDocument(const Document& doc) {
@@ -747,6 +932,7 @@ class Server {
   }
 
   MessageReader reader_;
+  int reader_fd_;
   MessageWriter writer_;
   std::ostream& log_;
   LspServerOptions options_;
@@ -756,6 +942,9 @@ class Server {
   std::string kb_ = "auto";
   int horizon_ = 0;
   bool solver_checks_ = true;
+  std::int64_t time_limit_seconds_ = 20;
+  rlim_t memory_limit_mib_ = 2048;
+  std::optional<SolverRun> solver_run_;
   std::map<std::string, Document> documents_;
 };
 

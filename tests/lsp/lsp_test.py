@@ -151,6 +151,54 @@ def completion_and_fix_all():
     check(s.close() == 0, "exit 0")
 
 
+def solver_publications(s, uri, version, timeout=60):
+    """The static and then the solver-backed publication of a version."""
+    return s.diagnostics(uri, version, timeout), s.diagnostics(uri, version, timeout)
+
+
+@case
+def solver_checks_in_a_child_with_limits():
+    # Horizon 1000 makes the handbook's grounding take minutes: the time limit ends it, the static
+    # diagnostics stay, and the server goes on answering.
+    s = Server(HUMANAV)
+    s.initialize({"kb": "builtin", "horizon": 1000, "timeLimit": 1})
+    uri = "file:///w/long.lp"
+    s.notify("textDocument/didOpen", {"textDocument": {"uri": uri, "version": 1, "text": ":- not cross_left(1).\n"}})
+    static, solved = solver_publications(s, uri, 1)
+    check(not [d for d in static if d["code"] == "solver-timeout"], static)
+    check([d["code"] for d in solved if d["code"] == "solver-timeout"] == ["solver-timeout"], solved)
+    check(s.request("textDocument/documentSymbol", doc(uri))["result"][0]["detail"] == "constraint", "answers after")
+    s.request("shutdown")
+    s.notify("exit")
+    check(s.close() == 0, "exit 0")
+    # A memory limit the grounding exceeds: the child ends, the server says so and lives on.
+    s = Server(HUMANAV)
+    s.initialize({"kb": "builtin", "horizon": 1000, "timeLimit": 60, "memoryLimit": 64})
+    s.notify("textDocument/didOpen", {"textDocument": {"uri": uri, "version": 1, "text": ":- not cross_left(1).\n"}})
+    static, solved = solver_publications(s, uri, 1)
+    codes = [d["code"] for d in solved]
+    # libclingo's std::bad_alloc comes back as [solver-error]; a child killed outright as [solver-crashed].
+    check("solver-error" in codes or "solver-crashed" in codes, solved)
+    check(s.request("textDocument/documentSymbol", doc(uri))["result"] != [], "answers after")
+    s.request("shutdown")
+    s.notify("exit")
+    check(s.close() == 0, "exit 0")
+    # A change during a solver-backed run cancels it: no publication for the old version after one
+    # for the new (the stale run's result is never shown).
+    s = Server(HUMANAV)
+    s.initialize({"kb": "builtin", "horizon": 1000, "timeLimit": 30})
+    s.notify("textDocument/didOpen", {"textDocument": {"uri": uri, "version": 1, "text": ":- not cross_left(1).\n"}})
+    s.diagnostics(uri, 1)
+    s.notify("textDocument/didChange", {"textDocument": {"uri": uri, "version": 2},
+                                         "contentChanges": [{"text": ":- not cross_right(1).\n"}]})
+    s.diagnostics(uri, 2)
+    s.request("shutdown")  # answered while version 2's run may still go on
+    versions = [m["params"].get("version") for m in s.notifications if m.get("method") == "textDocument/publishDiagnostics"]
+    check(1 not in versions, "a stale publication of version 1: %r" % versions)
+    s.notify("exit")
+    check(s.close() == 0, "exit 0 (the running child is ended)")
+
+
 @case
 def fast_changes_end_with_the_last_version():
     s = Server(HUMANAV)
