@@ -19,6 +19,7 @@
 #include "cli/CheckRun.h"
 #include "cli/JsonRpc.h"
 #include "cli/Session.h"
+#include "cli/Supervisor.h"
 #include "ir/Ir.h"
 #include "ir/JsonDepth.h"
 #include "kb/KnowledgeBase.h"
@@ -391,6 +392,8 @@ class Server {
         {"documentSymbolProvider", true},
         {"codeActionProvider", {{"codeActionKinds", Json::array({"quickfix", "source.fixAll"})}}},
         {"completionProvider", {{"triggerCharacters", Json::array({"#"})}}},
+        // Whether memoryLimit is applied in this build (not under AddressSanitizer).
+        {"experimental", {{"humanavMemoryLimit", memoryLimitAvailable()}}},
     };
     return {{"capabilities", capabilities}, {"serverInfo", {{"name", "humanav"}, {"version", HUMANAV_VERSION}}}};
   }
@@ -465,8 +468,10 @@ class Server {
     }
     if (pid == 0) {
       ::close(fds[0]);
-      rlimit memory{memory_limit_mib_ << 20, memory_limit_mib_ << 20};
-      ::setrlimit(RLIMIT_AS, &memory);
+      if (memoryLimitAvailable()) {  // not under AddressSanitizer, which reserves the address space
+        rlimit memory{memory_limit_mib_ << 20, memory_limit_mib_ << 20};
+        ::setrlimit(RLIMIT_AS, &memory);
+      }
       Json list = Json::array();
       try {
         check(doc, true);

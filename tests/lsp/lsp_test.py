@@ -173,13 +173,16 @@ def solver_checks_in_a_child_with_limits():
     check(s.close() == 0, "exit 0")
     # A memory limit the grounding exceeds: the child ends, the server says so and lives on.
     s = Server(HUMANAV)
-    s.initialize({"kb": "builtin", "horizon": 1000, "timeLimit": 60, "memoryLimit": 64})
-    s.notify("textDocument/didOpen", {"textDocument": {"uri": uri, "version": 1, "text": ":- not cross_left(1).\n"}})
-    static, solved = solver_publications(s, uri, 1)
-    codes = [d["code"] for d in solved]
-    # libclingo's std::bad_alloc comes back as [solver-error]; a child killed outright as [solver-crashed].
-    check("solver-error" in codes or "solver-crashed" in codes, solved)
-    check(s.request("textDocument/documentSymbol", doc(uri))["result"] != [], "answers after")
+    reply = s.initialize({"kb": "builtin", "horizon": 1000, "timeLimit": 60, "memoryLimit": 64})
+    if reply["result"]["capabilities"]["experimental"]["humanavMemoryLimit"]:
+        s.notify("textDocument/didOpen", {"textDocument": {"uri": uri, "version": 1, "text": ":- not cross_left(1).\n"}})
+        static, solved = solver_publications(s, uri, 1)
+        codes = [d["code"] for d in solved]
+        # libclingo's std::bad_alloc comes back as [solver-error]; a child killed outright as [solver-crashed].
+        check("solver-error" in codes or "solver-crashed" in codes, solved)
+        check(s.request("textDocument/documentSymbol", doc(uri))["result"] != [], "answers after")
+    else:
+        print("  note: this build applies no memory limit (AddressSanitizer); that part is skipped")
     s.request("shutdown")
     s.notify("exit")
     check(s.close() == 0, "exit 0")
