@@ -7,12 +7,14 @@
 
 #include "cli/PlannerFlags.h"
 #include "planner/Describe.h"
+#include "planner/PlanPicture.h"
 
 namespace humanav::cli {
 namespace {
 
 int runDescribe(const std::vector<std::string>& argv, CommandContext& context) {
-  ArgParser args("describe", "humanav describe --constraints FILE [--horizon N] [--scenario F] [--format text|json]",
+  ArgParser args("describe",
+                 "humanav describe --constraints FILE [--horizon N] [--scenario F] [--format text|json|svg]",
                  "Reads constraints back into words: solves them under the knowledge base (and the scenario)\n"
                  "over the horizon, lifts the plans into a maneuver sequence (what every plan does at each\n"
                  "junction, the junction kinds the constraints require) and proves that reading with verify.\n"
@@ -20,7 +22,7 @@ int runDescribe(const std::vector<std::string>& argv, CommandContext& context) {
                  "number of plans and the junction kinds it needs. Readings name directions: an exit comes\n"
                  "back as the direction it leads to ('roundabout:straight' for exit 2 in right-hand traffic).\n"
                  "Exit status: 0 one proven reading, 1 ambiguous, inconsistent or errors, 2 usage or I/O error.");
-  addPlannerFlags(args, "3");
+  addPlannerFlags(args, "3", {"text", "json", "svg"});
   args.option("-n", "N", "enumerate at most N answer sets", "20000").alias("--models");
   if (ArgStatus status = args.parse(argv, context.err); status != ArgStatus::Ok)
     return args.exitCode(status, context.out);
@@ -47,7 +49,12 @@ int runDescribe(const std::vector<std::string>& argv, CommandContext& context) {
   auto result = planner::describe(*problem, session.sources(), session.diagnostics(), options);
   session.finish();
   if (!result) return kExitErrors;
-  if (args.value("--format") == "json")
+  if (args.value("--format") == "svg") {
+    planner::PictureOptions picture;
+    picture.traffic = problem->traffic();
+    picture.signs = planner::roadSigns(problem->scenarioFacts());
+    context.out << planner::readingsToSvg(*result, problem->horizon(), picture);
+  } else if (args.value("--format") == "json")
     context.out << planner::dumpJson(planner::describeResultToJson(*result)) << "\n";
   else
     context.out << planner::describeResultToText(*result);

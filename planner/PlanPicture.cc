@@ -5,6 +5,8 @@
 #include <cmath>
 #include <optional>
 
+#include "ir/Split.h"
+#include "planner/HtmlReport.h"
 #include "planner/Svg.h"
 
 namespace humanav::planner {
@@ -17,7 +19,7 @@ constexpr double kPanelHeight = 214;
 constexpr double kCentreY = 110;  // of the road, from the panel's top edge
 constexpr double kArm = 42;       // half the length of a crossing road
 constexpr double kRing = 20;      // roundabout radius
-constexpr double kLegendHeight = 56;
+constexpr double kLegendHeight = 70;
 constexpr std::size_t kLandmarksShown = 3;
 constexpr std::size_t kLabelChars = 22;
 
@@ -68,8 +70,8 @@ std::string_view maneuverDirection(const PlanStep& step) {
   }
 }
 
-std::string stepLabel(const PlanStep& step) {
-  std::string label = step.maneuver ? maneuverWord(step) : "no maneuver";
+std::string stepLabel(const PlanStep& step, const std::string& no_maneuver) {
+  std::string label = step.maneuver ? maneuverWord(step) : no_maneuver;
   if (step.exit) label += " (exit " + std::to_string(*step.exit) + ")";
   if (step.detour) label += ", detour";
   return label;
@@ -97,7 +99,7 @@ class PanelDrawer {
                        {"fill", "#ffffff"},
                        {"stroke", "#9e9e9e"}});
     std::vector<int> differs;
-    if (first && first != &panel)
+    if (first && first != &panel && options_.show_differences)
       for (std::size_t i = 0; i < panel.plan.steps.size(); ++i)
         if (i >= first->plan.steps.size() || !(panel.plan.steps[i] == first->plan.steps[i]))
           differs.push_back(panel.plan.steps[i].step);
@@ -177,11 +179,11 @@ class PanelDrawer {
     std::string kind(ir::junctionKindName(step.junction));
     svg_.text(std::to_string(step.step) + " " + kind,
               {{"class", "label junction-label"}, {"x", n(cx)}, {"y", n(cy + 76)}, {"text-anchor", "middle"}});
-    svg_.text(stepLabel(step), {{"class", "label maneuver-label"},
-                                {"x", n(cx)},
-                                {"y", n(cy + 91)},
-                                {"text-anchor", "middle"},
-                                {"font-weight", changed ? "bold" : "normal"}});
+    svg_.text(stepLabel(step, options_.no_maneuver), {{"class", "label maneuver-label"},
+                                                      {"x", n(cx)},
+                                                      {"y", n(cy + 91)},
+                                                      {"text-anchor", "middle"},
+                                                      {"font-weight", changed ? "bold" : "normal"}});
   }
 
   // Above the junction: a house over the crossing road, the names stacked above it.
@@ -356,7 +358,7 @@ void drawLegend(SvgWriter& svg, const PictureOptions& options, const std::string
                (options.traffic == Traffic::Left ? "clockwise (left-hand traffic)"
                                                  : "counterclockwise (right-hand traffic)") +
                "; the car enters each junction from the left",
-           {{"x", "390"}, {"y", n(y + 4)}});
+           {{"x", "10"}, {"y", n(y + 22)}});
   svg.close();
 }
 
@@ -424,6 +426,35 @@ std::string plansToSvg(const std::vector<Plan>& plans, const PictureOptions& opt
   panels.reserve(plans.size());
   for (std::size_t i = 0; i < plans.size(); ++i) panels.push_back({"Plan " + std::to_string(i + 1), plans[i]});
   return plansToSvg(panels, options);
+}
+
+std::string readingsToSvg(const DescribeResult& result, int horizon, const PictureOptions& options) {
+  std::vector<PlanPanel> panels;
+  for (std::size_t i = 0; i < result.alternatives.size(); ++i) {
+    const Reading& reading = result.alternatives[i];
+    Plan like;
+    std::vector<std::string_view> kinds;
+    if (!reading.junctions.empty()) kinds = ir::splitSkipEmpty(reading.junctions.front(), ',');
+    for (int step = 1; step <= horizon; ++step) {
+      PlanStep s;
+      s.step = step;
+      if (static_cast<std::size_t>(step) <= kinds.size())
+        s.junction =
+            ir::parseJunctionKind(kinds[static_cast<std::size_t>(step - 1)]).value_or(ir::JunctionKind::Unknown);
+      like.steps.push_back(std::move(s));
+    }
+    std::string caption = "reading " + std::to_string(i + 1) + ": " + ir::formatManeuverSequence(reading.maneuvers) +
+                          " (" + std::to_string(reading.plans) + " plan" + (reading.plans == 1 ? "" : "s");
+    if (reading.junctions.size() > 1) caption += "; kinds 1 of " + std::to_string(reading.junctions.size());
+    caption += ")";
+    panels.push_back({caption, intendedPlanLike(like, reading.maneuvers, options.traffic)});
+  }
+  PictureOptions drawing = options;
+  drawing.no_maneuver = "any maneuver";
+  drawing.show_differences = false;  // the captions name each reading's maneuvers
+  if (drawing.title.empty() || drawing.title == PictureOptions{}.title)
+    drawing.title = "humanav describe: " + result.reading;
+  return plansToSvg(panels, drawing);
 }
 
 }  // namespace humanav::planner

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "planner/Describe.h"
 #include "planner/Plan.h"
 #include "planner/Problem.h"
 
@@ -33,9 +34,11 @@ struct PictureOptions {
   std::string title = "humanav plans";
   Traffic traffic = Traffic::Right;
   std::vector<RoadSign> signs;
-  bool xml_declaration = true;  // false: an <svg> element to stand inside HTML
-  std::string id = "hv";        // prefix of the ids in the drawing: distinct for drawings in one page
-  int max_columns = 0;          // panels side by side at most (0: as many as fit 1130 px)
+  bool xml_declaration = true;              // false: an <svg> element to stand inside HTML
+  std::string id = "hv";                    // prefix of the ids in the drawing: distinct for drawings in one page
+  int max_columns = 0;                      // panels side by side at most (0: as many as fit 1130 px)
+  std::string no_maneuver = "no maneuver";  // the label of a step without one (describe: "any maneuver")
+  bool show_differences = true;             // name in each caption where the plan differs from the first
 };
 
 // One SVG document: the panels as small multiples (a grid, in order), each plan's differences to
@@ -43,5 +46,8 @@ struct PictureOptions {
 std::string plansToSvg(const std::vector<PlanPanel>& panels, const PictureOptions& options);
 // The same for plain plans, captioned "Plan 1", "Plan 2", ...
 std::string plansToSvg(const std::vector<Plan>& plans, const PictureOptions& options);
+// `describe --format svg`: each reading drawn over the first junction kinds it allows (the caption
+// says how many combinations it has: "kinds 1 of 8"); free steps are labelled "any maneuver".
+std::string readingsToSvg(const DescribeResult& result, int horizon, const PictureOptions& options);
 
 }  // namespace humanav::planner

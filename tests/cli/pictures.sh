@@ -20,6 +20,14 @@ expect_lacks "$WORK/hostile.svg" "<script"
 expect_lacks "$WORK/hostile.svg" "<Bar>"
 expect_contains "$WORK/hostile.svg" "Joe&#39;s &lt;Bar&gt; &amp;"
 
+# describe --format svg: one panel per reading, free steps labelled "any maneuver".
+expect_exit 1 "$HUMANAV" describe --constraints "$ROOT/examples/paper/ID2.dl" --horizon 3 --format svg
+cp "$WORK/out" "$WORK/readings.svg"
+expect_exit 0 "$HUMANAV" describe --constraints "$ROOT/examples/paper/ID0.dl" --horizon 3 --format svg
+cp "$WORK/out" "$WORK/reading.svg"
+expect_contains "$WORK/reading.svg" ">any maneuver</text>"
+expect_contains "$WORK/reading.svg" "reading 1: straight,right (28 plans; kinds 1 of 8)"
+
 # Pictures of what --explain and --emit-program print are refused.
 expect_exit 2 "$HUMANAV" plan --constraints "$ROOT/examples/paper/ID1.dl" --format svg --explain
 expect_contains "$WORK/err" "--format svg draws plans; it cannot show --explain"
@@ -30,7 +38,7 @@ expect_exit 1 "$HUMANAV" plan --constraints "$WORK/none.lp" --format svg
 expect_contains "$WORK/out" ">no plan</text>"
 
 if have_python; then
-  python3 - "$WORK/id1.svg" "$WORK/signs.svg" "$WORK/hostile.svg" "$WORK/out" <<'PY' || fail "SVG structure"
+  python3 - "$WORK/id1.svg" "$WORK/signs.svg" "$WORK/hostile.svg" "$WORK/out" "$WORK/readings.svg" "$WORK/reading.svg" <<'PY' || fail "SVG structure"
 import sys
 import xml.etree.ElementTree as ET
 S = "{http://www.w3.org/2000/svg}"
@@ -68,6 +76,12 @@ assert len(by_class(signs, "landmark")) == 4
 assert "gas_station" in texts(signs) and "exit 1 closed" in texts(signs)
 # Readable without colour: the detour is dashed, the path solid.
 assert all(p.get("stroke-dasharray") == "7,4" for p in by_class(signs, "detour-path"))
+
+readings = load(sys.argv[5])
+assert len(by_class(readings, "plan")) == 6
+captions = [x for x in texts(readings) if x and x.startswith("reading ")]
+assert len(captions) == 6 and "reading 4: straight,straight,right (8 plans; kinds 1 of 8)" in captions, captions
+load(sys.argv[6])
 
 hostile = load(sys.argv[3])
 names = [e.find(S + "title").text for e in by_class(hostile, "landmark")]
