@@ -383,8 +383,9 @@ class Server {
 
   Json initialize(const Json& params) {
     if (initialized_) throw ParamsError("'initialize' was sent twice");
-    initialized_ = true;
+    // Options that cannot be used are an error of this request; the client may initialize again.
     if (params.is_object() && params.contains("initializationOptions")) configure(params["initializationOptions"]);
+    initialized_ = true;
     Json capabilities = {
         {"textDocumentSync", {{"openClose", true}, {"change", 1}}},
         {"hoverProvider", true},

@@ -226,6 +226,9 @@ def requests_before_initialize_unknown_methods_bad_params():
     s = Server(HUMANAV)
     r = s.request("textDocument/hover", at("file:///x.lp", 0, 0))
     check(r["error"]["code"] == -32002, r)
+    for bad in ({"dialect": "prolog"}, {"horizon": -3}, {"timeLimit": 0}, {"memoryLimit": 1}):
+        r = s.request("initialize", {"initializationOptions": bad})
+        check(r.get("error", {}).get("code") == -32602, (bad, r))   # refused; initialize may come again
     s.notify("textDocument/didOpen", {"textDocument": {"uri": "file:///x.lp", "text": "p(X)."}})  # dropped
     s.initialize()
     r = s.request("humanav/noSuchMethod", {})
