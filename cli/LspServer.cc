@@ -105,6 +105,15 @@ struct AtomUse {
   bool in_head = false;
 };
 
+// A variable's occurrence inside an atom: hover tells where the statement binds it.
+struct VariableUse {
+  std::string name;
+  std::size_t begin = 0, end = 0;
+  std::size_t statement = 0;  // index into Document::statements
+  std::size_t atom_begin = 0, atom_end = 0;
+  bool binds = false;  // in a positive body atom
+};
+
 struct StatementInfo {
   std::size_t begin = 0, end = 0;
   std::string name;
@@ -151,6 +160,7 @@ struct Document {
   bool dirty = true;  // changed since its diagnostics were published
   std::vector<CheckedDiagnostic> diagnostics;
   std::vector<AtomUse> atoms;
+  std::vector<VariableUse> variables;
   std::vector<StatementInfo> statements;
   Dialect dialect = Dialect::Auto;                       // what the document was read as
   std::string kb;                                        // the knowledge base its checks used ("" none)
@@ -610,6 +620,7 @@ class Server {
   bool check(Document& doc, bool with_solver) {
     doc.diagnostics.clear();
     doc.atoms.clear();
+    doc.variables.clear();
     doc.statements.clear();
     LineIndex index(doc.text);
     if (doc.text.size() > options_.max_document_bytes) {
@@ -699,12 +710,23 @@ class Server {
         info.kind = 20;  // Key: a directive
       }
       doc.statements.push_back(std::move(info));
-      ir::forEachAtom(statement, [&](const ir::Atom& atom, bool in_head, bool) {
+      ir::forEachAtom(statement, [&](const ir::Atom& atom, bool in_head, bool positive) {
         AtomUse use;
         if (!inDocument(atom.range, use.begin, use.end)) return;
         use.name = std::string(atom.predicate.str());
         use.arity = atom.arity();
         use.in_head = in_head;
+        for (const ir::Term& arg : atom.args)
+          ir::forEachVariable(arg, [&](const ir::Term& variable) {
+            VariableUse v;
+            if (variable.name.str() == "_" || !inDocument(variable.range, v.begin, v.end)) return;
+            v.name = std::string(variable.name.str());
+            v.statement = doc.statements.size() - 1;
+            v.atom_begin = use.begin;
+            v.atom_end = use.end;
+            v.binds = positive && !in_head;
+            doc.variables.push_back(std::move(v));
+          });
         doc.atoms.push_back(std::move(use));
       });
     }
@@ -736,6 +758,12 @@ class Server {
     return nullptr;
   }
 
+  static const VariableUse* variableAt(const Document& doc, std::size_t offset) {
+    for (const auto& v : doc.variables)
+      if (offset >= v.begin && offset < std::max(v.end, v.begin + 1)) return &v;
+    return nullptr;
+  }
+
   std::string wordAt(const Document& doc, std::size_t offset) {
     auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'; };
     std::size_t begin = offset, end = offset;
@@ -754,7 +782,25 @@ class Server {
     LineIndex index(doc.text);
     std::size_t offset = index.offset(member(params, "position"));
     std::vector<std::string> parts;
-    if (const AtomUse* atom = atomAt(doc, offset)) {
+    if (const VariableUse* variable = variableAt(doc, offset)) {
+      std::string text = "variable `" + variable->name + "`";
+      std::vector<std::string> binders;
+      for (const auto& v : doc.variables)
+        if (v.statement == variable->statement && v.name == variable->name && v.binds) {
+          std::string atom = oneLine(std::string_view(doc.text).substr(v.atom_begin, v.atom_end - v.atom_begin), 60);
+          std::string where = "`" + atom + "` (line " +
+                              std::to_string(index.position(v.atom_begin)["line"].get<std::size_t>() + 1) + ")";
+          if (std::find(binders.begin(), binders.end(), where) == binders.end()) binders.push_back(where);
+        }
+      if (binders.empty()) {
+        text += ": no positive body atom of this statement binds it (only a comparison such as `" + variable->name +
+                " = ...` can; otherwise it is unsafe)";
+      } else {
+        text += ": bound by ";
+        for (std::size_t i = 0; i < binders.size(); ++i) text += (i ? ", " : "") + binders[i];
+      }
+      parts.push_back(text);
+    } else if (const AtomUse* atom = atomAt(doc, offset)) {
       const kb::Schema& schema = kb::Schema::builtin();
       const ir::PredicateSignature* signature = schema.lookup(atom->name, atom->arity);
       if (signature) {

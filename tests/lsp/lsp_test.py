@@ -111,6 +111,14 @@ def definition_hover_and_prolog_fix():
     check("`p/1`: defined on line 1" in hover, hover)
     symbols = s.request("textDocument/documentSymbol", doc(uri))["result"]
     check([x["detail"] for x in symbols] == ["rule", "fact", "rule", "constraint"], symbols)
+    # A variable shows where the statement binds it.
+    hover = s.request("textDocument/hover", at(uri, 0, 2))["result"]["contents"]["value"]    # X in p(X)
+    check("variable `X`: bound by `q(X)` (line 1)" in hover, hover)
+    s.notify("textDocument/didChange", {"textDocument": {"uri": uri, "version": 10},
+                                         "contentChanges": [{"text": "next(Y) :- step(X), Y = X + 1.\n"}]})
+    s.diagnostics(uri, 10)
+    hover = s.request("textDocument/hover", at(uri, 0, 5))["result"]["contents"]["value"]    # Y in next(Y)
+    check("no positive body atom of this statement binds it" in hover, hover)
     # A diagnostic id written in a comment links its page.
     s.notify("textDocument/didChange", {"textDocument": {"uri": uri, "version": 9},
                                          "contentChanges": [{"text": "% humanav-ignore(unsafe-variable)\np(X).\n"}]})
