@@ -7,7 +7,26 @@
 
 namespace humanav::planner {
 
+namespace {
+// Plain ASCII without markup characters needs no escaping (nearly every number and class name).
+bool plainText(std::string_view text) {
+  for (char c : text) {
+    auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte >= 0x7F || c == '&' || c == '<' || c == '>' || c == '"' || c == '\'') return false;
+  }
+  return true;
+}
+
+void appendEscaped(std::string& out, std::string_view text) {
+  if (plainText(text))
+    out += text;
+  else
+    out += xmlEscape(text);
+}
+}  // namespace
+
 std::string xmlEscape(std::string_view text) {
+  if (plainText(text)) return std::string(text);
   std::string safe = printable(text, /*keep_newlines=*/true);
   std::string out;
   out.reserve(safe.size());
@@ -77,7 +96,7 @@ void SvgWriter::start(std::string_view tag, SvgAttributes attributes) {
     out_ += ' ';
     out_ += name;
     out_ += "=\"";
-    out_ += xmlEscape(value);
+    appendEscaped(out_, value);
     out_ += '"';
   }
 }
@@ -106,7 +125,7 @@ void SvgWriter::leaf(std::string_view tag, SvgAttributes attributes) {
 void SvgWriter::element(std::string_view tag, std::string_view content, SvgAttributes attributes) {
   start(tag, attributes);
   out_ += '>';
-  out_ += xmlEscape(content);
+  appendEscaped(out_, content);
   out_ += "</";
   out_ += tag;
   out_ += ">\n";
