@@ -83,6 +83,22 @@ int runVerify(const std::vector<std::string>& argv, CommandContext& context) {
   auto problem = loadPlannerProblem(args, session, status, horizon, timing);
   if (!problem) {
     session.finish();
+    // The page says why nothing was verified: the diagnostics of the inputs.
+    if (args.has("--report") && status == kExitErrors) {
+      planner::ReportInput report;
+      report.title = "humanav verify";
+      report.command = commandLine("verify", argv);
+      report.stages.push_back({{"name", "load"},
+                               {"passed", false},
+                               {"summary", "the inputs could not be loaded (see the diagnostics)"},
+                               {"detail", nullptr}});
+      nlohmann::ordered_json diagnostics = nlohmann::ordered_json::parse(report_diagnostics.str(), nullptr, false);
+      if (!diagnostics.is_discarded() && diagnostics.contains("diagnostics"))
+        report.diagnostics = diagnostics["diagnostics"];
+      report.source_line = sourceLines(session.sources());
+      if (!writeReportPage("verify", args.value("--report"), planner::reportToHtml(report), context.err))
+        return kExitUsage;
+    }
     return status;
   }
   reportPhase("verifying", constraintFiles(args));

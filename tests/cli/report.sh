@@ -16,6 +16,11 @@ hostile="$WORK/<b>Joe's & \"x\" ]]>.lp"
 printf ':- not cross_left(1)\n:- not cross_right(2). %% <script>alert(1)</script>\n' > "$hostile"
 expect_exit 1 "$HUMANAV" gate --constraints "$hostile" --expect left,right --report "$WORK/parse.html" --format json
 expect_json "$WORK/out"
+# Constraints that do not parse: the page shows why nothing was verified.
+printf ':- not cross_left(1)\n' > "$WORK/broken.lp"
+expect_exit 1 "$HUMANAV" verify --constraints "$WORK/broken.lp" --expect left --report "$WORK/broken.html"
+expect_contains "$WORK/broken.html" "the inputs could not be loaded"
+expect_contains "$WORK/broken.html" "missing-period"
 # The report never replaces an input, and a report that cannot be written is an I/O error.
 cp "$ROOT/examples/paper/ID1.dl" "$WORK/in.dl"
 expect_exit 2 "$HUMANAV" verify --constraints "$WORK/in.dl" --expect left,straight,right --report "$WORK/in.dl"
