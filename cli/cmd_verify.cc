@@ -32,6 +32,10 @@ int runVerify(const std::vector<std::string>& argv, CommandContext& context) {
   addPlannerFlags(args, "");
   args.option("--expect", "STEPS", "the intended maneuvers, comma-separated");
   args.option("--instruction", "TEXT", "the intended maneuvers as a driving instruction (the built-in compiler)");
+  args.flag("--enumerate",
+            "the former check instead: the one horizon (--horizon, else the sequence's length) and the scenario's "
+            "reports only, both plan sets enumerated (the test oracle and the benchmark baseline: 2^N plans for N "
+            "junctions of unknown kind)");
   args.option("--report", "FILE.html",
               "also write one self-contained HTML page: the verdict, the counterexample and the missing plan drawn "
               "beside the intended one, the diagnostics with their source lines");
@@ -106,7 +110,9 @@ int runVerify(const std::vector<std::string>& argv, CommandContext& context) {
     return status;
   }
   reportPhase("verifying", constraintFiles(args));
-  auto result = planner::verify(*problem, *expected, session.sources(), session.diagnostics(), verify_options);
+  auto result = args.has("--enumerate")
+                    ? planner::verifyByEnumeration(*problem, *expected, session.sources(), session.diagnostics())
+                    : planner::verify(*problem, *expected, session.sources(), session.diagnostics(), verify_options);
   reportIdle();
   OutputSection output;
   session.finish();

@@ -124,13 +124,25 @@ RepairFeedback feedbackFor(const Assessment& assessment, Dialect target) {
   }
   if (stage.verify) {
     const planner::VerifyResult& v = *stage.verify;
+    // The witness with its route length and sensor report: constraints right on the instruction's own
+    // junctions may still be wrong on a longer road or after a report, and the model must see where.
+    auto witness = [](const std::optional<planner::Witness>& w, const std::optional<planner::Plan>& plan) {
+      return w ? withoutNewline("O" + planner::witnessText(*w).substr(1)) : withoutNewline(planner::planToText(*plan));
+    };
     if (v.counterexample)
       feedback.counterexample = "A plan that your constraints allow but that does not follow the instruction:\n" +
-                                withoutNewline(planner::planToText(*v.counterexample));
+                                witness(v.counterexample_witness, v.counterexample);
     if (v.missing)
       feedback.counterexample += std::string(feedback.counterexample.empty() ? "" : "\n\n") +
                                  "A plan that follows the instruction but that your constraints exclude:\n" +
-                                 withoutNewline(planner::planToText(*v.missing));
+                                 witness(v.missing_witness, v.missing);
+    if (v.verdict == planner::Verdict::NotProven && feedback.counterexample.empty())
+      feedback.counterexample =
+          "No counterexample on the routes checked, but the verifier cannot prove the "
+          "constraints for longer routes: " +
+          v.scope.not_proven +
+          ". Write the requirement on the junctions by their numbers, without arithmetic on "
+          "them.";
     if (!v.conflict.empty() && feedback.counterexample.empty()) {
       feedback.counterexample = "No plan is left. These statements together leave none:";
       for (const auto& entry : v.conflict) feedback.counterexample += "\n" + planner::conflictEntryToText(entry);

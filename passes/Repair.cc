@@ -8,6 +8,7 @@
 #include "backend/Emitter.h"
 #include "frontend/Reply.h"
 #include "passes/PassManager.h"
+#include "planner/Verify.h"
 
 namespace humanav::passes {
 namespace {
@@ -172,6 +173,19 @@ bool removeProvenRedundant(ir::Program& kept, SourceManager& sources, Diagnostic
   }
   std::vector<std::size_t> proven;
   if (!candidates.empty()) {
+    // The plans unchanged on every route and sensor report (the symbolic check, per scenario); a
+    // removal that no route bound covers is not made (the same answer sets on a few horizons are no
+    // proof).
+    auto sameAnswerSetsWithout = [&](const std::vector<SolverScenario>& scenarios,
+                                     const std::vector<std::size_t>& trial,
+                                     DiagnosticEngine& engine) -> std::optional<bool> {
+      for (const SolverScenario& scenario : scenarios) {
+        if (scenario.longer_route) continue;
+        auto same = planner::removalKeepsPlans(*scenario.problem, trial, sources, engine);
+        if (!same || !*same) return same;
+      }
+      return true;
+    };
     auto all_same = sameAnswerSetsWithout(solver.scenarios, candidates, probe_engine);
     if (all_same && *all_same) {
       proven = candidates;
@@ -188,14 +202,16 @@ bool removeProvenRedundant(ir::Program& kept, SourceManager& sources, Diagnostic
   for (std::size_t i : proven)
     changes.push_back(changeAt(sources, constraints[i].range, why[i],
                                "removed '" + std::string(sources.text(constraints[i].range)) +
-                                   "' (the solver proves the answer sets unchanged under the knowledge base)"));
+                                   "' (the solver proves the plans unchanged under the knowledge base on every "
+                                   "route and sensor report)"));
   if (!gone.empty()) {
     ir::Program smaller;
     smaller.dialect = kept.dialect;
     smaller.features = kept.features;
     std::size_t index = 0;
     for (auto& statement : kept.statements) {
-      bool is_maxint = statement.kind == ir::StatementKind::MaxInt;
+      // Neither #maxint nor #show is a statement of the planner's problem (Problem::load).
+      bool is_maxint = statement.kind == ir::StatementKind::MaxInt || statement.kind == ir::StatementKind::Show;
       if (is_maxint || !gone.count(index)) smaller.statements.push_back(statement);
       if (!is_maxint) ++index;
     }

@@ -129,6 +129,9 @@ Plan readSymbols(ForEach&& each, int horizon) {
     return out + ')';
   };
   auto later = [&](const solver::ModelAtom*& slot, const solver::ModelAtom& atom) {
+    if (slot && plan.not_one_plan.empty() && text(*slot) != text(atom))
+      plan.not_one_plan =
+          "junction " + std::to_string(atom.args[0].number) + " has both " + text(*slot) + " and " + text(atom);
     if (slot && text(*slot) > text(atom)) return false;
     slot = &atom;
     return true;
@@ -207,6 +210,15 @@ Plan readPlan(const std::vector<std::string>& atoms, int horizon) {
     PlanStep* step = at(atom->args[0]);
     if (!step) continue;
     const std::string& p = atom->predicate;
+    // Two maneuvers, kinds or exits at one junction: not one plan (the first clash is named).
+    auto clash = [&](const char* what, bool taken) {
+      if (taken && plan.not_one_plan.empty())
+        plan.not_one_plan = "junction " + atom->args[0] + " has two " + what + " (" + text + " among them)";
+    };
+    if (p == "junction" && atom->args.size() == 2) clash("kinds", step->junction != ir::JunctionKind::Unknown);
+    if ((p == "cross_left" || p == "cross_straight" || p == "cross_right" || p == "u_turn") && atom->args.size() == 1)
+      clash("maneuvers", step->maneuver.has_value());
+    if (p == "take_exit" && atom->args.size() == 2) clash("exits", step->exit.has_value());
     if (p == "junction" && atom->args.size() == 2) {
       if (auto kind = ir::parseJunctionKind(atom->args[1])) step->junction = *kind;
     } else if (p == "cross_left" && atom->args.size() == 1) {

@@ -32,6 +32,10 @@ struct PlanStep {
 struct Plan {
   std::vector<PlanStep> steps;  // steps 1..horizon, in order
   bool detour = false;          // some step is a detour
+  // Not empty when the answer set is not one plan: a junction with two maneuvers, two kinds or two
+  // exits (a knowledge base without the handbook's "exactly one" rules). Such a model is refused,
+  // never printed as a clean plan. E.g. "junction 2 has two maneuvers: cross_left and u_turn".
+  std::string not_one_plan;
   friend bool operator==(const Plan& a, const Plan& b) { return a.steps == b.steps; }
 };
 

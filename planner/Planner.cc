@@ -97,6 +97,7 @@ PlanResult collectPlans(GroundProblem& ground, const std::vector<std::string>& a
                        std::move(model.atoms));
   std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return planLess(a.first, b.first); });
   for (auto& [plan, atoms] : found) {
+    if (result.not_one_plan.empty()) result.not_one_plan = plan.not_one_plan;
     if (!result.plans.empty() && result.plans.back() == plan) continue;
     result.plans.push_back(std::move(plan));
     result.models.push_back(std::move(atoms));
@@ -104,11 +105,28 @@ PlanResult collectPlans(GroundProblem& ground, const std::vector<std::string>& a
   return result;
 }
 
+bool refuseNotOnePlan(const Plan& plan, DiagnosticEngine& diagnostics) {
+  if (plan.not_one_plan.empty()) return false;
+  diagnostics
+      .report(DiagId::NotOnePlan, {}, "an answer set of the knowledge base is not one plan: " + plan.not_one_plan)
+      .note(
+          "the car does one maneuver at each junction of one kind and leaves a roundabout by one exit; a knowledge "
+          "base (--kb) needs rules that say so, e.g. ':- maneuver(T,D1), maneuver(T,D2), D1 != D2.'");
+  return true;
+}
+
+bool refuseNotOnePlan(const PlanResult& result, DiagnosticEngine& diagnostics) {
+  Plan plan;
+  plan.not_one_plan = result.not_one_plan;
+  return refuseNotOnePlan(plan, diagnostics);
+}
+
 std::optional<PlanResult> plan(const Problem& problem, DiagnosticEngine& diagnostics, std::size_t model_limit) {
   GroundProblem ground(problem, diagnostics);
   if (!ground.ground()) return std::nullopt;
   PlanResult result = collectPlans(ground, {}, model_limit);
   if (result.status == solver::SolveStatus::Error) return std::nullopt;
+  if (refuseNotOnePlan(result, diagnostics)) return std::nullopt;
   return result;
 }
 

@@ -62,6 +62,7 @@ struct PlanResult {
   bool exhausted = true;                         // false: stopped at the model limit
   std::vector<Plan> plans;                       // sorted, distinct
   std::vector<std::vector<std::string>> models;  // the shown atoms of each answer set, in `plans` order
+  std::string not_one_plan;                      // the first answer set that is not one plan (Plan::not_one_plan)
                                                  // (only when the grounding keeps atom text)
 };
 
@@ -69,7 +70,12 @@ struct PlanResult {
 PlanResult collectPlans(GroundProblem& ground, const std::vector<std::string>& assumptions = {},
                         std::size_t model_limit = 0, bool constraints_on = true);
 
-// Loads nothing: grounds `problem` and enumerates its plans.
+// Reports [not-one-plan] when `result` holds an answer set that is not one plan; true when it did.
+bool refuseNotOnePlan(const PlanResult& result, DiagnosticEngine& diagnostics);
+bool refuseNotOnePlan(const Plan& plan, DiagnosticEngine& diagnostics);
+
+// Loads nothing: grounds `problem` and enumerates its plans (nullopt, reported, when an answer set
+// is not one plan).
 std::optional<PlanResult> plan(const Problem& problem, DiagnosticEngine& diagnostics, std::size_t model_limit = 0);
 
 nlohmann::ordered_json planResultToJson(const PlanResult& result);

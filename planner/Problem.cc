@@ -178,7 +178,9 @@ std::optional<Problem> Problem::load(const ProblemOptions& options, SourceManage
       if (!reserved_ok || !checked.ok) return std::nullopt;
       problem.outside_fragment_.insert(problem.outside_fragment_.end(), checked.outside.begin(), checked.outside.end());
       for (auto& statement : program->statements) {
-        if (statement.kind == ir::StatementKind::MaxInt) continue;
+        // #maxint is merged into the horizon's; #show is the planner's own (a constraint's `#show
+        // cross_left(2) : cross_right(2).` would show an atom the answer set does not hold).
+        if (statement.kind == ir::StatementKind::MaxInt || statement.kind == ir::StatementKind::Show) continue;
         ConstraintStatement constraint;
         std::size_t index = problem.constraints_.size();
         constraint.guard = guardAtom(index);

@@ -23,8 +23,9 @@ using Traffic = kb::TrafficSide;
 // ([reserved-name]). Other `hv_` names (the emitters' fresh auxiliaries, e.g. `hv_agg` in the
 // output of `fix --to dlv`) are the user's to keep.
 inline constexpr std::string_view kReservedPredicates[] = {
-    "hv_body", "hv_expect", "hv_fire",     "hv_follows",        "hv_in", "hv_len", "hv_lit", "hv_mode", "hv_support",
-    "hv_on",   "hv_viol",   "hv_violated", "hv_unwritable_fact"};
+    "hv_body", "hv_expect", "hv_fire", "hv_follows",  "hv_in",
+    "hv_len",  "hv_lit",    "hv_mode", "hv_support",  "hv_on",
+    "hv_rm",   "hv_rmv",    "hv_viol", "hv_violated", "hv_unwritable_fact"};
 bool isReservedPredicate(std::string_view name);
 
 // One extrinsic fact (a scenario line or a sensor event), as clingo text, with where it came from.

@@ -360,9 +360,10 @@ class Analysis {
             offsets.insert(&term.args[1]);
             return;
           }
+          // Function terms and tuples only label junctions (`{ cross_left(T) : step(T) }` counts atoms);
+          // arithmetic, intervals and pools compute with their numbers.
           if (term.kind != ir::TermKind::Binary && term.kind != ir::TermKind::Unary &&
-              term.kind != ir::TermKind::Interval && term.kind != ir::TermKind::Function &&
-              term.kind != ir::TermKind::Tuple && term.kind != ir::TermKind::Pool)
+              term.kind != ir::TermKind::Interval && term.kind != ir::TermKind::Pool)
             return;
           bool step = false;
           ir::forEachVariable(term, [&](const ir::Term& v) { step = step || isStep(v); });

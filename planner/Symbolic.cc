@@ -17,7 +17,7 @@ bool isIntegrityConstraint(const ConstraintStatement& statement) {
 
 std::vector<std::string> modeAssumptions(std::string_view mode) {
   std::vector<std::string> assumptions;
-  for (std::string_view m : {"consistent", "sound", "complete", "expected"})
+  for (std::string_view m : {"consistent", "sound", "complete", "expected", "removal"})
     assumptions.push_back((m == mode ? "" : "-") + std::string("hv_mode(") + std::string(m) + ")");
   return assumptions;
 }
@@ -93,6 +93,7 @@ std::optional<SymbolicProgram> symbolicProgram(const Problem& problem, const ir:
   std::string& text = program.text;
   text += "#external hv_mode(consistent). [free]\n#external hv_mode(sound). [free]\n";
   text += "#external hv_mode(complete). [free]\n#external hv_mode(expected). [free]\n";
+  text += "#external hv_mode(removal). [free]\n";
   text += "#show hv_len/1.\n#show hv_viol/1.\n";
   for (const auto& signature : kb::Schema::builtin().signatures()) {
     if (!isSensorInput(signature)) continue;

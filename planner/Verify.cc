@@ -124,6 +124,7 @@ std::optional<VerifyResult> verifyByEnumeration(const Problem& problem, const ir
 
   PlanResult constrained = collectPlans(ground, {"-hv_expect"}, 0, true);
   PlanResult intended = collectPlans(ground, {"hv_expect"}, 0, false);
+  if (refuseNotOnePlan(constrained, diagnostics) || refuseNotOnePlan(intended, diagnostics)) return std::nullopt;
   if (constrained.status == solver::SolveStatus::Error || intended.status == solver::SolveStatus::Error ||
       constrained.status == solver::SolveStatus::Unknown || intended.status == solver::SolveStatus::Unknown)
     return std::nullopt;
@@ -331,6 +332,7 @@ std::optional<VerifyResult> verify(const Problem& problem, const ir::ManeuverSeq
     auto best = shortest(ground, "sound", true, scope.from, std::move(sound));
     if (!best) return std::nullopt;
     result.counterexample_witness = readWitness(best->atoms, *laid_out, *program, sources);
+    if (refuseNotOnePlan(result.counterexample_witness->plan, diagnostics)) return std::nullopt;
     result.counterexample = result.counterexample_witness->plan;
   }
   Found complete = solveMode(ground, "complete", false);
@@ -339,6 +341,7 @@ std::optional<VerifyResult> verify(const Problem& problem, const ir::ManeuverSeq
     auto best = shortest(ground, "complete", false, scope.from, std::move(complete));
     if (!best) return std::nullopt;
     result.missing_witness = readWitness(best->atoms, *laid_out, *program, sources);
+    if (refuseNotOnePlan(result.missing_witness->plan, diagnostics)) return std::nullopt;
     result.missing = result.missing_witness->plan;
   }
 
@@ -349,7 +352,9 @@ std::optional<VerifyResult> verify(const Problem& problem, const ir::ManeuverSeq
     bool proven = scope.exact || !scope.to;
     proven = proven && scope.outside_fragment.empty();
     result.verdict = proven ? Verdict::Correct : Verdict::NotProven;
-    result.summary = "every plan follows " + sequence + " and every realisation of it is a plan";
+    result.summary = proven ? "every plan follows " + sequence + " and every realisation of it is a plan"
+                            : "no plan breaks " + sequence + " and no realisation of it is excluded on the routes " +
+                                  "checked, but that is not proven for every route";
     if (!result.expected_possible) result.summary += " (no route in scope can realise it: no plan either)";
   } else if (complete_ok) {
     result.verdict = Verdict::UnderConstrained;
@@ -362,6 +367,44 @@ std::optional<VerifyResult> verify(const Problem& problem, const ir::ManeuverSeq
     result.summary = "the constraints admit a plan that breaks " + sequence + " and exclude one that realises it";
   }
   return result;
+}
+
+std::optional<bool> removalKeepsPlans(const Problem& problem, const std::vector<std::size_t>& removed,
+                                      SourceManager& sources, DiagnosticEngine& diagnostics) {
+  std::vector<const ir::Statement*> statements;
+  for (const auto& constraint : problem.constraints()) statements.push_back(&constraint.statement);
+  const ir::ManeuverSequence nothing;
+  RouteBoundOptions bound_options;
+  bound_options.reach = 1;
+  bound_options.largest_scenario_step = largestScenarioStep(problem);
+  bound_options.builtin_kb = problem.builtinKb();
+  bound_options.landmark_names = static_cast<int>(landmarkNameCount(problem, nothing));
+  RouteBound bound = deriveRouteBound(statements, bound_options, sources);
+  if (!bound.proven) return std::nullopt;
+  auto laid_out = problem.overRouteLengths(bound.from, bound.to, sources, diagnostics);
+  if (!laid_out) return std::nullopt;
+  auto program = symbolicProgram(*laid_out, nothing, true, diagnostics);
+  if (!program) return std::nullopt;
+  std::string text = program->text;
+  for (std::size_t i = 0; i < problem.constraints().size(); ++i)
+    text += "#external hv_rm(" + std::to_string(i) + "). [free]\n";
+  text += "hv_rmv :- hv_viol(I), hv_rm(I).\n:- hv_mode(removal), not hv_rmv.\n";
+  GroundProblem ground(*laid_out, diagnostics);
+  ground.addText(text);
+  if (!ground.ground()) return std::nullopt;
+  std::set<std::size_t> gone(removed.begin(), removed.end());
+  std::vector<std::string> assumptions = modeAssumptions("removal");
+  for (std::size_t i = 0; i < problem.constraints().size(); ++i) {
+    bool off = gone.count(i) > 0;
+    assumptions.push_back((off ? "-" : "") + problem.constraints()[i].guard);
+    assumptions.push_back((off ? "" : "-") + std::string("hv_rm(") + std::to_string(i) + ")");
+  }
+  solver::SolveOptions options;
+  options.model_limit = 1;
+  solver::SolveResult solved = ground.solver().solve(options, assumptions);
+  if (solved.status == solver::SolveStatus::Unsatisfiable) return true;
+  if (solved.status == solver::SolveStatus::Satisfiable) return false;
+  return std::nullopt;
 }
 
 std::string scopeText(const VerifyScope& scope) {

@@ -85,6 +85,14 @@ std::optional<VerifyResult> verify(const Problem& problem, const ir::ManeuverSeq
 std::optional<VerifyResult> verifyByEnumeration(const Problem& problem, const ir::ManeuverSequence& expected,
                                                 SourceManager& sources, DiagnosticEngine& diagnostics);
 
+// Whether removing the constraint statements `removed` (indices into problem.constraints()) leaves
+// the plans unchanged on every route and for every sensor report the scenario leaves open: no plan
+// of the others violates a removed integrity constraint (one solve; a removed rule that nothing
+// reads changes nothing). nullopt when no route bound covers the constraints (a removal proven on a
+// few route lengths only is no proof) or the solver fails.
+std::optional<bool> removalKeepsPlans(const Problem& problem, const std::vector<std::size_t>& removed,
+                                      SourceManager& sources, DiagnosticEngine& diagnostics);
+
 // "routes of 3 or more junctions and every sensor report", "routes of exactly 3 junctions (--horizon 3)", ...
 std::string scopeText(const VerifyScope& scope);
 nlohmann::ordered_json scopeToJson(const VerifyScope& scope);

@@ -75,9 +75,11 @@ fi
 
 # --- the verdicts proven with the clingo binary: for every assessed stage that parsed, the answer
 # sets of KB + scenario + the stage's code equal those of KB + scenario + the expected sequence
-# written as plain constraints, exactly when eval says "semantically correct". (#show lines are
-# dropped: they change what is printed, not the answer sets; atoms of the reply's own predicates
-# are projected away.)
+# written as plain constraints on routes of |E| and of |E|+1 junctions, exactly when eval says
+# "semantically correct". verify judges every route length from |E| on; |E|+1 is where "exactly one
+# left" style replies (the paper's Listing 1) part from the sequence, so one longer route is the
+# least the oracle must look at. (#show lines are dropped: they change what is printed, not the
+# answer sets; atoms of the reply's own predicates are projected away.)
 if command -v "$CLINGO" >/dev/null 2>&1 && have_python; then
   python3 - "$WORK/eval.json" "$HUMANAV" "$CLINGO" "$WORK" <<'PY' || fail "a semantic verdict disagrees with clingo"
 import json, subprocess, sys, os
@@ -112,14 +114,17 @@ for r in doc["rows"]:
     for stage in ("reply", "repaired"):
         s = a[stage]
         if not s["syntax_valid"]: continue
-        key = (r["expected"], a["horizon"], r["id"])
-        if key not in wanted:
-            wanted[key] = answer_sets(oracle(r["expected"]), "clingo", a["horizon"], scenarios[r["id"]])
-        want = wanted[key]
-        assert want, r["id"]
-        kb = {atom.split("(")[0] for model in want for atom in model}
-        got = answer_sets(s["code"], s["dialect"], a["horizon"], scenarios[r["id"]], kb)
-        assert (got == want) == s["semantic_correct"], (r["model"], r["id"], stage, len(got), len(want))
+        same = True
+        for horizon in (a["horizon"], a["horizon"] + 1):
+            key = (r["expected"], horizon, r["id"])
+            if key not in wanted:
+                wanted[key] = answer_sets(oracle(r["expected"]), "clingo", horizon, scenarios[r["id"]])
+            want = wanted[key]
+            assert want, (r["id"], horizon)
+            kb = {atom.split("(")[0] for model in want for atom in model}
+            got = answer_sets(s["code"], s["dialect"], horizon, scenarios[r["id"]], kb)
+            same = same and got == want
+        assert same == s["semantic_correct"], (r["model"], r["id"], stage)
         checked += 1
 assert checked >= 15, checked
 print(f"{checked} verdicts agree with clingo")

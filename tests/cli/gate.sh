@@ -1,13 +1,30 @@
-# `humanav gate`: the paper's Listing 1 passes, the reversed ID1 and the Groq-style contradiction
-# fail with the reason; JSON and SARIF reports; usage errors.
+# `humanav gate`: constraints that fix the maneuver at each junction pass; the paper's Listing 1
+# ("exactly one left/straight/right", in order) passes on exactly three junctions (--horizon 3) and
+# fails on every longer route; the reversed ID1 and the Groq-style contradiction fail with the
+# reason; JSON and SARIF reports; usage errors.
 . "$(dirname "$0")/lib.sh"
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 PAPER="$ROOT/examples/paper"
+# Left at junction 1, straight at 2, right at 3: right on every route length and sensor report.
+POSITIONAL="$WORK/positional.dl"
+printf ':- not cross_left(1).\n:- not cross_straight(2).\n:- not cross_right(3).\n' > "$POSITIONAL"
 
-expect_exit 0 "$HUMANAV" gate --constraints "$PAPER/ID1.dl" --expect left,straight,right
+expect_exit 0 "$HUMANAV" gate --constraints "$POSITIONAL" --expect left,straight,right
 expect_contains "$WORK/out" "gate: passed"
 expect_contains "$WORK/out" "meaning    passed"
+expect_contains "$WORK/out" "for routes of 3 or more junctions and every sensor report (verdict: correct)"
+
+# Listing 1 means left,straight,right on a route of exactly three junctions only: on four, it
+# admits a U-turn at 3 and the right at 4, and it excludes a second right at 4.
+expect_exit 0 "$HUMANAV" gate --constraints "$PAPER/ID1.dl" --expect left,straight,right --horizon 3
+expect_contains "$WORK/out" "gate: passed"
+expect_contains "$WORK/out" "meaning    passed   the constraints mean left,straight,right for routes of exactly 3 junctions"
 expect_contains "$WORK/out" "(verdict: correct)"
+expect_exit 1 "$HUMANAV" gate --constraints "$PAPER/ID1.dl" --expect left,straight,right
+expect_contains "$WORK/out" "meaning    FAILED"
+expect_contains "$WORK/out" "verdict: wrong on a route of 4 junctions"
+expect_contains "$WORK/out" "counterexample (admitted, breaks the sequence) on 4 junctions:"
+expect_contains "$WORK/out" "missing (intended, excluded) on 4 junctions:"
 
 # Reversed order: parses, is consistent, but means something else.
 expect_exit 1 "$HUMANAV" gate --constraints "$PAPER/ID1-reversed.dl" --expect left,straight,right
@@ -15,7 +32,7 @@ expect_contains "$WORK/out" "gate: FAILED (1 of 4 stages failed)"
 expect_contains "$WORK/out" "consistent passed"
 expect_contains "$WORK/out" "meaning    FAILED"
 expect_contains "$WORK/out" "verdict: wrong"
-expect_contains "$WORK/out" "counterexample (admitted, breaks the sequence): 1 intersection: right"
+expect_contains "$WORK/out" "counterexample (admitted, breaks the sequence) on 3 junctions: 1 intersection: right"
 
 # Groq-style: straight and right both demanded at junction 1 leaves no plan.
 expect_exit 1 "$HUMANAV" gate --constraints "$PAPER/ID0-contradiction.dl" --expect straight,right
@@ -42,7 +59,7 @@ meaning = doc["stages"][3]
 assert meaning["passed"] is False and meaning["detail"][0]["verdict"] == "wrong", meaning
 PY
 fi
-expect_exit 0 "$HUMANAV" gate --format json --constraints "$PAPER/ID1.dl" --expect left,straight,right
+expect_exit 0 "$HUMANAV" gate --format json --constraints "$POSITIONAL" --expect left,straight,right
 expect_contains "$WORK/out" '"passed": true'
 
 # Without --expect there is no meaning stage.
@@ -64,14 +81,15 @@ expect_exit 1 "$HUMANAV" gate -Werror --horizon 3 --constraints "$WORK/vacuous.l
 expect_contains "$WORK/out" "lint       FAILED"
 
 # Scenarios: consistent in each one; a roundabout-only "exit 5" cannot happen.
-expect_exit 0 "$HUMANAV" gate --constraints "$PAPER/ID1.dl" --expect left,straight,right \
+expect_exit 0 "$HUMANAV" gate --constraints "$POSITIONAL" --expect left,straight,right \
   --scenario "$ROOT/examples/scenarios/roundabout-ahead.jsonl"
 expect_contains "$WORK/out" "gate: passed"
 
 # --instruction: the intended sequence from the built-in compiler; the reversed order fails meaning.
 ID1_TEXT="Turn left at the next junction, then go straight, then turn right."
-expect_exit 0 "$HUMANAV" gate --constraints "$PAPER/ID1.dl" --instruction "$ID1_TEXT"
-expect_contains "$WORK/out" "meaning    passed   the constraints mean left,straight,right (verdict: correct)"
+expect_exit 0 "$HUMANAV" gate --constraints "$POSITIONAL" --instruction "$ID1_TEXT"
+expect_contains "$WORK/out" "meaning    passed   the constraints mean left,straight,right for routes of 3 or more junctions"
+expect_contains "$WORK/out" "(verdict: correct)"
 expect_exit 1 "$HUMANAV" gate --constraints "$PAPER/ID1-reversed.dl" --instruction "$ID1_TEXT"
 expect_contains "$WORK/out" "meaning    FAILED"
 # An instruction it cannot read: its diagnostics, exit 1, no stage run.

@@ -239,6 +239,20 @@ def ids_in(result):
 # ---------------------------------------------------------------- the repair loop
 
 
+def clingo_plans(path, horizon, dialect):
+    """The answer sets (atom lists) that the clingo binary finds for KB + horizon + the constraints."""
+    program = subprocess.run([HUMANAV, "plan", "--constraints", str(path), "--from", dialect,
+                              "--horizon", str(horizon), "--emit-program"], capture_output=True, text=True)
+    check(program.returncode == 0, f"plan --emit-program: {program.stderr}")
+    solved = subprocess.run([CLINGO, "-n", "0", "--outf=2"], input=program.stdout, capture_output=True, text=True)
+    return [w["Value"] for w in json.loads(solved.stdout)["Call"][0].get("Witnesses", [])]
+
+
+def clingo_maneuvers(path, horizon, dialect):
+    return {tuple(sorted(a for a in plan if a.startswith(("cross_", "u_turn"))))
+            for plan in clingo_plans(path, horizon, dialect)}
+
+
 def expect_round1(reply, as_written, other_dialect=False):
     def case():
         with Server([("reply", reply)]) as server:
@@ -257,28 +271,27 @@ def expect_round1(reply, as_written, other_dialect=False):
                 path.write_text(doc["constraints"])
                 verify = subprocess.run([HUMANAV, "verify", "--constraints", str(path), "--from", "dlv",
                                          "--expect", "left,straight,right"], capture_output=True, text=True)
-                check(verify.returncode == 0 and "correct" in verify.stdout,
+                check(verify.returncode == 0 and verify.stdout.startswith(
+                    "verdict: correct for routes of 3 or more junctions and every sensor report"),
                       f"humanav verify of the constraints: {verify.stdout} {verify.stderr}")
-                # The oracle: the clingo binary solves KB + horizon + the constraints and finds the
-                # paper's 8 plans, each of them left at 1, straight at 2, right at 3.
+                # The oracle: the clingo binary solves KB + horizon + the constraints. On 3 junctions it
+                # finds the paper's 8 plans, each of them left at 1, straight at 2, right at 3; on 4 the
+                # same three and every maneuver at junction 4 (the sequence says nothing about it).
                 if CLINGO:
-                    program = subprocess.run([HUMANAV, "plan", "--constraints", str(path), "--from", "dlv",
-                                              "--horizon", "3", "--emit-program"], capture_output=True, text=True)
-                    solved = subprocess.run([CLINGO, "-n", "0", "--outf=2"], input=program.stdout,
-                                            capture_output=True, text=True)
-                    witnesses = json.loads(solved.stdout)["Call"][0].get("Witnesses", [])
-                    maneuvers = {tuple(sorted(a for a in w["Value"] if a.startswith(("cross_", "u_turn"))))
-                                 for w in witnesses}
-                    check(len(witnesses) == 8, f"clingo finds {len(witnesses)} plans, not the paper's 8")
-                    check(maneuvers == {("cross_left(1)", "cross_right(3)", "cross_straight(2)")},
-                          f"clingo's plans follow another sequence: {maneuvers}")
+                    check(clingo_maneuvers(path, 3, "dlv") == {("cross_left(1)", "cross_right(3)", "cross_straight(2)")},
+                          "clingo's plans on 3 junctions follow another sequence")
+                    check(len(clingo_plans(path, 3, "dlv")) == 8, "clingo does not find the paper's 8 plans")
+                    check(clingo_maneuvers(path, 4, "dlv") ==
+                          {tuple(sorted(("cross_left(1)", "cross_straight(2)", "cross_right(3)", fourth)))
+                           for fourth in ("cross_left(4)", "cross_right(4)", "cross_straight(4)", "u_turn(4)")},
+                          "clingo's plans on 4 junctions are not the sequence with any maneuver at junction 4")
             if not as_written:
                 check(doc["rounds"][0]["changes"], "the repairs are listed", result)
     return case
 
 
 def case_request_and_prompt():
-    with Server([("reply", "good-listing1.md")]) as server:
+    with Server([("reply", "good-positional.md")]) as server:
         result, doc = llm_json(server.url)
         check(result.returncode == 0, "exit status", result)
         headers, raw = server.requests[0]
@@ -307,11 +320,11 @@ def case_text_output():
         check("% round 1: as written it does not parse (1 error: [missing-period]); after humanav's 1 repair "
               "it is correct" in result.out, "the round line", result)
         check("% verified: correct (round 1)" in result.out, "the verdict line", result)
-        check(":- cross_straight(T2), cross_right(T3), T2 >= T3." in result.out, "the repaired constraint", result)
+        check(":- not cross_right(3)." in result.out, "the repaired constraint", result)
 
 
 def case_ordering_fixed_in_round2():
-    with Server([("reply", "ordering-reversed.md"), ("reply", "good-listing1.md")]) as server:
+    with Server([("reply", "ordering-reversed.md"), ("reply", "good-positional.md")]) as server:
         result, doc = llm_json(server.url)
         check(result.returncode == 0, "exit status", result)
         check(doc["verdict"] == "correct" and doc["succeeded_round"] == 2, "round 2 succeeded", result)
@@ -327,6 +340,58 @@ def case_ordering_fixed_in_round2():
               "A plan that follows the instruction but that your constraints exclude" in feedback,
               "the counterexample plan is sent back:\n" + feedback)
         check(feedback == first["feedback"], "the feedback in the result is what was sent")
+
+
+def case_listing1_correct_on_three_junctions_only():
+    """The paper's Listing 1 ("exactly one left, one straight, one right", in that order) means
+    left,straight,right on a route of exactly three junctions (--horizon 3: this case is about what
+    Listing 1 means there), and on no longer route: on four junctions it admits a U-turn at 3 and
+    the right at 4, and it excludes a second right at 4."""
+    with tempfile.TemporaryDirectory() as tmp:
+        path = pathlib.Path(tmp) / "listing1.md"
+        path.write_text(reply_text("horizon-listing1.md"))
+        base = [HUMANAV, "verify", "--constraints", str(path), "--reply", "--expect", "left,straight,right"]
+        three = subprocess.run(base + ["--horizon", "3"], capture_output=True, text=True)
+        check(three.returncode == 0 and three.stdout.startswith(
+            "verdict: correct for routes of exactly 3 junctions"), f"--horizon 3: {three.stdout} {three.stderr}")
+        every = subprocess.run(base + ["--format", "json"], capture_output=True, text=True)
+        check(every.returncode == 1, f"every route: exit {every.returncode} {every.stdout} {every.stderr}")
+        doc = json.loads(every.stdout)
+        check(doc["verdict"] == "wrong", f"every route: {doc['verdict']}")
+        for witness in ("counterexample", "missing"):
+            check(doc[witness]["route_length"] == 4, f"the {witness} is on 4 junctions: {doc[witness]}")
+        if CLINGO:  # the oracle agrees: the paper's 8 plans on 3 junctions, and on 4 no right at 4 after one at 3
+            code = pathlib.Path(tmp) / "listing1.dl"
+            code.write_text(reply_text("horizon-listing1.md").split("```dlv\n", 1)[1].split("```", 1)[0])
+            check(clingo_maneuvers(code, 3, "dlv") == {("cross_left(1)", "cross_right(3)", "cross_straight(2)")} and
+                  len(clingo_plans(code, 3, "dlv")) == 8, "clingo: Listing 1 on 3 junctions")
+            four = clingo_maneuvers(code, 4, "dlv")
+            check(("cross_left(1)", "cross_right(3)", "cross_right(4)", "cross_straight(2)") not in four,
+                  "clingo: Listing 1 admits a second right at junction 4")
+            check(("cross_left(1)", "cross_right(4)", "cross_straight(2)", "u_turn(3)") in four,
+                  "clingo: Listing 1 excludes the U-turn at 3 and right at 4")
+
+
+def case_listing1_fixed_in_round2():
+    """Round 1 answers the paper's Listing 1: correct on three junctions, wrong on four. The loop sends
+    the witnesses on 4 junctions back, and round 2 answers with the maneuver fixed at each junction."""
+    with Server([("reply", "horizon-listing1.md"), ("reply", "good-positional.md")]) as server:
+        result, doc = llm_json(server.url)
+        check(result.returncode == 0, "exit status", result)
+        check(doc["verdict"] == "correct" and doc["succeeded_round"] == 2, "round 2 succeeded", result)
+        first = doc["rounds"][0]
+        check(first["verdict"] == "wrong" and not first["correct"], "round 1 is wrong (on 4 junctions)", result)
+        check(len(server.requests) == 2, "two requests")
+        messages = server.body(1)["messages"]
+        check([m["role"] for m in messages] == ["system", "user", "assistant", "user"], "the conversation")
+        check(messages[2]["content"] == reply_text("horizon-listing1.md"), "round 1's reply is sent back")
+        feedback = messages[3]["content"]
+        check("4 junctions" in feedback, "the route of the witness (4 junctions) is sent back:\n" + feedback)
+        check("A plan that your constraints allow but that does not follow the instruction" in feedback and
+              "A plan that follows the instruction but that your constraints exclude" in feedback,
+              "the counterexample and the missing plan are sent back:\n" + feedback)
+        check(feedback == first["feedback"], "the feedback in the result is what was sent")
+        check(doc["constraints"].count(":- not cross_") == 3, "round 2's constraints", result)
 
 
 def case_contradiction_feedback():
@@ -369,7 +434,7 @@ BLOWUP_REPLY = "```clingo\np(1..100000). q(X,Y) :- p(X), p(Y).\n:- not cross_lef
 
 
 def unchecked_round_goes_on(reply, ids, message, *extra):
-    with Server([("content", reply), ("reply", "good-listing1.md")]) as server:
+    with Server([("content", reply), ("reply", "good-positional.md")]) as server:
         result, doc = llm_json(server.url, "--rounds", "2", "--to", "clingo", *extra)
         check(result.returncode == 0, "exit status 0 (round 2 is correct)", result)
         check(doc is not None, "the JSON document is printed", result)
@@ -426,7 +491,7 @@ def case_hostile_include():
 def case_huge_content():
     """2 MB of constraints inside a 4 MiB body: the reply is refused, cut when sent back, and round 2 works."""
     big = "```\n" + ":- not cross_left(1).\n" * 100000 + "```\n"
-    with Server([("content", big), ("reply", "good-listing1.md")]) as server:
+    with Server([("content", big), ("reply", "good-positional.md")]) as server:
         result, doc = llm_json(server.url)
         check(result.returncode == 0 and doc["succeeded_round"] == 2, "round 2 succeeded", result)
         check(doc["rounds"][0]["summary"].startswith("as written it was refused ([limit-exceeded])"), "round 1",
@@ -436,7 +501,7 @@ def case_huge_content():
 
 
 def case_no_code():
-    with Server([("content", "I am sorry, I cannot help with driving instructions."), ("reply", "good-listing1.md")]) as s:
+    with Server([("content", "I am sorry, I cannot help with driving instructions."), ("reply", "good-positional.md")]) as s:
         result, doc = llm_json(s.url)
         check(result.returncode == 0 and doc["succeeded_round"] == 2, "round 2 succeeded", result)
         check(doc["rounds"][0]["verdict"] == "no-code", "round 1 has no code", result)
@@ -459,7 +524,7 @@ def case_scenario_landmark():
 
 
 def case_expect_flag():
-    with Server([("reply", "good-listing1.md")]) as server:
+    with Server([("reply", "good-positional.md")]) as server:
         result, doc = llm_json(server.url, "--expect", "left,straight,right",
                                instruction="Hang a left at the first crossroads, straight over the next, right after.")
         check(result.returncode == 0 and doc["expected_from"] == "expect", "--expect", result)
@@ -479,7 +544,7 @@ def case_clingo_target():
 
 def case_retry_429():
     with Server([("status", 429, b'{"error":{"message":"rate limited"}}', {"Retry-After": "1"}),
-                 ("reply", "good-listing1.md")]) as server:
+                 ("reply", "good-positional.md")]) as server:
         result, doc = llm_json(server.url)
         check(result.returncode == 0, "exit status", result)
         attempts = doc["rounds"][0]["attempts"]
@@ -488,14 +553,14 @@ def case_retry_429():
 
 
 def case_retry_500():
-    with Server([("status", 500, b"internal error"), ("status", 503, b"busy"), ("reply", "good-listing1.md")]) as s:
+    with Server([("status", 500, b"internal error"), ("status", 503, b"busy"), ("reply", "good-positional.md")]) as s:
         result, doc = llm_json(s.url)
         check(result.returncode == 0, "exit status", result)
         check([a["status"] for a in doc["rounds"][0]["attempts"]] == [500, 503, 200], "attempts", result)
 
 
 def case_dropped_then_good():
-    with Server([("drop",), ("reply", "good-listing1.md")]) as server:
+    with Server([("drop",), ("reply", "good-positional.md")]) as server:
         result, doc = llm_json(server.url)
         check(result.returncode == 0, "exit status", result)
         check(doc["rounds"][0]["attempts"][0]["error"] == "connection-dropped", "the drop is recorded", result)
@@ -530,7 +595,7 @@ def case_bad_url():
 
 def case_query_after_the_path():
     # An Azure-style base URL: the path goes before the query, never after it.
-    with Server([("reply", "good-listing1.md")]) as server:
+    with Server([("reply", "good-positional.md")]) as server:
         handler_path = []
         original = server.httpd.RequestHandlerClass.answer
 
@@ -648,7 +713,7 @@ def case_hostile_transcripts():
 
 def case_key_with_line_break():
     """A key that would end its header line and add one of its own is refused, not sent, not shown."""
-    with Server([("reply", "good-listing1.md")]) as server:
+    with Server([("reply", "good-positional.md")]) as server:
         result = run([ID1, "--llm", server.url, "--model", "m"], env={"HUMANAV_LLM_API_KEY": "sk-a\r\nX-Injected: 1"})
         common(result)
         check(result.returncode == 2 and "holds a space or a control character" in result.err, "refused", result)
@@ -750,9 +815,9 @@ def table_of(csv_text):
 
 TWO_MODELS = {
     ("model-a", "ID0"): [fixture("fixture-good", "ID0.md")],
-    ("model-a", "ID1"): [("reply", "good-listing1.md")],
+    ("model-a", "ID1"): [("reply", "good-positional.md")],
     ("model-b", "ID0"): [fixture("fixture-fixable", "ID0.md")],  # a missing period: humanav repairs it
-    ("model-b", "ID1"): [("reply", "ordering-reversed.md"), ("reply", "good-listing1.md")],  # round 2
+    ("model-b", "ID1"): [("reply", "ordering-reversed.md"), ("reply", "good-positional.md")],  # round 2
 }
 
 
@@ -789,7 +854,7 @@ def case_eval_two_models():
                 check(auth == "Bearer " + KEY, "every request carries the key")
             eval_bodies = [json.loads(b) for _, b in server.requests]
         # The same question as translate --llm asks it (same prompt, model, temperature).
-        with Server([("reply", "good-listing1.md")]) as server:
+        with Server([("reply", "good-positional.md")]) as server:
             run([ID1, "--llm", server.url, "--model", "model-a"])
             translate_body = server.body(0)
         check(translate_body in eval_bodies, "eval's request for ID1 is translate --llm's")
@@ -801,7 +866,7 @@ def case_eval_two_models():
         # Saved replies, one file per row, re-assessed offline: the same table.
         check(sorted(str(p.relative_to(saved)) for p in saved.rglob("*.md")) ==
               ["model-a/ID0.md", "model-a/ID1.md", "model-b/ID0.md", "model-b/ID1.md"], "the saved files")
-        check((saved / "model-b" / "ID1.md").read_text() == reply_text("good-listing1.md"), "the last reply saved")
+        check((saved / "model-b" / "ID1.md").read_text() == reply_text("good-positional.md"), "the last reply saved")
         live = eval_run([str(suite), "--replay", str(transcript), "--format", "csv"])
         check(live.returncode == 0, "--replay with no server", live)
         in_process = eval_run([str(suite), "--replay", str(transcript), "--format", "csv", "--no-isolation"])
@@ -829,7 +894,7 @@ def case_eval_two_models():
         check("1 of" not in one.err and "2 of 4 rows got no reply" in one.err, "the note on stderr", one)
         # A transcript of translate is not one of eval.
         single = tmp / "translate.jsonl"
-        with Server([("reply", "good-listing1.md")]) as server:
+        with Server([("reply", "good-positional.md")]) as server:
             run([ID1, "--llm", server.url, "--model", "model-a", "--transcript", str(single)])
         wrong = eval_run([str(suite), "--replay", str(single)])
         check(wrong.returncode == 2 and "not a transcript of eval" in wrong.err, "translate's transcript", wrong)
@@ -841,7 +906,7 @@ def case_eval_retry_429():
         suite.write_text(EVAL_SUITE)
         transcript = pathlib.Path(tmp) / "t.jsonl"
         routes = {("m", "ID1"): [("status", 429, b'{"error":{"message":"rate limited"}}', {"Retry-After": "1"}),
-                                 ("reply", "good-listing1.md")],
+                                 ("reply", "good-positional.md")],
                   ("m", "ID0"): [fixture("fixture-good", "ID0.md")]}
         with Server(RoutedScript(routes)) as server:
             result, doc = eval_json([str(suite), "--llm", server.url, "--model", "m", "--transcript", str(transcript)])
@@ -861,7 +926,7 @@ def case_eval_failures():
         suite = pathlib.Path(tmp) / "suite.tsv"
         suite.write_text(EVAL_SUITE)
         routes = {
-            ("good", "ID1"): [("reply", "good-listing1.md")],
+            ("good", "ID1"): [("reply", "good-positional.md")],
             ("good", "ID0"): [fixture("fixture-good", "ID0.md")],
             ("auth", "ID1"): [("status", 401, b'{"error":{"message":"invalid api key"}}')],
             ("e500", "ID1"): [("status", 500, b"boom")],
@@ -905,7 +970,7 @@ def case_eval_parallel_and_time_limit():
         # Each reply takes longer than --time-limit; the checking takes about 50 ms here, and the margin
         # is wide because CI ran a row's checking past 1 s under load (ctest -j beside the corpora).
         routes = {(model, "ID0"): [("slow", 5, good_id0)] for model in ("m", "n")}
-        routes.update({(model, "ID1"): [("slow", 5, "good-listing1.md")] for model in ("m", "n")})
+        routes.update({(model, "ID1"): [("slow", 5, "good-positional.md")] for model in ("m", "n")})
         with Server(RoutedScript(routes)) as server:
             result = eval_run([str(suite), "--llm", server.url, "--model", "m", "--model", "n", "--jobs", "2",
                                "--time-limit", "4", "--format", "csv"])
@@ -921,7 +986,7 @@ def case_eval_hostile_model_names():
         suite.write_text(f"ID1\t{ID1}\tleft,straight,right\n")
         saved = tmp / "deep" / "saved"
         names = ["../../etc", "a/b", ".hidden", "..", "/abs", "ok"]
-        with Server([("reply", "good-listing1.md")]) as server:
+        with Server([("reply", "good-positional.md")]) as server:
             result = eval_run([str(suite), "--llm", server.url, *[a for n in names for a in ("--model", n)],
                                "--save-responses", str(saved), "--format", "csv"])
             check(result.returncode == 0, "exit status", result)
@@ -938,7 +1003,7 @@ def case_eval_hostile_model_names():
         link = saved / "ok" / "ID1.md"
         link.unlink()
         link.symlink_to(victim)
-        with Server([("reply", "good-listing1.md")]) as server:
+        with Server([("reply", "good-positional.md")]) as server:
             again = eval_run([str(suite), "--llm", server.url, "--model", "ok", "--save-responses", str(saved),
                               "--format", "csv"])
         check(again.returncode == 0 and victim.read_text() == "keep\n" and not link.is_symlink() and link.is_file(),
@@ -999,7 +1064,9 @@ TRUNCATED = b"HTTP/1.1 200 OK\r\nContent-Type: application/json\r\nContent-Lengt
 
 CASES = {
     "request_and_prompt": case_request_and_prompt,
-    "good_listing1": expect_round1("good-listing1.md", True),
+    "good_positional": expect_round1("good-positional.md", True),
+    "listing1_correct_on_three_junctions_only": case_listing1_correct_on_three_junctions_only,
+    "listing1_fixed_in_round2": case_listing1_fixed_in_round2,
     "good_markdown_prose": expect_round1("good-prose-two-blocks.md", True),
     "fixable_syntax_missing_period": expect_round1("syntax-missing-period.md", False),
     "fixable_syntax_prolog": expect_round1("syntax-prolog.md", False),
@@ -1025,7 +1092,7 @@ CASES = {
     "dropped_then_good": case_dropped_then_good,
     "dropped_always": expect_error([("drop",)], "llm-connection-failed",
                                    "closed the connection before its reply was complete (after 4 attempts)"),
-    "slow_timeout": expect_error([("slow", 5, "good-listing1.md")], "llm-timeout",
+    "slow_timeout": expect_error([("slow", 5, "good-positional.md")], "llm-timeout",
                                  "did not finish its reply within 1 s", "--request-timeout", "1"),
     "http_404": expect_error([("status", 404, b'{"error":{"message":"model not found"}}')], "llm-server-error",
                              "HTTP 404 Not Found; the server says: 'model not found'"),
@@ -1074,7 +1141,7 @@ GOLDEN_RECORDINGS = {
     "bad-response": ([("raw", TRUNCATED)], []),
     "empty-reply": ([("content", "", "length")], []),
     "reply-too-large": ([("huge", 50 << 20)], []),
-    "timeout": ([("slow", 3, "good-listing1.md")], ["--request-timeout", "1"]),
+    "timeout": ([("slow", 3, "good-positional.md")], ["--request-timeout", "1"]),
     "not-correct": ([("reply", "ordering-reversed.md")], ["--rounds", "2"]),
 }
 

@@ -39,12 +39,37 @@ TEST(Assess, ACorrectReplyIsValidAndCorrectAsWritten) {
   EXPECT_TRUE(a.reply.semantic_correct);
   ASSERT_TRUE(a.reply.verify);
   EXPECT_EQ(a.reply.verify->verdict, planner::Verdict::Correct);
-  EXPECT_EQ(a.reply.verify->answer_sets, 8u);  // the paper's 8 answer sets of ID1
-  EXPECT_EQ(a.reply.lines, 9u);                // nine statements; comments and blank lines are not code
+  // The claim covers every route from the sequence's three junctions on, and every sensor report.
+  EXPECT_EQ(a.reply.verify->scope.from, 3);
+  EXPECT_FALSE(a.reply.verify->scope.to);
+  EXPECT_FALSE(a.reply.verify->scope.exact);
+  EXPECT_TRUE(a.reply.verify->scope.every_report);
+  EXPECT_TRUE(a.reply.verify->scope.not_proven.empty());
+  EXPECT_EQ(a.reply.lines, 3u);  // three statements; comments and blank lines are not code
   EXPECT_EQ(a.horizon, 3);
   EXPECT_TRUE(a.repaired.semantic_correct);
   EXPECT_EQ(counterexample(a.reply), nullptr);
   EXPECT_EQ(assessmentToJson(a)["reply"]["verdict"], "correct");
+}
+
+// The paper's Listing 1 ("exactly one left/straight/right", in order) is right on exactly three
+// junctions only: on four it admits a U-turn at 3 then the right at 4, and excludes a right at 4.
+TEST(Assess, ThePapersListing1IsWrongOnARouteOfFourJunctions) {
+  std::ifstream in(std::filesystem::path(HUMANAV_SOURCE_DIR) / "tests" / "llm" / "replies" / "horizon-listing1.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  ASSERT_FALSE(text.str().empty());
+  Assessment a = assessReply(text.str(), "horizon-listing1.md", expect("left,straight,right"));
+  EXPECT_TRUE(a.reply.syntax_valid);
+  EXPECT_FALSE(a.reply.semantic_correct);
+  ASSERT_TRUE(a.reply.verify);
+  EXPECT_EQ(a.reply.verify->verdict, planner::Verdict::Wrong);
+  ASSERT_TRUE(a.reply.verify->counterexample_witness);
+  ASSERT_TRUE(a.reply.verify->missing_witness);
+  EXPECT_EQ(a.reply.verify->counterexample_witness->plan.steps.size(), 4u);
+  EXPECT_EQ(a.reply.verify->missing_witness->plan.steps.size(), 4u);
+  EXPECT_FALSE(a.reply.verify->missing_witness->violated.empty());
+  EXPECT_FALSE(a.repaired.semantic_correct);  // the repairs keep the meaning: still wrong
 }
 
 TEST(Assess, AMissingPeriodIsASyntaxErrorThatTheRepairsFix) {
@@ -157,7 +182,8 @@ TEST(Assess, DialectMixingIsASyntaxErrorInTheClaimedDialectThatTheRepairsRewrite
   EXPECT_TRUE(a.repaired.syntax_valid);
   EXPECT_EQ(a.repaired.dialect, Dialect::Clingo);
   EXPECT_TRUE(a.repaired.semantic_correct);
-  EXPECT_NE(a.repaired.code.find("T2 = T1+1"), std::string::npos) << a.repaired.code;
+  EXPECT_NE(a.repaired.code.find("T = 1+1"), std::string::npos) << a.repaired.code;
+  EXPECT_NE(a.repaired.code.find("T = 2+1"), std::string::npos) << a.repaired.code;
 }
 
 }  // namespace

@@ -99,7 +99,8 @@ TEST(RepairLoop, SendsTheCounterexampleBackAndSucceedsInALaterRound) {
   std::string feedback = messages[3]["content"];
   EXPECT_THAT(feedback, HasSubstr("Verdict: wrong."));
   EXPECT_THAT(feedback, HasSubstr("A plan that your constraints allow but that does not follow the instruction:\n"
-                                  "1 intersection: right, 2 intersection: straight, 3 intersection: left"));
+                                  "On 3 junctions: 1 intersection: right, 2 intersection: straight, 3 "
+                                  "intersection: left\n  sensor report: nothing reported"));
   EXPECT_THAT(feedback, HasSubstr("A plan that follows the instruction but that your constraints exclude:"));
   EXPECT_EQ(feedback, result.rounds[0].feedback);
 }
