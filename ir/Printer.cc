@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
+
 namespace humanav::ir {
 
 std::string_view spelling(BinaryOp op) {
@@ -187,6 +189,42 @@ std::string dumpTerm(const Term& t) {
     case TermKind::MaxInt: return "#maxint";
   }
   return "?";
+}
+
+void appendTerm(std::string& out, const Term& t) {
+  switch (t.kind) {
+    case TermKind::Integer: {
+      char digits[24];
+      auto [end, error] = std::to_chars(digits, digits + sizeof digits, t.value);
+      (void)error;  // 24 characters hold every 64-bit integer
+      out.append(digits, end);
+      return;
+    }
+    case TermKind::Constant:
+    case TermKind::Variable: out += t.name.str(); return;
+    case TermKind::String: {
+      std::string_view text = t.name.str();
+      out += '"';
+      if (text.find_first_of("\"\\\n") == std::string_view::npos) {
+        out += text;
+      } else {
+        out += escapeString(text);
+      }
+      out += '"';
+      return;
+    }
+    case TermKind::Function:
+      out += t.name.str();
+      if (t.args.empty()) return;
+      out += '(';
+      for (std::size_t i = 0; i < t.args.size(); ++i) {
+        if (i) out += ',';
+        appendTerm(out, t.args[i]);
+      }
+      out += ')';
+      return;
+    default: out += dumpTerm(t); return;
+  }
 }
 
 std::string dumpLiteral(const Literal& l) {

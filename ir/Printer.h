@@ -14,6 +14,9 @@ std::string_view spelling(AggregateFunction f);  // "#count", "#sum+", ...
 std::string_view spelling(BuiltinKind k);        // "#succ", "+", "*", ...
 
 std::string dumpTerm(const Term& term);
+// Appends dumpTerm(term) to `out` without building temporaries for integers, names, strings and
+// function terms over them (the checks key a million ground atoms this way).
+void appendTerm(std::string& out, const Term& term);
 std::string dumpLiteral(const Literal& literal);
 std::string dumpStatement(const Statement& statement);
 std::string dumpProgram(const Program& program);  // one statement per line

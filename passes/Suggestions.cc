@@ -6,6 +6,7 @@
 #include <cctype>
 #include <tuple>
 
+#include "absl/container/flat_hash_set.h"
 #include "ir/Sort.h"
 
 namespace humanav::passes {
@@ -42,13 +43,15 @@ struct Candidate {
 // Lower is better: (arity differs, sorts refuse, not a typo, -shared words, edit distance).
 using Rank = std::tuple<int, int, int, int, std::size_t>;
 
-std::optional<std::pair<Rank, std::string>> rank(const ir::Atom& used, const Candidate& c) {
+// `wa` is nameWords(used.predicate), computed once for all candidates.
+std::optional<std::pair<Rank, std::string>> rank(const ir::Atom& used, const std::vector<std::string>& wa,
+                                                 const Candidate& c) {
   std::string_view a = used.predicate.str();
   std::string_view b = c.key.name.str();
   std::size_t distance = kb::editDistance(a, b);
   std::size_t longer = std::max(a.size(), b.size());
   bool typo = distance * 3 <= longer;
-  std::vector<std::string> wa = nameWords(a), wb = nameWords(b);
+  std::vector<std::string> wb = nameWords(b);
   std::vector<std::string> shared;
   for (const std::string& w : wa)
     if (w.size() >= 3 && std::find(wb.begin(), wb.end(), w) != wb.end() &&
@@ -79,10 +82,10 @@ std::optional<std::pair<Rank, std::string>> rank(const ir::Atom& used, const Can
 std::optional<Suggestion> suggestPredicate(const ir::Atom& used, const DefUseIndex& program,
                                            const Knowledge* knowledge) {
   std::vector<Candidate> candidates;
+  absl::flat_hash_set<PredicateKey, PredicateKeyHash> seen;  // a program of 20 000 predicates: no quadratic scan
   auto add = [&](Candidate c) {
     if (c.key.name == used.predicate) return;  // another arity: [arity-mismatch]'s business
-    for (const Candidate& d : candidates)
-      if (d.key == c.key) return;
+    if (!seen.insert(c.key).second) return;
     candidates.push_back(c);
   };
   for (std::size_t i = 0; i < program.predicates().size(); ++i)
@@ -99,8 +102,9 @@ std::optional<Suggestion> suggestPredicate(const ir::Atom& used, const DefUseInd
   std::optional<Rank> best;
   std::optional<Suggestion> out;
   std::size_t ties = 0;
+  const std::vector<std::string> used_words = nameWords(used.predicate.str());
   for (const Candidate& c : candidates) {
-    auto r = rank(used, c);
+    auto r = rank(used, used_words, c);
     if (!r) continue;
     if (!best || r->first < *best) {
       best = r->first;

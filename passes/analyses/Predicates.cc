@@ -17,6 +17,15 @@ std::string PredicateKey::display() const { return fmt::format("{}{}/{}", negate
 // ---------------------------------------------------------------- SignatureTable
 
 void SignatureTable::observe(const ir::Statement& statement) {
+  // Fast path: a plain fact mentions its one atom (what the walk below would find).
+  if (statement.kind == ir::StatementKind::Rule && statement.as<ir::Rule>().isFact()) {
+    const ir::Literal& l = statement.as<ir::Rule>().head.disjuncts[0];
+    if (l.kind == ir::LiteralKind::Atom && !l.conditional) {
+      Entry& e = predicates_[PredicateKey::of(l.atom)];
+      if (e.count++ == 0) e.first = l.atom.range;
+      return;
+    }
+  }
   ir::visit(statement, [&](const ir::Atom& a) {
     Entry& e = predicates_[PredicateKey::of(a)];
     if (e.count++ == 0) e.first = a.range;

@@ -2,22 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cstring>
+
 #include "ir/Printer.h"
 #include "passes/SolverAnalysis.h"
 
 namespace humanav::passes {
 namespace {
-
-// A ground atom as a key ("p(1,a)", "-p(1,a)").
-std::string key(const ir::Atom& atom, bool negate = false) {
-  std::string text = (atom.classical_negation != negate ? "-" : "") + std::string(atom.predicate.str());
-  if (!atom.args.empty()) {
-    text += "(";
-    for (std::size_t i = 0; i < atom.args.size(); ++i) text += (i ? "," : "") + ir::dumpTerm(atom.args[i]);
-    text += ")";
-  }
-  return text;
-}
 
 bool groundAtom(const ir::Atom& atom) {
   for (const auto& arg : atom.args)
@@ -40,6 +32,49 @@ const ir::Literal* single(const std::vector<ir::Literal>& literals) {
 
 void ContradictionCheck::initialize(PassContext& context) { with_kb_ = context.knowledge != nullptr; }
 
+ContradictionCheck::Keys ContradictionCheck::keysOf(const ir::Atom& atom) {
+  key_.clear();
+  key_.push_back('-');
+  key_ += atom.predicate.str();
+  if (!atom.args.empty()) {
+    key_ += '(';
+    for (std::size_t i = 0; i < atom.args.size(); ++i) {
+      if (i) key_ += ',';
+      ir::appendTerm(key_, atom.args[i]);
+    }
+    key_ += ')';
+  }
+  std::string_view negative = key_, positive = negative.substr(1);
+  return atom.classical_negation ? Keys{negative, positive} : Keys{positive, negative};
+}
+
+const SourceRange* ContradictionCheck::Index::find(std::string_view key) const {
+  auto it = atoms.find(absl::string_view(key.data(), key.size()));
+  return it == atoms.end() ? nullptr : &it->second;
+}
+
+void ContradictionCheck::Index::insert(const PredicateKey& predicate, std::string_view key, SourceRange range) {
+  absl::string_view probe(key.data(), key.size());
+  if (atoms.contains(probe)) return;
+  // The keys are copied into blocks of 64 KiB: no allocation per atom.
+  constexpr std::size_t kBlock = std::size_t{64} * 1024;
+  if (block_left < key.size()) {
+    std::size_t size = std::max(kBlock, key.size());
+    blocks.push_back(std::make_unique<char[]>(size));
+    block_next = blocks.back().get();
+    block_left = size;
+  }
+  char* copy = block_next;
+  std::memcpy(copy, key.data(), key.size());
+  block_next += key.size();
+  block_left -= key.size();
+  atoms.emplace(absl::string_view(copy, key.size()), range);
+  if (last_inserted != predicate) {
+    predicates.insert(predicate);
+    last_inserted = predicate;
+  }
+}
+
 void ContradictionCheck::contradiction(PassContext& context, SourceRange at, SourceRange other, std::string message,
                                        std::string note) {
   auto& d = context.diagnostics.report(DiagId::Contradiction, at, std::move(message));
@@ -55,41 +90,49 @@ void ContradictionCheck::runOnStatement(const ir::Statement& statement, PassCont
   if (rule.isFact()) {
     const ir::Literal* fact = single(rule.head.disjuncts);
     if (!fact || fact->sign != ir::NafSign::None) return;
-    std::string k = key(fact->atom);
-    if (auto it = facts_.find(key(fact->atom, true)); it != facts_.end())
-      contradiction(context, statement.range, it->second.range,
+    const PredicateKey predicate = PredicateKey::of(fact->atom);
+    PredicateKey opposite = predicate;
+    opposite.negated = !opposite.negated;
+    const bool against_negation = facts_.has(opposite);
+    const bool against_constraint = forbidden_.has(predicate);
+    const bool indexed = facts_.atoms.size() < kMaxFacts;
+    // Past the index, a fact no constraint or negation can meet costs no key.
+    if (!against_negation && !against_constraint && !indexed) return;
+    Keys k = keysOf(fact->atom);
+    if (const SourceRange* other = against_negation ? facts_.find(k.negated) : nullptr)
+      contradiction(context, statement.range, *other,
                     fmt::format("'{}' and '{}' are both facts: an atom and its classical negation cannot both hold",
-                                it->second.key, k),
-                    fmt::format("'{}' is stated here", text(it->second.range)));
-    if (auto it = forbidden_.find(k); it != forbidden_.end())
-      contradiction(
-          context, it->second.range, statement.range,
-          fmt::format("the constraint '{}' forbids the fact '{}'", text(it->second.range), text(statement.range)),
-          "the fact is stated here");
-    if (facts_.size() < kMaxFacts) facts_.emplace(k, Seen{statement.range, k});
+                                k.negated, k.atom),
+                    fmt::format("'{}' is stated here", text(*other)));
+    if (const SourceRange* constraint = against_constraint ? forbidden_.find(k.atom) : nullptr)
+      contradiction(context, *constraint, statement.range,
+                    fmt::format("the constraint '{}' forbids the fact '{}'", text(*constraint), text(statement.range)),
+                    "the fact is stated here");
+    if (indexed) facts_.insert(predicate, k.atom, statement.range);
     return;
   }
   if (rule.head.kind != ir::HeadKind::None) return;
   const ir::Literal* literal = single(rule.body);
   if (!literal) return;
-  std::string k = key(literal->atom);
+  const PredicateKey predicate = PredicateKey::of(literal->atom);
+  Keys k = keysOf(literal->atom);
   std::string written = text(statement.range);
   if (literal->sign == ir::NafSign::None) {
-    if (auto it = facts_.find(k); it != facts_.end())
-      contradiction(context, statement.range, it->second.range,
-                    fmt::format("the constraint '{}' forbids the fact '{}'", written, text(it->second.range)),
+    if (const SourceRange* fact = facts_.find(k.atom))
+      contradiction(context, statement.range, *fact,
+                    fmt::format("the constraint '{}' forbids the fact '{}'", written, text(*fact)),
                     "the fact is stated here");
-    if (auto it = required_.find(k); it != required_.end())
-      contradiction(context, statement.range, it->second.range,
-                    fmt::format("'{}' forbids '{}', which '{}' requires", written, k, text(it->second.range)),
+    if (const SourceRange* requirement = required_.find(k.atom))
+      contradiction(context, statement.range, *requirement,
+                    fmt::format("'{}' forbids '{}', which '{}' requires", written, k.atom, text(*requirement)),
                     "the requirement is stated here");
-    forbidden_.emplace(k, Seen{statement.range, k});
+    forbidden_.insert(predicate, k.atom, statement.range);
   } else {
-    if (auto it = forbidden_.find(k); it != forbidden_.end())
-      contradiction(context, statement.range, it->second.range,
-                    fmt::format("'{}' requires '{}', which '{}' forbids", written, k, text(it->second.range)),
+    if (const SourceRange* prohibition = forbidden_.find(k.atom))
+      contradiction(context, statement.range, *prohibition,
+                    fmt::format("'{}' requires '{}', which '{}' forbids", written, k.atom, text(*prohibition)),
                     "the prohibition is stated here");
-    required_.emplace(k, Seen{statement.range, k});
+    required_.insert(predicate, k.atom, statement.range);
   }
 }
 

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <map>
-#include <numeric>
 
 #include "ir/Printer.h"
 #include "passes/CheckSupport.h"
@@ -38,11 +37,42 @@ void compactText(std::string_view text, F&& emit) {
 
 std::uint64_t hashText(std::string_view text, std::uint64_t seed) {
   std::uint64_t h = kFnvOffset ^ seed;
-  compactText(text, [&](char c) {
+  // Most statements hold no white space: then the text is its own compact form, hashed as it is.
+  for (char c : text) {
+    if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
+      h = kFnvOffset ^ seed;
+      compactText(text, [&](char d) {
+        h ^= static_cast<unsigned char>(d);
+        h *= kFnvPrime;
+      });
+      return h;
+    }
     h ^= static_cast<unsigned char>(c);
     h *= kFnvPrime;
-  });
+  }
   return h;
+}
+
+// The facts whose hash another fact shares, or may share: two bitmaps over the hashes' top bits
+// (seen once, seen again) keep every group of equal hashes and few others, without sorting all.
+template <class Fact>
+std::vector<std::uint32_t> possibleDuplicates(const std::vector<Fact>& facts) {
+  int bits = 6;
+  while (bits < 28 && (std::size_t{1} << bits) < facts.size() * 16) ++bits;
+  std::vector<std::uint64_t> once((std::size_t{1} << bits) / 64), again(once.size());
+  auto slot = [&](const Fact& f) { return static_cast<std::size_t>(f.hash >> (64 - bits)); };
+  for (const Fact& f : facts) {
+    std::size_t b = slot(f);
+    std::uint64_t mask = std::uint64_t{1} << (b % 64);
+    if (once[b / 64] & mask) again[b / 64] |= mask;
+    once[b / 64] |= mask;
+  }
+  std::vector<std::uint32_t> out;
+  for (std::uint32_t i = 0; i < facts.size(); ++i) {
+    std::size_t b = slot(facts[i]);
+    if (again[b / 64] & (std::uint64_t{1} << (b % 64))) out.push_back(i);
+  }
+  return out;
 }
 
 std::string compact(std::string_view text) {
@@ -156,8 +186,7 @@ void DuplicateRuleCheck::finish(PassContext& context) {
                                [](std::size_t i, const FileRun& run) { return i < run.first; });
     return std::prev(it)->file;
   };
-  std::vector<std::uint32_t> order(facts_.size());
-  std::iota(order.begin(), order.end(), 0u);
+  std::vector<std::uint32_t> order = possibleDuplicates(facts_);
   std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
     return facts_[a].hash != facts_[b].hash ? facts_[a].hash < facts_[b].hash : a < b;
   });

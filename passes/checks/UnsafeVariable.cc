@@ -503,8 +503,39 @@ class Safety {
 
 }  // namespace
 
+namespace {
+// Integers, names and strings, also inside function terms and tuples: no variable to bind, and
+// nothing gringo could find undefined.
+bool plainValue(const Term& t) {
+  switch (t.kind) {
+    case TermKind::Integer:
+    case TermKind::String:
+    case TermKind::Constant: return true;
+    case TermKind::Function:
+    case TermKind::Tuple:
+      for (const Term& a : t.args)
+        if (!plainValue(a)) return false;
+      return true;
+    default: return false;
+  }
+}
+
+// `edge(1,2,"n3").`: the commonest statement has nothing to check.
+bool plainFact(const ir::Statement& s) {
+  if (s.kind != ir::StatementKind::Rule) return false;
+  const ir::Rule& r = s.as<ir::Rule>();
+  if (!r.isFact()) return false;
+  const Literal& l = r.head.disjuncts.front();
+  if (l.kind != LiteralKind::Atom || l.conditional) return false;
+  for (const Term& t : l.atom.args)
+    if (!plainValue(t)) return false;
+  return true;
+}
+}  // namespace
+
 void UnsafeVariableCheck::runOnStatement(const ir::Statement& statement, PassContext& context) {
   if (statement.kind == ir::StatementKind::Const) consts_.emplace(statement.as<ir::Const>().name.str());
+  if (plainFact(statement)) return;
   Safety(consts_).statement(statement, context);
 }
 
