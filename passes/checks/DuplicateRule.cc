@@ -81,14 +81,26 @@ std::string compact(std::string_view text) {
   return out;
 }
 
+// The canonical name of the n-th variable of a statement, "V1", "V2", ...: the first ones
+// interned once per process rather than once per variable and statement.
+Symbol canonicalVariable(std::size_t n) {
+  static const std::vector<Symbol> first = [] {
+    std::vector<Symbol> names;
+    for (std::size_t i = 1; i <= 64; ++i) names.push_back(Symbol::intern(fmt::format("V{}", i)));
+    return names;
+  }();
+  return n >= 1 && n <= first.size() ? first[n - 1] : Symbol::intern(fmt::format("V{}", n));
+}
+
 // Renames variables in first-occurrence order; anonymises them for the sort key.
 void renameTerm(ir::Term& t, std::map<Symbol, Symbol>& names, bool anonymise) {
   if (t.kind == ir::TermKind::Variable) {
     if (anonymise) {
-      t.name = Symbol::intern("_");
+      static const Symbol anonymous = Symbol::intern("_");
+      t.name = anonymous;
     } else {
       auto [it, inserted] = names.try_emplace(t.name, Symbol());
-      if (inserted) it->second = Symbol::intern(fmt::format("V{}", names.size()));
+      if (inserted) it->second = canonicalVariable(names.size());
       t.name = it->second;
     }
   }
@@ -117,6 +129,7 @@ void renameLiterals(std::vector<ir::Literal>& literals, std::map<Symbol, Symbol>
 
 // Sorts literals by their text with variables anonymised (so the order does not depend on names).
 void sortLiterals(std::vector<ir::Literal>& literals) {
+  if (literals.size() < 2) return;  // nothing to order: no keys to print
   std::vector<std::pair<std::string, ir::Literal>> keyed;
   for (ir::Literal& l : literals) {
     ir::Literal anonymous = l;
