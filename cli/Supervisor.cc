@@ -46,7 +46,8 @@ using Clock = std::chrono::steady_clock;
 // The supervisor waits this much past the time limit before it kills: the in-process search limit
 // (the same budget) ends a long search first, so that its models are printed.
 constexpr double kGraceSeconds = 0.5;
-// After forwarding SIGINT/SIGTERM: how long the child may take to print what it has.
+// After forwarding SIGINT/SIGTERM: how long the child may take to stop its work and start printing
+// what it has (the printing itself, in an OutputSection, is never cut; a second signal ends it).
 constexpr double kInterruptGraceSeconds = 2;
 
 // --- the child's side (also the in-process state without isolation) ----------------------------
@@ -141,6 +142,7 @@ struct Watch {
   std::uint64_t memory_mib = 0;
   bool json = false;
   bool idle = false;
+  bool printing = false;  // inside an OutputSection: never killed, so that no document is cut
   Clock::time_point unit_start = Clock::now();
   std::string phrase = "reading and checking the input";
   std::string where;
@@ -148,7 +150,7 @@ struct Watch {
   bool out_of_memory = false;
   int interrupt_signal = 0;
   Clock::time_point interrupt_deadline;
-  enum class Kill : std::uint8_t { None, Timeout, Interrupt } killed = Kill::None;
+  enum class Kill : std::uint8_t { None, Timeout, Interrupt, SecondInterrupt } killed = Kill::None;
   std::string buffer;  // an incomplete message line
 };
 
@@ -161,6 +163,10 @@ std::vector<std::string> splitTabs(const std::string& line) {
     if (tab == std::string::npos) return parts;
     begin = tab + 1;
   }
+}
+
+Clock::duration interruptGrace() {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(kInterruptGraceSeconds));
 }
 
 void handleMessage(Watch& watch, const std::string& line) {
@@ -190,12 +196,19 @@ void handleMessage(Watch& watch, const std::string& line) {
     watch.idle = true;
   } else if (tag == "M") {
     watch.out_of_memory = true;
+  } else if (tag == "O") {
+    watch.printing = true;
+  } else if (tag == "o") {
+    watch.printing = false;
+    // The output is complete and flushed; the child is only exiting now: a fresh grace for that.
+    if (watch.interrupt_signal != 0) watch.interrupt_deadline = Clock::now() + interruptGrace();
   }
 }
 
 // Milliseconds until the next deadline, or -1 (none).
 int pollTimeout(const Watch& watch) {
   if (watch.killed != Watch::Kill::None) return -1;  // only the child's exit is awaited
+  if (watch.printing) return -1;                     // output in progress: complete or absent, never half
   std::optional<Clock::time_point> deadline;
   if (watch.limits_known && watch.time_limit > 0 && !watch.idle && watch.interrupt_signal == 0)
     deadline = watch.unit_start + std::chrono::duration_cast<Clock::duration>(
@@ -256,7 +269,9 @@ std::string during(const Watch& watch) { return watch.where.empty() ? watch.phra
 int reportOutcome(const Watch& watch, int status, CommandContext& context) {
   std::ostream& err = context.err;
   if (watch.interrupt_signal != 0) {
-    if (watch.killed == Watch::Kill::Interrupt)
+    if (watch.killed == Watch::Kill::SecondInterrupt)
+      err << "humanav: interrupted twice; stopped while it printed its result, so the output is incomplete\n";
+    else if (watch.killed == Watch::Kill::Interrupt)
       err << "humanav: interrupted by " << signalName(watch.interrupt_signal) << " while " << during(watch)
           << "; stopped without a result (clingo's grounder cannot be interrupted)\n";
     else if (WIFEXITED(status) && WEXITSTATUS(status) == kExitInterrupted)
@@ -326,10 +341,16 @@ int supervise(pid_t child, int progress_fd, CommandContext& context) {
       if (ready > 0 && (fds[1].revents & POLLIN)) {
         unsigned char signal = 0;  // a signal number, written as one byte by the handler
         while (::read(g_signal_pipe[0], &signal, 1) == 1) {
-          if (watch.interrupt_signal != 0) continue;
+          if (watch.interrupt_signal != 0) {
+            // A second request while the output is written (say, to a pipe nobody reads): at once.
+            if (watch.printing && watch.killed == Watch::Kill::None) {
+              watch.killed = Watch::Kill::SecondInterrupt;
+              ::kill(child, SIGKILL);
+            }
+            continue;
+          }
           watch.interrupt_signal = signal;
-          watch.interrupt_deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                        std::chrono::duration<double>(kInterruptGraceSeconds));
+          watch.interrupt_deadline = Clock::now() + interruptGrace();
           ::kill(child, signal);
         }
       }
@@ -551,15 +572,19 @@ void setInterruptMode(InterruptMode mode) { g_interrupt_mode = static_cast<sig_a
 
 int interruptedBy() { return g_interrupt_signal; }
 
-OutputSection::OutputSection() { g_output_depth.fetch_add(1); }
+// The supervisor hears when the outermost section opens ("O") and closes ("o", after the flush): it
+// kills neither for the time limit nor after an interrupt's grace while the output is written.
+OutputSection::OutputSection() {
+  if (g_output_depth.fetch_add(1) == 0) send("O\n");
+}
 
 OutputSection::~OutputSection() {
-  if (g_output_depth.fetch_sub(1) == 1 && g_interrupt_signal != 0 &&
-      g_interrupt_mode == static_cast<sig_atomic_t>(InterruptMode::Exit)) {
-    std::cout.flush();
-    std::cerr.flush();
+  if (g_output_depth.fetch_sub(1) != 1) return;
+  std::cout.flush();
+  std::cerr.flush();
+  if (g_interrupt_signal != 0 && g_interrupt_mode == static_cast<sig_atomic_t>(InterruptMode::Exit))
     ::_exit(kExitInterrupted);
-  }
+  send("o\n");
 }
 
 int runCommand(const Command& command, const std::vector<std::string>& args, CommandContext& context) {

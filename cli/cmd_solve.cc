@@ -76,6 +76,8 @@ int runSolve(const std::vector<std::string>& argv, CommandContext& context) {
   options.allow_scripts = input->parse.allow_scripts;
   report.result = solver::solveText(emitted.text, &emitted.map, session.diagnostics(), options);
   reportIdle();  // printing what was found is not limited
+  // Nor cut: after SIGTERM the supervisor waits for the whole document (complete or absent).
+  OutputSection output;
   session.finish();
   if (report.result.status == solver::SolveStatus::Error || session.diagnostics().hasErrors()) return kExitErrors;
   if (args.value("--format") == "json")
