@@ -17,8 +17,24 @@ std::optional<std::string> apiKeyFromEnvironment() {
   return key;
 }
 
+namespace {
+
+// For the test suite only (tests/llm/run_llm_tests.py sets it): a factor in (0, 1) that shortens the
+// exponential backoff between retries, so that the cases of servers that always fail do not sleep
+// seconds each. Anything else leaves the backoff as it is; a Retry-After is honoured either way.
+double testBackoffScale() {
+  const char* value = std::getenv("HUMANAV_TEST_BACKOFF_SCALE");
+  if (!value || !*value) return 1;
+  char* end = nullptr;
+  double scale = std::strtod(value, &end);
+  return *end == '\0' && scale > 0 && scale < 1 ? scale : 1;
+}
+
+}  // namespace
+
 ClientOptions askClientOptions(const AskSettings& settings, std::string api_key, const nlohmann::json* replay_session) {
   ClientOptions options;
+  options.backoff_base_seconds *= testBackoffScale();
   options.base_url = !settings.base_url.empty() ? settings.base_url
                      : replay_session && replay_session->contains("url") && (*replay_session)["url"].is_string()
                          ? (*replay_session)["url"].get<std::string>()

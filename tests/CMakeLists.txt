@@ -2,7 +2,9 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One test binary per layer: tests/unit/<layer>/*_test.cc -> humanav_<layer>_tests.
-# A layer's tests link that layer (and what it builds on) only.
+# A layer's tests link that layer (and what it builds on) only. Each gtest case is its own ctest
+# case, unless HUMANAV_UNIT_WHOLE_BINARIES is on (one case per binary: unit/<layer>).
+option(HUMANAV_UNIT_WHOLE_BINARIES "Register each unit test binary as one ctest case" OFF)
 set(HUMANAV_TEST_LAYERS ir frontend kb backend solver planner passes llm cli)
 set(HUMANAV_TEST_DEPS_ir humanav_ir)
 set(HUMANAV_TEST_DEPS_frontend humanav_frontend)
@@ -24,7 +26,14 @@ foreach(layer IN LISTS HUMANAV_TEST_LAYERS)
     target_link_libraries(humanav_${layer}_tests PRIVATE ${HUMANAV_TEST_DEPS_${layer}} GTest::gtest GTest::gtest_main GTest::gmock)
     # NO_PRETTY_VALUES: a case is named by its index (or its name generator), never by its printed
     # value, which for a struct is its raw bytes, pointers included: the names changed with every build.
-    gtest_discover_tests(humanav_${layer}_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS ${layer})
+    if(HUMANAV_UNIT_WHOLE_BINARIES)
+      # One ctest case per binary, all its cases in one process: the sanitized CI stage pays the
+      # sanitizers' start-up and leak check 9 times instead of once per case (docs/testing.md).
+      add_test(NAME unit/${layer} COMMAND humanav_${layer}_tests)
+      set_tests_properties(unit/${layer} PROPERTIES LABELS "${layer};unit" TIMEOUT 1500)
+    else()
+      gtest_discover_tests(humanav_${layer}_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES PROPERTIES LABELS ${layer})
+    endif()
   endif()
 endforeach()
 

@@ -183,6 +183,10 @@ def closed_port():
 def environment(extra=None):
     env = {k: v for k, v in os.environ.items() if "proxy" not in k.lower()}
     env["HUMANAV_LLM_API_KEY"] = KEY
+    # The client's exponential backoff (1, 2, 4 s) shortened a hundredfold: the cases of servers that
+    # always fail test how often and how humanav retries, not how long it sleeps (Retry-After is
+    # still honoured in full, and retry_429 checks that it is).
+    env["HUMANAV_TEST_BACKOFF_SCALE"] = "0.01"
     env.update(extra or {})
     return env
 
