@@ -5,7 +5,7 @@
 
 #include <algorithm>
 
-#include "frontend/Instruction.h"
+#include "frontend/nl/Instruction.h"
 #include "kb/Scenario.h"
 #include "planner/Plan.h"
 

@@ -11,7 +11,7 @@
 #include "cli/OutputFile.h"
 #include "cli/Session.h"
 #include "cli/Supervisor.h"
-#include "frontend/Instruction.h"
+#include "frontend/nl/Instruction.h"
 #include "ir/ProgramText.h"
 #include "ir/Split.h"
 #include "llm/Ask.h"

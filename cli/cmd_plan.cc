@@ -9,7 +9,7 @@
 #include "cli/InstructionInput.h"
 #include "cli/PlannerFlags.h"
 #include "cli/Supervisor.h"
-#include "frontend/Instruction.h"
+#include "frontend/nl/Instruction.h"
 #include "kb/Scenario.h"
 #include "planner/Explain.h"
 #include "planner/Planner.h"

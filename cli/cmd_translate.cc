@@ -1,5 +1,5 @@
 // `humanav translate TEXT`: a driving instruction in English to constraints (DLV or clingo), by the
-// built-in compiler (frontend/Instruction.h), checked through the solver: the constraints are
+// built-in compiler (frontend/nl/Instruction.h), checked through the solver: the constraints are
 // verified against the instruction's own maneuver sequence before they are printed.
 #ifdef HUMANAV_HAVE_PLANNER
 #include <fstream>
@@ -12,7 +12,7 @@
 #include "cli/PlannerFlags.h"
 #include "cli/Supervisor.h"
 #include "cli/TranslateLlm.h"
-#include "frontend/Instruction.h"
+#include "frontend/nl/Instruction.h"
 #include "kb/Scenario.h"
 #include "planner/Verify.h"
 

@@ -11,16 +11,15 @@ set(HUMANAV_FRONTEND_SOURCES
   TreeBuilderTerms.cc
   TreeBuilderDirectives.cc
   DialectAdvice.cc
-  Parser.cc
-  InstructionLexer.cc
-  InstructionBuilder.cc
-  Instruction.cc)
+  Parser.cc)
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/Reply.cc")
   list(APPEND HUMANAV_FRONTEND_SOURCES Reply.cc)
 endif()
+# The English reader (frontend/nl/) is a library of its own, linked by everything that links the frontend.
+add_subdirectory(nl)
 humanav_library(humanav_frontend
   SOURCES ${HUMANAV_FRONTEND_SOURCES}
-  DEPS humanav_ir fmt::fmt)
+  DEPS humanav_ir humanav_nl fmt::fmt)
 # ANTLR stays private: nothing above frontend sees its types or headers.
 target_link_libraries(humanav_frontend PRIVATE humanav_grammar)
 # The ANTLR headers come in as system headers (see grammar/); the runtime is built without char8_t.

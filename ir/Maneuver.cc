@@ -23,6 +23,25 @@ std::optional<JunctionKind> parseJunctionKind(std::string_view text) {
   return std::nullopt;
 }
 
+std::string_view featureName(Feature feature) {
+  switch (feature) {
+    case Feature::None: return "none";
+    case Feature::TrafficLight: return "traffic_light";
+    case Feature::StopSign: return "stop_sign";
+    case Feature::TJunction: return "t_junction";
+    case Feature::Roundabout: return "roundabout";
+  }
+  return "none";
+}
+
+std::optional<Feature> parseFeature(std::string_view text) {
+  if (text == "traffic_light") return Feature::TrafficLight;
+  if (text == "stop_sign") return Feature::StopSign;
+  if (text == "t_junction") return Feature::TJunction;
+  if (text == "roundabout") return Feature::Roundabout;
+  return std::nullopt;
+}
+
 std::string_view actionName(Action action) {
   switch (action) {
     case Action::Left: return "left";
@@ -116,6 +135,41 @@ std::optional<ManeuverSequence> parseManeuverList(std::string_view text, std::st
       return std::nullopt;
     }
     ManeuverStep step;
+    if (auto hash = item.find('#'); hash != std::string_view::npos) {
+      std::string_view counted = trim(item.substr(hash + 1));
+      item = trim(item.substr(0, hash));
+      if (auto caret = counted.find('^'); caret != std::string_view::npos) {
+        std::string_view from = trim(counted.substr(caret + 1));
+        counted = trim(counted.substr(0, caret));
+        int k = 0;
+        auto [end, ec] = std::from_chars(from.data(), from.data() + from.size(), k);
+        if (from.empty() || ec != std::errc() || end != from.data() + from.size() || k < 0 ||
+            static_cast<std::size_t>(k) > sequence.steps.size()) {
+          setError(error, "'^K' names an earlier step (0 = the car)");
+          return std::nullopt;
+        }
+        step.counted_from = k;
+      }
+      int n = 1;
+      std::size_t digits = 0;
+      while (digits < counted.size() && std::isdigit(static_cast<unsigned char>(counted[digits]))) ++digits;
+      if (digits > 0) {
+        auto [end, ec] = std::from_chars(counted.data(), counted.data() + digits, n);
+        if (ec != std::errc() || n < 1 || n > 12) {
+          setError(error, "'#N' counts 1 to 12 junctions with the feature");
+          return std::nullopt;
+        }
+      }
+      auto feature = parseFeature(lower(counted.substr(digits)));
+      if (!feature) {
+        setError(error, "'" + programtext::displayValue(counted) +
+                            "' is not a junction feature; use traffic_light, stop_sign or t_junction");
+        return std::nullopt;
+      }
+      step.anchor = AnchorKind::Feature;
+      step.anchor_step = n;
+      step.feature = *feature;
+    }
     if (auto at = item.find('@'); at != std::string_view::npos) {
       std::string_view written = trim(item.substr(at + 1));
       step.landmark = programtext::normaliseLandmark(written);
@@ -170,6 +224,12 @@ std::string formatManeuverStep(const ManeuverStep& step) {
   else
     out += actionName(step.action);
   if (!step.landmark.empty()) out += "@" + step.landmark;
+  if (step.anchor == AnchorKind::Feature) {
+    out += "#";
+    if (step.anchor_step > 1) out += std::to_string(step.anchor_step);
+    out += featureName(step.feature);
+    if (step.counted_from >= 0) out += "^" + std::to_string(step.counted_from);
+  }
   return out;
 }
 

@@ -4,7 +4,7 @@
 #include <map>
 #include <set>
 
-#include "frontend/Instruction.h"
+#include "frontend/nl/Instruction.h"
 #include "planner/Planner.h"
 #include "planner/Verify.h"
 

@@ -1,6 +1,6 @@
 // The instruction compiler's errors: the words it does not understand are underlined at their
 // columns with what it expected; impossible and ambiguous instructions are refused with the reason.
-#include "frontend/Instruction.h"
+#include "frontend/nl/Instruction.h"
 
 #include <gtest/gtest.h>
 
@@ -107,7 +107,7 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{"turn lfet at the next junction", kSyntax, "expected 'left', 'right' or 'around' after 'turn'", "lfet"},
         Refusal{"turn left at the nxet junction", kSyntax, "did you mean 'next'?", "nxet"},
         Refusal{"turn left at the next jnuction", kSyntax, "did you mean 'junction'?", "jnuction"},
-        Refusal{"drive to the moon", kSyntax, "expected 'straight', 'left' or 'right' after 'drive'", "to"},
+        Refusal{"drive to the moon", kRefused, "says where to go but not what to do there", "to the moon"},
         Refusal{"turn left at the next junction and fly", kSyntax, "expected a maneuver", "fly"},
         Refusal{"turn left at the next junction turn right", kSyntax, "expected ',', 'then', 'and' or the end", "turn"},
         Refusal{"", kSyntax, "the instruction is empty", ""},

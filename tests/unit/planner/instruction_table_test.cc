@@ -10,7 +10,7 @@
 
 #include "PlannerTestSupport.h"
 #include "backend/ManeuverLowering.h"
-#include "frontend/Instruction.h"
+#include "frontend/nl/Instruction.h"
 #include "kb/Scenario.h"
 #include "planner/Describe.h"
 #include "planner/Plan.h"

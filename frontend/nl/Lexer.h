@@ -1,5 +1,5 @@
-// The lexer of the instruction compiler (frontend/Instruction.h): words (lower-cased, with their
-// byte range), numbers, ordinals ("2nd", "second"), punctuation. Internal to frontend/.
+// The lexer of the instruction compiler (frontend/nl/Instruction.h): words (lower-cased, with their
+// byte range), numbers, ordinals ("2nd", "second"), punctuation. Internal to frontend/nl/.
 #pragma once
 
 #include <cstdint>
@@ -27,11 +27,6 @@ struct Token {
 // (quotes, brackets, non-ASCII) is one Other token per character. Lines whose first non-blank
 // character is '%' are comments. The last token is End.
 std::vector<Token> lex(std::string_view text);
-
-// Number words: "one".."twelve", "a"/"an" are 1 (for "skip a junction"); ordinals "first".."twelfth",
-// "zeroth" (0). nullopt for other words.
-std::optional<int> cardinalWord(std::string_view word);
-std::optional<int> ordinalWordValue(std::string_view word);
 
 inline constexpr std::int64_t kNumberCap = 1000000;  // longer numbers lex as this (then refused)
 

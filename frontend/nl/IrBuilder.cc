@@ -1,8 +1,9 @@
-#include "frontend/InstructionBuilder.h"
+#include "frontend/nl/IrBuilder.h"
 
 #include <fmt/format.h>
 
-#include "frontend/InstructionLexer.h"
+#include "frontend/nl/Lexer.h"
+#include "frontend/nl/Lexicon.h"
 #include "ir/Sort.h"
 
 namespace humanav::frontend {
@@ -64,6 +65,146 @@ bool Builder::checkJunction(int n, SourceRange range) {
   return true;
 }
 
+static bool isTurn(ir::Action action) { return action != ir::Action::Straight && action != ir::Action::Any; }
+
+static std::string featureWords(ir::Feature feature) {
+  switch (feature) {
+    case ir::Feature::TrafficLight: return "traffic light";
+    case ir::Feature::StopSign: return "stop sign";
+    case ir::Feature::TJunction: return "T-junction";
+    case ir::Feature::Roundabout: return "roundabout";
+    case ir::Feature::None: break;
+  }
+  return "junction";
+}
+
+void Builder::sight(const std::string& landmark, bool between, SourceRange range) {
+  ir::Sighting sighting;
+  sighting.landmark = landmark;
+  sighting.after_step = steps_.size();
+  sighting.between = between;
+  sighting.range = range;
+  sightings_.push_back(sighting);
+}
+
+bool Builder::approach(const Anchor& anchor) {
+  if (failed_) return false;
+  if (stopped_) {
+    refuse(anchor.range, "nothing can follow 'stop': the car has stopped");
+    return false;
+  }
+  if (pending_) {
+    refuse(SourceRange::join(pending_->range, anchor.range),
+           "the car is sent to two places before its next maneuver; name one of them");
+    return false;
+  }
+  pending_ = anchor;
+  pending_->relation = Anchor::At;
+  return true;
+}
+
+bool Builder::stopHere(SourceRange range, const std::string& landmark) {
+  if (failed_) return false;
+  if (stopped_) return true;  // "stop. You have arrived."
+  stopped_ = true;
+  stop_.said = true;
+  stop_.landmark = landmark;
+  stop_.range = range;
+  if (pending_) {  // "go to the corner and stop": the car reaches it and stops there
+    Anchor at = *pending_;
+    pending_.reset();
+    Phrase p;
+    p.matched = true;
+    p.stop = true;
+    p.range = p.clause_range = range;
+    stopped_ = false;
+    bool ok = add(p, {at});
+    stopped_ = true;
+    return ok;
+  }
+  return true;
+}
+
+void Builder::pushFeature(ir::Feature feature, int n, ir::Action action, SourceRange range) {
+  ir::ManeuverStep step;
+  step.action = action;
+  step.anchor = ir::AnchorKind::Feature;
+  step.anchor_step = n;
+  step.feature = feature;
+  step.range = range;
+  steps_.push_back(step);
+  words_.push_back(action == ir::Action::Straight ? "go straight" : actionWords(step));
+  relative_ = true;
+  // After a turn the count starts again on the new road, unless the turn was at a counted feature of
+  // an enumeration ("left at the first light and right at the second light").
+  if (isTurn(action) && !enumerating_) origin_step_ = static_cast<int>(steps_.size());
+}
+
+bool Builder::placeFeature(const Target& target, ir::ManeuverStep step, SourceRange where) {
+  std::string noun = featureWords(target.feature);
+  int n = 1;
+  int from = -1;
+  enumerating_ = false;
+  switch (target.kind) {
+    case Target::Next: break;
+    case Target::Relative: n = target.n; break;
+    case Target::Nth:
+    case Target::FirstCount:
+      // "the second light": counted from the car, or from the last turn (the car's road).
+      if (target.n <= 0) {
+        refuse(where, "there is no zeroth " + noun + ": they are counted from 1");
+        return false;
+      }
+      n = target.n;
+      from = origin_step_;
+      enumerating_ = true;
+      break;
+    case Target::Count:
+      if (step.action != ir::Action::Straight) {
+        refuse(where, "a maneuver happens at one junction, not at several; say 'at the third " + noun + "'");
+        return false;
+      }
+      if (target.n <= 0) {
+        refuse(where, "passing zero " + noun + "s says nothing; leave it out or name the junction");
+        return false;
+      }
+      if (target.n > limits_.max_junctions) {
+        refuse(where, fmt::format("{} {}s are too many: instructions reach at most {} junctions", target.n, noun,
+                                  limits_.max_junctions));
+        return false;
+      }
+      for (int i = 0; i < target.n; ++i) pushFeature(target.feature, 1, ir::Action::Straight, where);
+      return true;
+    case Target::Same:
+    case Target::Landmark: refuse(where, "this anchor cannot be counted as a " + noun); return false;
+  }
+  if (n > limits_.max_junctions) {
+    refuse(where, fmt::format("the {} {} is too far ahead: instructions reach at most {} junctions", ordinalWord(n),
+                              noun, limits_.max_junctions));
+    return false;
+  }
+  bool enumerating = enumerating_;
+  pushFeature(target.feature, n, step.action, step.range);
+  enumerating_ = enumerating;
+  steps_.back().counted_from = from;
+  steps_.back().exit = step.exit;
+  if (step.action == ir::Action::Exit) steps_.back().junction = ir::JunctionKind::Roundabout;
+  if (step.junction != ir::JunctionKind::Unknown) steps_.back().junction = step.junction;
+  return true;
+}
+
+bool Builder::passFeature(const Target& target, SourceRange range) {
+  ir::ManeuverStep step;
+  step.action = ir::Action::Straight;
+  step.range = range;
+  if (target.kind == Target::FirstCount) {
+    Target nth = target;
+    nth.kind = Target::Nth;
+    return placeFeature(nth, step, range);
+  }
+  return placeFeature(target, step, range);
+}
+
 void Builder::pushStraight(SourceRange range) {
   ir::ManeuverStep step;
   step.action = ir::Action::Straight;
@@ -75,6 +216,12 @@ void Builder::pushStraight(SourceRange range) {
 }
 
 bool Builder::passTo(int junction, SourceRange range) {
+  if (relative_ && !landmark_mode_) {
+    refuse(range,
+           "after a counted traffic light or T-junction the junctions are not counted from the car; say 'the "
+           "next junction' or 'two junctions'");
+    return false;
+  }
   if (landmark_mode_) {
     refuse(range, "after the " + landmark_ +
                       " the junctions are not counted from the car; say 'the next junction' or 'two junctions'");
@@ -89,16 +236,27 @@ bool Builder::passTo(int junction, SourceRange range) {
   return true;
 }
 
-bool Builder::pass(const Target& target, SourceRange range) {
+bool Builder::pass(const Target& target, SourceRange range, bool require_kind) {
+  if (target.feature != ir::Feature::None) return passFeature(target, range);
   switch (target.kind) {
-    case Target::Next: pushStraight(range); return true;
+    case Target::Relative:  // n = 0: "after it", counted from the previous step
+      if (target.n > 0 && !relative_ && !checkJunction(cur_ + target.n, range)) return false;
+      for (int i = 0; i < target.n; ++i) pushStraight(range);
+      return true;
+    case Target::Next:
+      pushStraight(range);
+      if (require_kind) steps_.back().junction = target.junction;
+      return true;
     case Target::Count:
       if (target.n <= 0) {
         refuse(range, "passing zero junctions says nothing; leave it out or name the junction");
         return false;
       }
       if (!checkJunction(cur_ + target.n, range)) return false;
-      for (int i = 0; i < target.n; ++i) pushStraight(range);
+      for (int i = 0; i < target.n; ++i) {
+        pushStraight(range);
+        if (require_kind) steps_.back().junction = target.junction;
+      }
       return true;
     case Target::Nth:
     case Target::FirstCount:
@@ -130,6 +288,17 @@ bool Builder::pass(const Target& target, SourceRange range) {
 
 bool Builder::place(const Target& target, ir::ManeuverStep step, SourceRange anchor_range, bool explicit_anchor) {
   SourceRange where = explicit_anchor ? anchor_range : step.range;
+  if (target.feature != ir::Feature::None) {
+    if (step.action == ir::Action::UTurn || step.action == ir::Action::Exit) {
+      if (target.feature == ir::Feature::TJunction || target.feature == ir::Feature::TrafficLight) {
+        refuse(SourceRange::join(step.range, anchor_range),
+               "a U-turn or a numbered exit needs a roundabout, not a " + featureWords(target.feature));
+        return false;
+      }
+    }
+    return placeFeature(target, step, where);
+  }
+  bool turn = isTurn(step.action);
   // The kind of junction the maneuver needs.
   if (target.junction != ir::JunctionKind::Unknown) {
     if (step.action == ir::Action::Exit && target.junction == ir::JunctionKind::Intersection) {
@@ -148,15 +317,23 @@ bool Builder::place(const Target& target, ir::ManeuverStep step, SourceRange anc
   if (step.action == ir::Action::UTurn) step.junction = ir::JunctionKind::Unknown;  // implied by the handbook
   std::string words = actionWords(step);
   switch (target.kind) {
+    case Target::Relative:
+      if (target.n <= 0) {
+        refuse(where, "there is no zeroth junction: junctions are counted from 1, the next one ahead");
+        return false;
+      }
+      if (!relative_ && !checkJunction(cur_ + target.n, where)) return false;
+      for (int i = 1; i < target.n; ++i) pushStraight(anchor_range);
+      break;
     case Target::Next:
-      if (!checkJunction(cur_ + 1, where)) return false;
+      if (!relative_ && !checkJunction(cur_ + 1, where)) return false;
       step.anchor = explicit_anchor && !landmark_mode_ && steps_.empty() ? ir::AnchorKind::AtStep : step.anchor;
       break;
     case Target::Nth:
       if (!checkJunction(target.n, where)) return false;
-      if (landmark_mode_) {
-        refuse(where,
-               "after the " + landmark_ + " the junctions are not counted from the car; say 'at the next junction'");
+      if (landmark_mode_ || relative_) {
+        refuse(where, "after the " + (landmark_mode_ ? landmark_ : std::string("counted junction")) +
+                          " the junctions are not counted from the car; say 'at the next junction'");
         return false;
       }
       if (target.n == cur_) {
@@ -216,6 +393,10 @@ bool Builder::place(const Target& target, ir::ManeuverStep step, SourceRange anc
   steps_.push_back(step);
   words_.push_back(words);
   ++cur_;
+  if (turn) {
+    origin_step_ = static_cast<int>(steps_.size());
+    enumerating_ = false;
+  }
   return true;
 }
 
@@ -237,10 +418,25 @@ bool Builder::add(const Phrase& p, const std::vector<Anchor>& anchors) {
       return false;
     }
   }
+  std::vector<Anchor> all = anchors;
+  if (pending_) {  // "head to the corner and make a right": the maneuver is where the car was sent
+    bool named = std::any_of(all.begin(), all.end(), [](const Anchor& a) { return a.relation == Anchor::At; });
+    if (named && !p.stop) {
+      refuse(SourceRange::join(pending_->range, p.clause_range),
+             "the maneuver is placed twice: where the car was sent and where this clause says; name one of them");
+      return false;
+    }
+    if (!named) all.insert(all.begin(), *pending_);
+    pending_.reset();
+  }
+  return addPlaced(p, all);
+}
+
+bool Builder::addPlaced(const Phrase& p, const std::vector<Anchor>& anchors) {
   const Anchor* at = nullptr;
   for (const Anchor& a : anchors) {
     if (a.relation == Anchor::After) {
-      if (!pass(a.target, a.range)) return false;
+      if (!pass(a.target, a.range, a.at_each)) return false;
     } else if (at) {
       refuse(SourceRange::join(at->range, a.range), "one maneuver is placed at two junctions; name one of them");
       return false;
@@ -272,11 +468,36 @@ bool Builder::add(const Phrase& p, const std::vector<Anchor>& anchors) {
     step.anchor = ir::AnchorKind::After;
     if (!landmark_mode_) step.anchor_step = cur_;
   }
+  if (p.blocks > 0) {  // "go two blocks": one junction passed, the next maneuver at the second
+    if (at) {
+      refuse(SourceRange::join(p.range, at->range), "the blocks and the junction are both named; say one of them");
+      return false;
+    }
+    for (int i = 1; i < p.blocks; ++i) pushStraight(p.range);
+    if (!relative_ && !checkJunction(cur_ + 1, p.range)) return false;
+    Anchor next;
+    next.range = p.range;
+    pending_ = next;
+    return true;
+  }
   if (p.stop) {
     stopped_ = true;
+    stop_.said = true;
+    stop_.range = p.clause_range;
+    stop_.landmark = p.stop_landmark;
     if (!at) return true;
+    // "stop in front of the pharmacy", after a maneuver: the destination, not a junction.
+    if (at->target.kind == Target::Landmark && !steps_.empty()) {
+      stop_.landmark = at->target.landmark;
+      return true;
+    }
     // "stop at the next roundabout": the car reaches it (of that kind, at that landmark), does nothing there.
     step.action = ir::Action::Any;
+    if (at->target.feature != ir::Feature::None) return placeFeature(at->target, step, at->range);
+    if (at->target.kind == Target::Relative) {  // "stop at the second junction after that"
+      for (int i = 1; i < at->target.n; ++i) pushStraight(at->range);
+      return true;
+    }
     if (at->target.kind == Target::Landmark || at->target.junction != ir::JunctionKind::Unknown)
       return place(at->target, step, at->range, true);
     if (at->target.kind == Target::Nth) {
@@ -284,6 +505,10 @@ bool Builder::add(const Phrase& p, const std::vector<Anchor>& anchors) {
       return passTo(at->target.n - 1, at->range);
     }
     return true;
+  }
+  if (p.count_range.valid() && p.count <= 0) {
+    refuse(p.count_range, "going straight for zero junctions says nothing; leave it out or name the junction");
+    return false;
   }
   if (p.count > 0) {
     if (p.action != ir::Action::Straight) {
@@ -299,18 +524,31 @@ bool Builder::add(const Phrase& p, const std::vector<Anchor>& anchors) {
     for (int i = 0; i < p.count; ++i) pushStraight(p.clause_range);
     return true;
   }
-  if (at) return place(at->target, step, at->range, true);
-  return place(Target{}, step, p.range, false);
+  bool placed = at ? place(at->target, step, at->range, true) : place(Target{}, step, p.range, false);
+  for (int i = 1; placed && i < p.repeat; ++i) {  // "turn left twice"
+    Target again;
+    again.feature = at ? at->target.feature : ir::Feature::None;
+    placed = place(again, step, p.range, false);
+  }
+  return placed;
 }
 
 std::optional<ir::ManeuverSequence> Builder::finish(SourceRange whole) {
   if (failed_) return std::nullopt;
+  if (pending_) {
+    refuse(pending_->range,
+           "the instruction says where to go but not what to do there; add the maneuver ('and "
+           "turn left') or 'and stop'");
+    return std::nullopt;
+  }
   if (steps_.empty()) {
     refuse(whole, "the instruction asks for no maneuver at any junction: there is nothing to plan");
     return std::nullopt;
   }
   ir::ManeuverSequence sequence;
   sequence.steps = std::move(steps_);
+  sequence.sightings = std::move(sightings_);
+  sequence.stop = stop_;
   sequence.range = whole;
   return sequence;
 }
@@ -335,7 +573,8 @@ std::string ordinalWord(int n) {
 std::optional<int> stepJunction(const ir::ManeuverSequence& sequence, std::size_t index) {
   int junction = 0;
   for (std::size_t i = 0; i <= index && i < sequence.steps.size(); ++i) {
-    if (sequence.steps[i].anchor == ir::AnchorKind::Landmark) return std::nullopt;
+    auto anchor = sequence.steps[i].anchor;
+    if (anchor == ir::AnchorKind::Landmark || anchor == ir::AnchorKind::Feature) return std::nullopt;
     ++junction;
   }
   if (index >= sequence.steps.size()) return std::nullopt;
@@ -348,19 +587,76 @@ std::string anchorLandmark(const ir::ManeuverSequence& sequence) {
   return "";
 }
 
+bool needsPlacement(const ir::ManeuverSequence& sequence) {
+  for (const auto& step : sequence.steps)
+    if (step.anchor == ir::AnchorKind::Landmark || step.anchor == ir::AnchorKind::Feature) return true;
+  return false;
+}
+
 std::optional<int> sequenceJunctions(const ir::ManeuverSequence& sequence) {
-  if (!anchorLandmark(sequence).empty()) return std::nullopt;
+  if (needsPlacement(sequence)) return std::nullopt;
   return static_cast<int>(sequence.steps.size());
 }
 
 std::optional<ir::ManeuverSequence> resolveLandmarks(const ir::ManeuverSequence& sequence,
                                                      const std::map<std::string, int>& landmark_junction,
-                                                     std::string* error) {
+                                                     std::string* error, const FeatureJunctions& features,
+                                                     const std::map<int, ir::JunctionKind>& kinds) {
   ir::ManeuverSequence out;
+  std::vector<int> step_junction;  // the junction of each step of `sequence` once placed
   out.range = sequence.range;
+  out.sightings = sequence.sightings;
+  out.stop = sequence.stop;
+  auto placeAt = [&](const ir::ManeuverStep& step, int junction) {
+    while (static_cast<int>(out.steps.size()) < junction - 1) {
+      ir::ManeuverStep straight;
+      straight.action = ir::Action::Straight;
+      straight.range = step.range;
+      out.steps.push_back(straight);
+    }
+    ir::ManeuverStep placed = step;
+    placed.anchor = ir::AnchorKind::AtStep;
+    placed.anchor_step = junction;
+    placed.feature = ir::Feature::None;
+    out.steps.push_back(placed);
+  };
   for (const ir::ManeuverStep& step : sequence.steps) {
+    if (step.anchor == ir::AnchorKind::Feature) {
+      auto found = features.find(step.feature);
+      int here = static_cast<int>(out.steps.size());
+      int from = step.counted_from < 0                                         ? here
+                 : step.counted_from == 0                                      ? 0
+                 : step.counted_from <= static_cast<int>(step_junction.size()) ? step_junction[step.counted_from - 1]
+                                                                               : here;
+      int seen = 0, junction = 0;
+      if (found != features.end())
+        for (int j : found->second)
+          if (j > from && ++seen == step.anchor_step) {
+            junction = j;
+            break;
+          }
+      if (junction != 0 && junction <= here) {
+        if (error)
+          *error = fmt::format("the {} {} is at junction {}, but the instruction reaches it only after junction {}",
+                               ordinalWord(step.anchor_step), ir::featureName(step.feature), junction, here);
+        return std::nullopt;
+      }
+      if (junction == 0) {
+        if (error)
+          *error = fmt::format(
+              "the instruction counts {} {} after junction {}, but the scenario reports {}; give --scenario with "
+              "{{\"step\": N, \"feature\": \"{}\"}}",
+              step.anchor_step, ir::featureName(step.feature), from,
+              seen == 0 ? std::string("none") : fmt::format("only {}", seen), ir::featureName(step.feature));
+        return std::nullopt;
+      }
+      placeAt(step, junction);
+      step_junction.push_back(junction);
+      continue;
+    }
     if (step.anchor != ir::AnchorKind::Landmark) {
       out.steps.push_back(step);
+      step_junction.push_back(static_cast<int>(out.steps.size()));
       continue;
     }
     auto found = landmark_junction.find(step.landmark);
@@ -379,16 +675,19 @@ std::optional<ir::ManeuverSequence> resolveLandmarks(const ir::ManeuverSequence&
                              step.landmark, junction, out.steps.size());
       return std::nullopt;
     }
-    while (static_cast<int>(out.steps.size()) < junction - 1) {
-      ir::ManeuverStep straight;
-      straight.action = ir::Action::Straight;
-      straight.range = step.range;
-      out.steps.push_back(straight);
-    }
-    ir::ManeuverStep placed = step;
-    placed.anchor = ir::AnchorKind::AtStep;
-    placed.anchor_step = junction;
-    out.steps.push_back(placed);
+    placeAt(step, junction);
+    step_junction.push_back(junction);
+  }
+  // A kind the instruction requires where the scenario reports another: the reading is contradicted.
+  for (std::size_t i = 0; i < out.steps.size(); ++i) {
+    const ir::ManeuverStep& step = out.steps[i];
+    auto kind = kinds.find(static_cast<int>(i) + 1);
+    if (kind == kinds.end() || step.junction == ir::JunctionKind::Unknown || kind->second == step.junction) continue;
+    if (error)
+      *error = fmt::format("the instruction needs junction {} to be {}, but the scenario reports {}", i + 1,
+                           step.junction == ir::JunctionKind::Roundabout ? "a roundabout" : "an intersection",
+                           kind->second == ir::JunctionKind::Roundabout ? "a roundabout" : "an intersection");
+    return std::nullopt;
   }
   return out;
 }

@@ -1,7 +1,10 @@
-// The built-in instruction compiler: driving instructions in plain English ("turn left at the next
-// junction, then go straight, then turn right") read into the Maneuver IR (ir/Maneuver.h). A
-// hand-written, case-insensitive lexer and recursive-descent parser; docs/instructions.md gives the
-// grammar and the meaning of every anchor. The backend lowers the IR to constraints
+// The reader (frontend/nl/): driving directions in plain English, as people give them ("head to the
+// corner and make a right, then left at the second light"), read into the Maneuver IR
+// (ir/Maneuver.h). A compiler of its own: Lexer (tokens), Lexicon (the vocabulary), ClauseSplitter
+// (clauses and their kind: action, orientation, road following, description, arrival), ClauseParser
+// (one clause: a maneuver and its anchors), IrBuilder (places each step on a junction or on a counted
+// junction feature), Reader (the driver). docs/instructions.md gives the grammar and the meaning of
+// every anchor. The backend lowers the IR to constraints
 // (backend/ManeuverLowering.h); nothing of the user's text reaches program text except landmark
 // names, which are checked to be identifiers of the landmark sort.
 //
@@ -43,20 +46,42 @@ std::optional<ir::ManeuverSequence> compileInstruction(FileId file, const Source
                                                        DiagnosticEngine& diagnostics,
                                                        const InstructionLimits& limits = {});
 
+// What the reader left out of an instruction, so that a person can check it in one look: every span
+// it did not use (a description, an orientation, road following, a street name) and why.
+struct UnusedSpan {
+  std::string text;
+  SourceRange range;
+  std::string why;
+};
+struct ReadingReport {
+  std::vector<UnusedSpan> unused;
+};
+
+// As compileInstruction, and fills `report` with the spans it did not use.
+std::optional<ir::ManeuverSequence> readInstruction(FileId file, const SourceManager& sources,
+                                                    DiagnosticEngine& diagnostics, ReadingReport& report,
+                                                    const InstructionLimits& limits = {});
+
 // Where step `index` happens: its junction counted from the car, or nullopt when it is placed
 // relative to a landmark whose junction is not known yet.
 std::optional<int> stepJunction(const ir::ManeuverSequence& sequence, std::size_t index);
 // The landmark the sequence is anchored to (empty when it has none).
 std::string anchorLandmark(const ir::ManeuverSequence& sequence);
+// Whether some step is placed by a scenario (a landmark, or a counted junction feature).
+bool needsPlacement(const ir::ManeuverSequence& sequence);
 // The number of junctions the sequence covers when every step has a known junction.
 std::optional<int> sequenceJunctions(const ir::ManeuverSequence& sequence);
 
 // The sequence with every step at its junction from the car, given the junction of each landmark
 // (from a scenario). Junctions before a landmark anchor are crossed straight on. nullopt (and
 // `error`) when the landmark's junction is not given or comes too early.
+// The junctions (ascending) where the scenario reports each feature.
+using FeatureJunctions = std::map<ir::Feature, std::vector<int>>;
 std::optional<ir::ManeuverSequence> resolveLandmarks(const ir::ManeuverSequence& sequence,
                                                      const std::map<std::string, int>& landmark_junction,
-                                                     std::string* error = nullptr);
+                                                     std::string* error = nullptr,
+                                                     const FeatureJunctions& features = {},
+                                                     const std::map<int, ir::JunctionKind>& kinds = {});
 
 // The sequence in words that compileInstruction reads back to the same sequence (positional
 // sequences, as `describe` produces them): "turn left at the first junction, then go straight".

@@ -1,6 +1,5 @@
-#include "frontend/InstructionLexer.h"
+#include "frontend/nl/Lexer.h"
 
-#include <array>
 #include <cctype>
 
 namespace humanav::frontend::instruction {
@@ -10,26 +9,7 @@ namespace {
 bool isLetter(char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; }
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
-constexpr std::array<std::string_view, 13> kCardinals = {"zero",  "one",   "two",  "three", "four",   "five",  "six",
-                                                         "seven", "eight", "nine", "ten",   "eleven", "twelve"};
-constexpr std::array<std::string_view, 13> kOrdinals = {"zeroth", "first",    "second",  "third",  "fourth",
-                                                        "fifth",  "sixth",    "seventh", "eighth", "ninth",
-                                                        "tenth",  "eleventh", "twelfth"};
-
 }  // namespace
-
-std::optional<int> cardinalWord(std::string_view word) {
-  if (word == "a" || word == "an" || word == "single") return 1;
-  for (std::size_t i = 0; i < kCardinals.size(); ++i)
-    if (kCardinals[i] == word) return static_cast<int>(i);
-  return std::nullopt;
-}
-
-std::optional<int> ordinalWordValue(std::string_view word) {
-  for (std::size_t i = 0; i < kOrdinals.size(); ++i)
-    if (kOrdinals[i] == word) return static_cast<int>(i);
-  return std::nullopt;
-}
 
 std::vector<Token> lex(std::string_view text) {
   std::vector<Token> out;
