@@ -36,6 +36,27 @@ Literal noLandmark(const std::string& landmark, int after) {
   return l;
 }
 
+// The junctions with the feature, as atoms: feature(S,F), or junction(S,roundabout) for roundabouts.
+Literal featureAtom(ir::Feature feature, const Term& at) {
+  if (feature == ir::Feature::Roundabout) return atom("junction", {at, constant("roundabout")});
+  return atom("feature", {at, constant(featureName(feature))});
+}
+
+// #count{S : feature(S,F), S > from, S <= upto} op n
+Literal featureCount(ir::Feature feature, int from, const Term& upto, CompareOp op, int n) {
+  Literal l;
+  l.kind = LiteralKind::Aggregate;
+  l.aggregate.function = AggregateFunction::Count;
+  AggregateElement element;
+  element.tuple.push_back(var("S"));
+  element.condition.push_back(featureAtom(feature, var("S")));
+  if (from > 0) element.condition.push_back(compare(CompareOp::Gt, var("S"), Term::integer(from)));
+  element.condition.push_back(compare(CompareOp::Le, var("S"), upto));
+  l.aggregate.elements.push_back(std::move(element));
+  l.aggregate.right = Guard{op, Term::integer(n)};
+  return l;
+}
+
 Statement constraint(std::vector<Literal> body, SourceRange range, const std::string& comment) {
   Rule rule;
   rule.head.kind = HeadKind::None;
@@ -78,14 +99,72 @@ std::vector<std::pair<Literal, std::string>> requirements(const ManeuverStep& st
 
 }  // namespace
 
-Program lowerManeuvers(const ManeuverSequence& sequence) {
+Program lowerManeuvers(const ManeuverSequence& sequence, std::string* unsupported) {
   Program program;
   program.dialect = Dialect::Clingo;
   int junction = 0;      // absolute junction of the last step before any landmark
   std::string landmark;  // the landmark anchor, once reached
   int prefix = 0;        // junctions 1..prefix come before the landmark
   int offset = 0;        // junctions after the landmark's
+  // A counted feature anchor ("the second light"): the junction T where the n-th one is.
+  std::vector<Literal> feature_anchor;  // the literals that bind T
+  std::string feature_words;
   for (const ManeuverStep& step : sequence.steps) {
+    bool anchored = !landmark.empty() || !feature_anchor.empty();
+    if (anchored && (step.anchor == AnchorKind::Landmark || step.anchor == AnchorKind::Feature)) {
+      // A second anchor counted from the first is not lowered for every route; the caller lowers
+      // the sequence placed by a scenario instead.
+      if (unsupported)
+        *unsupported = "a second landmark or counted feature after '" + (landmark.empty() ? feature_words : landmark) +
+                       "' is lowered only once a scenario places it";
+      return program;
+    }
+    if (step.anchor == AnchorKind::Feature) {
+      prefix = junction;
+      offset = 0;
+      int from = step.counted_from < 0 ? junction : std::min(step.counted_from, junction);
+      int n = std::max(1, step.anchor_step);
+      std::string name = std::string(featureName(step.feature));
+      feature_words = fmt::format("{} {}",
+                                  n == 1   ? "first"
+                                  : n == 2 ? "second"
+                                  : n == 3 ? "third"
+                                           : fmt::format("{}th", n),
+                                  name);
+      std::string after = from > 0 ? fmt::format(" after junction {}", from) : "";
+      feature_anchor.push_back(featureAtom(step.feature, var("T")));
+      if (prefix > 0) feature_anchor.push_back(compare(CompareOp::Gt, var("T"), Term::integer(prefix)));
+      feature_anchor.push_back(featureCount(step.feature, from, var("T"), CompareOp::Eq, n));
+      std::vector<Literal> until = {atom("step", {var("T1")})};
+      if (prefix > 0) until.push_back(compare(CompareOp::Gt, var("T1"), Term::integer(prefix)));
+      until.push_back(featureCount(step.feature, from, var("T1"), CompareOp::Lt, n));
+      until.push_back(atom("cross_straight", {var("T1")}, NafSign::Not));
+      program.statements.push_back(constraint(
+          std::move(until), step.range, fmt::format("Until the {}{}, the car goes straight.", feature_words, after)));
+      for (auto& [literal, kind] : requirements(step, var("T"))) {
+        std::vector<Literal> body = feature_anchor;
+        body.push_back(literal);
+        std::string what = kind.empty()
+                               ? fmt::format("At the {}{} the car {}.", feature_words, after, actionWords(step))
+                               : fmt::format("The junction of the {}{} {}.", feature_words, after, kind);
+        program.statements.push_back(constraint(std::move(body), step.range, what));
+      }
+      continue;
+    }
+    if (!feature_anchor.empty()) {
+      ++offset;
+      for (auto& [literal, kind] : requirements(step, var("T1"))) {
+        std::vector<Literal> body = feature_anchor;
+        body.push_back(atom("step", {var("T1")}));
+        body.push_back(compare(CompareOp::Eq, var("T1"), Term::binary(BinaryOp::Add, var("T"), Term::integer(offset))));
+        body.push_back(literal);
+        std::string what = kind.empty() ? fmt::format("At junction {} after the {} the car {}.", offset, feature_words,
+                                                      actionWords(step))
+                                        : fmt::format("Junction {} after the {} {}.", offset, feature_words, kind);
+        program.statements.push_back(constraint(std::move(body), step.range, what));
+      }
+      continue;
+    }
     if (step.anchor == AnchorKind::Landmark && landmark.empty()) {
       landmark = step.landmark;
       prefix = junction;

@@ -20,7 +20,13 @@
 
 namespace humanav::backend {
 
-ir::Program lowerManeuvers(const ir::ManeuverSequence& sequence);
+//   the n-th junction with feature F (counted after junction c, or from the car):
+//                                 :- feature(T,F), #count{S : feature(S,F), S > c, S <= T} = n, not cross_left(T).
+//   junctions before it           :- step(T1), #count{S : feature(S,F), S > c, S <= T1} < n, not cross_straight(T1).
+//
+// A second landmark or counted feature after the first is not lowered (`unsupported` says so and
+// the program stops before it): lower the sequence a scenario placed instead.
+ir::Program lowerManeuvers(const ir::ManeuverSequence& sequence, std::string* unsupported = nullptr);
 
 // lowerManeuvers, emitted for `target` (Dialect::Dlv or Dialect::Clingo).
 EmitResult emitManeuvers(const ir::ManeuverSequence& sequence, Dialect target, DiagnosticEngine& diagnostics);

@@ -11,18 +11,21 @@
 
 namespace humanav::cli {
 
-std::optional<ir::ManeuverSequence> compileInstructionArgument(Session& session, const std::string& text,
-                                                               bool is_file) {
+std::optional<ir::ManeuverSequence> compileInstructionArgument(Session& session, const std::string& text, bool is_file,
+                                                               frontend::ReadingReport* report) {
   std::optional<FileId> file;
   if (is_file || text == "-")
     file = session.read(text);
   else
     file = session.sources().addBuffer("<instruction>", text);
   if (!file) return std::nullopt;
-  return frontend::compileInstruction(*file, session.sources(), session.diagnostics());
+  frontend::ReadingReport ignored;
+  return frontend::readInstruction(*file, session.sources(), session.diagnostics(), report ? *report : ignored);
 }
 
-std::map<std::string, int> scenarioLandmarks(const std::vector<std::string>& paths, std::string* unusable) {
+std::map<std::string, int> scenarioLandmarks(const std::vector<std::string>& paths, std::string* unusable,
+                                             frontend::FeatureJunctions* features,
+                                             std::map<int, ir::JunctionKind>* kinds) {
   std::map<std::string, int> out;
   SourceManager sources;
   DiagnosticEngine quiet(sources);
@@ -49,9 +52,29 @@ std::map<std::string, int> scenarioLandmarks(const std::vector<std::string>& pat
     }
     for (const auto& fact : scenario->facts) {
       auto atom = planner::splitAtom(fact.text());
-      if (!atom || atom->predicate != "landmark" || atom->args.size() != 2) continue;
+      if (!atom || atom->args.size() != 2) continue;
       auto step = fact.step();
       if (!step) continue;
+      if (atom->predicate == "feature" && features) {
+        if (auto feature = ir::parseFeature(atom->args[1])) {
+          auto& at = (*features)[*feature];
+          if (std::find(at.begin(), at.end(), *step) == at.end())
+            at.insert(std::upper_bound(at.begin(), at.end(), *step), *step);
+        }
+        continue;
+      }
+      if (atom->predicate == "sensed" && kinds) {
+        if (auto kind = ir::parseJunctionKind(atom->args[1]); kind && *kind != ir::JunctionKind::Unknown) {
+          (*kinds)[*step] = *kind;
+          if (*kind == ir::JunctionKind::Roundabout && features) {
+            auto& at = (*features)[ir::Feature::Roundabout];
+            if (std::find(at.begin(), at.end(), *step) == at.end())
+              at.insert(std::upper_bound(at.begin(), at.end(), *step), *step);
+          }
+        }
+        continue;
+      }
+      if (atom->predicate != "landmark") continue;
       auto [at, inserted] = out.emplace(atom->args[1], *step);
       if (!inserted && *step < at->second) at->second = *step;
     }
@@ -62,9 +85,12 @@ std::map<std::string, int> scenarioLandmarks(const std::vector<std::string>& pat
 std::optional<ir::ManeuverSequence> placeInstruction(const ir::ManeuverSequence& sequence,
                                                      const std::vector<std::string>& scenario_paths, std::string* error,
                                                      bool* scenario_unusable) {
-  if (frontend::anchorLandmark(sequence).empty()) return sequence;
+  if (!frontend::needsPlacement(sequence)) return sequence;
   std::string unusable;
-  auto placed = frontend::resolveLandmarks(sequence, scenarioLandmarks(scenario_paths, &unusable), error);
+  frontend::FeatureJunctions features;
+  std::map<int, ir::JunctionKind> kinds;
+  auto landmarks = scenarioLandmarks(scenario_paths, &unusable, &features, &kinds);
+  auto placed = frontend::resolveLandmarks(sequence, landmarks, error, features, kinds);
   // A scenario that cannot be read is the reason, not "the scenario does not say where".
   if (!placed && !unusable.empty() && error) *error = unusable;
   if (!placed && scenario_unusable) *scenario_unusable = !unusable.empty();

@@ -2,6 +2,8 @@
 // built-in compiler (frontend/nl/Instruction.h), checked through the solver: the constraints are
 // verified against the instruction's own maneuver sequence before they are printed.
 #ifdef HUMANAV_HAVE_PLANNER
+#include <fmt/format.h>
+
 #include <fstream>
 #include <iostream>
 #include <ostream>
@@ -18,6 +20,8 @@
 
 namespace humanav::cli {
 namespace {
+
+bool needsPlacementAny(const ir::ManeuverSequence& sequence) { return frontend::needsPlacement(sequence); }
 
 int runTranslate(const std::vector<std::string>& argv, CommandContext& context) {
   ArgParser args(
@@ -71,7 +75,8 @@ int runTranslate(const std::vector<std::string>& argv, CommandContext& context) 
 
   Session session(context, *input);
   std::string text = args.has("--file") ? args.value("--file") : args.positional().front();
-  auto sequence = compileInstructionArgument(session, text, args.has("--file"));
+  frontend::ReadingReport reading;
+  auto sequence = compileInstructionArgument(session, text, args.has("--file"), &reading);
   if (!sequence) {
     bool io = session.diagnostics().hasErrors() && !session.diagnostics().pending().empty() &&
               session.diagnostics().pending().front().diag == DiagId::IoError;
@@ -79,12 +84,20 @@ int runTranslate(const std::vector<std::string>& argv, CommandContext& context) 
     return io ? kExitUsage : kExitErrors;
   }
   Dialect target = args.value("--to") == "clingo" ? Dialect::Clingo : Dialect::Dlv;
-  backend::EmitResult emitted = backend::emitManeuvers(*sequence, target, session.diagnostics());
-
-  // The verification: the lowered IR under the knowledge base against the sequence itself.
   std::string place_error;
   bool scenario_unusable = false;
   auto placed = placeInstruction(*sequence, args.values("--scenario"), &place_error, &scenario_unusable);
+  // A second landmark or counted feature is lowered only as the scenario placed it.
+  std::string unsupported;
+  (void)backend::lowerManeuvers(*sequence, &unsupported);
+  if (!unsupported.empty() && !placed && !scenario_unusable) {
+    session.finish();
+    context.err << "humanav translate: error: " << unsupported << "; "
+                << (place_error.empty() ? "give --scenario" : place_error) << "\n";
+    return kExitErrors;
+  }
+  const ir::ManeuverSequence& lowered = unsupported.empty() || !placed ? *sequence : *placed;
+  backend::EmitResult emitted = backend::emitManeuvers(lowered, target, session.diagnostics());
   if (scenario_unusable) {  // read again, reported this time: a bad scenario is an error, not "unverified"
     for (const auto& path : args.values("--scenario"))
       (void)kb::loadScenarioFile(path, session.sources(), session.diagnostics(), kb::ScenarioOptions{});
@@ -93,11 +106,31 @@ int runTranslate(const std::vector<std::string>& argv, CommandContext& context) 
     return kExitUsage;
   }
   std::optional<planner::VerifyResult> verdict;
+  std::vector<std::string> scenario_facts;             // named when the scenario forbids the instruction
+  std::optional<ir::ManeuverSequence> shown = placed;  // the instruction's junctions, before the free ones
+  if (placed && needsPlacementAny(*sequence)) {
+    // Features and landmarks reported beyond the instruction's last junction are part of the
+    // scenario too: the horizon reaches them, and the expected sequence leaves those junctions free.
+    frontend::FeatureJunctions features;
+    std::map<int, ir::JunctionKind> kinds;
+    int last = 0;
+    for (const auto& [name, junction] : scenarioLandmarks(args.values("--scenario"), nullptr, &features, &kinds))
+      last = std::max(last, junction);
+    for (const auto& [feature, junctions] : features)
+      if (!junctions.empty()) last = std::max(last, junctions.back());
+    if (!kinds.empty()) last = std::max(last, kinds.rbegin()->first);
+    last = std::min(last, 12);
+    while (static_cast<int>(placed->steps.size()) < last) {
+      ir::ManeuverStep free;
+      free.action = ir::Action::Any;
+      placed->steps.push_back(free);
+    }
+  }
   if (placed) {
     planner::ProblemOptions options;
     options.horizon = std::max<int>(1, static_cast<int>(placed->steps.size()));
     options.traffic = args.value("--traffic") == "left" ? planner::Traffic::Left : planner::Traffic::Right;
-    options.constraint_programs.push_back(backend::lowerManeuvers(*sequence));
+    options.constraint_programs.push_back(backend::lowerManeuvers(lowered));
     kb::ScenarioOptions scenario_options;
     scenario_options.horizon = options.horizon;
     for (const auto& path : args.values("--scenario")) {
@@ -106,7 +139,10 @@ int runTranslate(const std::vector<std::string>& argv, CommandContext& context) 
         session.finish();
         return kExitUsage;
       }
-      for (const auto& fact : scenario->facts) options.scenario.push_back({fact.text(), fact.statement.range});
+      for (const auto& fact : scenario->facts) {
+        options.scenario.push_back({fact.text(), fact.statement.range});
+        scenario_facts.push_back(fact.text());
+      }
     }
     if (!session.diagnostics().hasErrors()) {
       reportPhase("verifying the constraints translated from",
@@ -119,28 +155,71 @@ int runTranslate(const std::vector<std::string>& argv, CommandContext& context) 
   session.finish();
   if (errors) return kExitErrors;
 
-  std::string maneuvers = ir::formatManeuverSequence(placed ? *placed : *sequence);
+  std::string maneuvers = ir::formatManeuverSequence(shown ? *shown : *sequence);
+  const SourceManager& sources = session.sources();
+  auto column = [&](SourceRange r) { return r.valid() ? sources.presumedBegin(r).column : 0u; };
   std::string out;
   if (args.value("--format") == "json") {
     nlohmann::ordered_json j =
-        translateResult(std::string(session.sources().text(sequence->range.file)), placed ? *placed : *sequence, target,
+        translateResult(std::string(session.sources().text(sequence->range.file)), shown ? *shown : *sequence, target,
                         emitted.text, "builtin",
                         verdict ? nlohmann::ordered_json(std::string(planner::verdictName(verdict->verdict)))
                                 : nlohmann::ordered_json(nullptr));
     if (!verdict) j["unverified"] = place_error.empty() ? "the verification failed" : place_error;
+    // What the reader set aside and what it expects the car to see: checkable in one look.
+    j["unused"] = nlohmann::ordered_json::array();
+    for (const auto& span : reading.unused)
+      j["unused"].push_back({{"text", span.text}, {"column", column(span.range)}, {"why", span.why}});
+    j["sightings"] = nlohmann::ordered_json::array();
+    for (const auto& seen : sequence->sightings)
+      j["sightings"].push_back({{"landmark", seen.landmark},
+                                {"after_step", seen.after_step},
+                                {"where", seen.between ? "on the road after it" : "at its junction"},
+                                {"column", column(seen.range)}});
+    j["stop"] = sequence->stop.said
+                    ? nlohmann::ordered_json({{"landmark", sequence->stop.landmark.empty()
+                                                               ? nlohmann::ordered_json(nullptr)
+                                                               : nlohmann::ordered_json(sequence->stop.landmark)}})
+                    : nlohmann::ordered_json(nullptr);
     j["rounds"] = nlohmann::ordered_json::array();
     out = planner::dumpJson(j) + "\n";
   } else {
     out = "% humanav translate (built-in): " + maneuvers + "\n";
     out += verdict ? "% verified: " + std::string(planner::verdictName(verdict->verdict)) + "\n"
                    : "% not verified: " + place_error + "\n";
+    for (const auto& span : reading.unused)
+      out += fmt::format("% unused (column {}): '{}': {}\n", column(span.range), span.text, span.why);
+    for (const auto& seen : sequence->sightings)
+      out += fmt::format("% sighting: the {} {} step {}\n", seen.landmark,
+                         seen.between ? "on the road after" : "at the junction of", seen.after_step);
+    if (sequence->stop.said)
+      out += sequence->stop.landmark.empty() ? std::string("% stop: after the last maneuver\n")
+                                             : "% stop: at the " + sequence->stop.landmark + "\n";
+    if (&lowered != &*sequence)
+      out += "% lowered as the scenario places it: " + ir::formatManeuverSequence(lowered) + "\n";
     out += emitted.text;
     if (!out.empty() && out.back() != '\n') out += '\n';
   }
   if (int written = writeTranslateOutput(args, context, out); written != kExitOk) return written;
   if (verdict && verdict->verdict != planner::Verdict::Correct) {
+    // No plan realises the instruction: the scenario (a sign, a closed road) forbids it.
+    if (verdict->expected_plans == 0 || verdict->verdict == planner::Verdict::Inconsistent) {
+      context.err << "humanav translate: the scenario forbids " << maneuvers
+                  << ": no plan under the knowledge base and the scenario realises it";
+      std::string facts;
+      for (const auto& fact : scenario_facts) facts += (facts.empty() ? "" : ", ") + fact;
+      if (!facts.empty()) context.err << "; the scenario reports " << facts;
+      context.err << "\n";
+      return kExitErrors;
+    }
     context.err << "humanav translate: the constraints are " << planner::verdictName(verdict->verdict) << " for "
                 << maneuvers << " (an internal error of the built-in compiler)\n";
+    return kExitErrors;
+  }
+  // 0 means translated and verified correct; an unverified translation says why, and exits 1.
+  if (!verdict) {
+    context.err << "humanav translate: not verified: "
+                << (place_error.empty() ? std::string("the verification failed") : place_error) << "\n";
     return kExitErrors;
   }
   return kExitOk;

@@ -22,6 +22,7 @@ constexpr std::array<std::string_view, 2> kSides = {"left", "right"};
 constexpr std::array<std::string_view, 4> kHeadings = {"n", "e", "s", "w"};
 constexpr std::array<std::string_view, 2> kTrafficSides = {"right", "left"};
 constexpr std::array<std::string_view, 2> kPatternTags = {"same", "other"};
+constexpr std::array<std::string_view, 3> kFeatures = {"traffic_light", "stop_sign", "t_junction"};
 
 }  // namespace
 
@@ -42,6 +43,7 @@ std::span<const std::string_view> sortConstants(Sort sort) {
     case Sort::Heading: return kHeadings;
     case Sort::TrafficSide: return kTrafficSides;
     case Sort::PatternTag: return kPatternTags;
+    case Sort::Feature: return kFeatures;
     default: return {};
   }
 }

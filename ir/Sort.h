@@ -24,6 +24,7 @@ namespace humanav::ir {
   X(Side, "side", "left or right")                                                     \
   X(Exit, "exit", "a roundabout exit, an integer 1..4")                                \
   X(Landmark, "landmark", "a landmark name such as gas_station or bus_stop")           \
+  X(Feature, "feature", "a junction feature: traffic_light, stop_sign or t_junction")  \
   X(Heading, "heading", "a compass heading: n, e, s or w")                             \
   X(Coordinate, "coordinate", "a grid coordinate, a non-negative integer")             \
   X(TrafficSide, "traffic_side", "right or left")                                      \

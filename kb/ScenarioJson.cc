@@ -23,7 +23,7 @@ constexpr JsonField kJsonFields[] = {
     {"junction", "sensed", true},   {"blocked", "blocked", true},
     {"no_turn", "no_turn", true},   {"one_way_against", "one_way_against", true},
     {"landmark", "landmark", true}, {"closed_exit", "closed_exit", true},
-    {"traffic", "traffic", false},
+    {"feature", "feature", true},   {"traffic", "traffic", false},
 };
 constexpr std::string_view kIgnoredFields[] = {"step", "comment"};
 
@@ -199,7 +199,7 @@ std::vector<ScenarioFact> ScenarioReader::feedJsonLine(FileId file, std::uint32_
   if (reports.empty()) {
     error(DiagId::ScenarioSyntax, whole,
           "this line reports nothing; give one of junction, blocked, no_turn, one_way_against, landmark, "
-          "closed_exit or traffic");
+          "closed_exit, feature or traffic");
     return out;
   }
 

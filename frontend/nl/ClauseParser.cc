@@ -902,7 +902,8 @@ class Parser {
         why = "'or' leaves the choice open; say one maneuver at one junction";
       else if (w == "think" || w == "maybe" || w == "probably" || w == "guess" || w == "perhaps")
         why = "the directions say they are unsure ('" + w + "'); confirm the route";
-      else if (w == "somewhere" || w == "about" || w == "roughly" || w == "approximately")
+      else if (w == "somewhere" || (w == "about" && !(k > 0 && t_[k - 1].text == "round")) || w == "roughly" ||
+               w == "approximately")
         why = "'" + w + "' names no junction; say which one";
       else if ((w == "few" || w == "couple" || w == "bit" || w == "while" || w == "several") && k > pos_)
         why = "'a " + w + "' is not a number of junctions; say how many";

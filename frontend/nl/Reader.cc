@@ -163,7 +163,10 @@ std::optional<ir::ManeuverSequence> readInstruction(FileId file, const SourceMan
     std::vector<Token> sub = clauseTokens(tokens, clause);
     if (!parseActionClause(sub, file, diagnostics, builder, context)) return std::nullopt;
   }
-  return builder.finish({file, tokens.front().begin, tokens.back().end});
+  auto sequence = builder.finish({file, tokens.front().begin, tokens.back().end});
+  for (auto& span : report.unused)  // as written, not lower-cased
+    if (span.range.valid()) span.text = std::string(sources.text(span.range));
+  return sequence;
 }
 
 std::optional<ir::ManeuverSequence> compileInstruction(FileId file, const SourceManager& sources,
