@@ -11,6 +11,9 @@
 
 namespace humanav::frontend::instruction {
 
+// The maneuver in words ("turn left", "take the second exit"), for messages and describe.
+std::string actionWords(const ir::ManeuverStep& step);
+
 // Which junction an anchor names.
 struct Target {
   // Relative: the n-th junction after the previous step ("the junction after next": 2).

@@ -177,3 +177,44 @@ TEST(DirectionsCorpus, ReadsRightOrRefusesWithAReason) {
 
 }  // namespace
 }  // namespace humanav::frontend
+
+namespace humanav::frontend {
+namespace {
+
+// As an attacker: the corpus's words shuffled, cut and repeated (a fixed seed) never crash or hang
+// the reader, and every instruction it does not read has a diagnostic saying why.
+TEST(DirectionsCorpus, ShuffledWordsAreReadOrRefusedWithADiagnostic) {
+  std::vector<std::string> words;
+  for (const Row& row : corpus()) {
+    std::stringstream in(row.text);
+    std::string w;
+    while (in >> w) words.push_back(w);
+  }
+  ASSERT_FALSE(words.empty());
+  std::uint64_t state = 17;
+  auto next = [&]() {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<std::size_t>(state >> 33);
+  };
+  for (int i = 0; i < 3000; ++i) {
+    std::string text;
+    std::size_t length = 1 + next() % 24;
+    for (std::size_t k = 0; k < length; ++k) text += (k ? " " : "") + words[next() % words.size()];
+    SourceManager sources;
+    DiagnosticEngine engine(sources);
+    CollectingDiagnosticConsumer collected;
+    engine.addConsumer(&collected);
+    FileId file = sources.addBuffer("<instruction>", text);
+    ReadingReport report;
+    auto read = readInstruction(file, sources, engine, report);
+    engine.flush();
+    if (!read) {
+      EXPECT_FALSE(collected.diagnostics.empty()) << text;
+    } else {
+      EXPECT_FALSE(read->steps.empty()) << text;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace humanav::frontend
