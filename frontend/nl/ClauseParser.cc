@@ -660,6 +660,13 @@ class Parser {
     }
     return true;
   }
+  // "street", "st", "avenue", ... at peek(k): the end of a road's name.
+  bool streetKind(std::size_t k) const {
+    for (const char* w : {"st", "street", "avenue", "ave", "road", "rd", "boulevard", "blvd", "lane", "drive"})
+      if (word(w, k)) return true;
+    return false;
+  }
+
   // Whether an elliptic maneuver starts here: "a right", "the second left", "another left", "2nd left".
   bool ellipsisStarts() const {
     std::size_t k = 0;
@@ -771,8 +778,23 @@ class Parser {
         p.matched = true;
         return true;
       }
+      if (word("north") || word("south") || word("east") || word("west")) {  // the heading: orientation
+        ++pos_;
+        p.action = ir::Action::Straight;
+        p.along = true;
+      }
       if (word("down") || word("up") || word("along")) {
         ++pos_;
+        // "down Main St": a street's name, up to its kind word or the next anchor.
+        if (!word("this") && !word("the")) {
+          std::size_t k = 0;
+          while (k < 4 && peek(k).kind == Tok::Word && !isReserved(peek(k).text) && !streetKind(k)) ++k;
+          if (k > 0 && streetKind(k)) ++k;
+          if (k > 0 && (peek(k).kind != Tok::Word || isReserved(peek(k).text))) {
+            noteUnused(pos_, "the name of the road: not checked against the map");
+            pos_ += k;
+          }
+        }
         if (accept("this") || accept("the")) {
           if (!(accept("road") || accept("street") || accept("way") || accept("avenue") || accept("block"))) --pos_;
         }
@@ -1042,16 +1064,17 @@ class Parser {
       }
       if (accept("there") || accept("again") || accept("here")) continue;
       // "turn left onto Elm Street", "right into the high street": the road's name, not a junction.
-      if ((word("onto") || word("into")) && peek(1).kind == Tok::Word) {
+      if ((word("onto") || word("into")) && (peek(1).kind == Tok::Word || peek(1).kind == Tok::Number)) {
         std::size_t from = pos_;
-        while (peek().kind == Tok::Word) ++pos_;
+        while (peek().kind == Tok::Word || peek().kind == Tok::Number) ++pos_;
         noteUnused(from, "the name of the road turned into: not checked against the map");
         street_name = true;
         continue;
       }
-      if (word("on") && peek(1).kind == Tok::Word && !word("the", 1)) {  // "turn right on Main Street"
+      if (word("on") && (peek(1).kind == Tok::Word || peek(1).kind == Tok::Number) && !word("the", 1)) {
+        // "turn right on Main Street", "on 5th Avenue"
         std::size_t from = pos_, k = pos_ + 1;
-        while (k < t_.size() && k < pos_ + 5 && t_[k].kind == Tok::Word &&
+        while (k < t_.size() && k < pos_ + 5 && (t_[k].kind == Tok::Word || t_[k].kind == Tok::Number) &&
                !(t_[k].text == "street" || t_[k].text == "road" || t_[k].text == "avenue" || t_[k].text == "lane" ||
                  t_[k].text == "boulevard" || t_[k].text == "drive"))
           ++k;
@@ -1059,6 +1082,15 @@ class Parser {
             (t_[k].text == "street" || t_[k].text == "road" || t_[k].text == "avenue" || t_[k].text == "lane" ||
              t_[k].text == "boulevard" || t_[k].text == "drive")) {
           pos_ = k + 1;
+          noteUnused(from, "the name of the road: not checked against the map");
+          street_name = true;
+          continue;
+        }
+        // "go north on Elm for two blocks": one or two name words, then the clause goes on.
+        std::size_t n = 1;
+        while (n < 3 && peek(n).kind == Tok::Word && !isReserved(peek(n).text) && !nearVocabulary(peek(n).text)) ++n;
+        if (n > 1 && (peek(n).kind != Tok::Word || isReserved(peek(n).text)) && !word("reaching", 1)) {
+          pos_ += n;
           noteUnused(from, "the name of the road: not checked against the map");
           street_name = true;
           continue;

@@ -72,8 +72,16 @@ ClauseKind classify(const std::vector<Token>& t, Clause& c) {
   // Orientation at the start: where the car faces before the first junction.
   if (hasPhrase(t, b, e, {"so", "that"}) || hasPhrase(t, b, e, {"behind", "you"}) ||
       hasPhrase(t, b, e, {"your", "back", "to"}) || first(0) == "face" || first(0) == "facing" ||
-      first(0) == "orient" || (first(0) == "head" && oneOf(first(1), {"north", "south", "east", "west"})))
+      first(0) == "orient" ||
+      (oneOf(first(0), {"head", "go", "drive"}) && oneOf(first(1), {"north", "south", "east", "west"}) && e - b == 2))
     return ClauseKind::Orientation;
+  // "make a right out of the parking lot": the turn onto the road, not at a junction.
+  if (hasPhrase(t, b, e, {"out", "of"}) &&
+      (hasPhrase(t, b, e, {"parking"}) || hasPhrase(t, b, e, {"lot"}) || hasPhrase(t, b, e, {"driveway"}) ||
+       hasPhrase(t, b, e, {"car", "park"}) || hasPhrase(t, b, e, {"garage"}) || hasPhrase(t, b, e, {"here"}))) {
+    c.leaves_a_place = true;
+    return ClauseKind::Orientation;
+  }
   if ((oneOf(first(0), {"leave", "exit"}) && oneOf(first(1), {"the", "this", "our", "my"}) &&
        oneOf(first(2), {"car", "parking", "driveway", "garage", "lot", "hotel", "station"})) ||
       (oneOf(first(0), {"pull", "back"}) && first(1) == "out")) {
@@ -93,7 +101,9 @@ ClauseKind classify(const std::vector<Token>& t, Clause& c) {
   // Descriptions: what the car passes or will see.
   if (oneOf(first(0), {"passing", "there's"}) || (first(0) == "where" && first(1) != "you") ||
       (first(0) == "there" && oneOf(first(1), {"is", "are"})) || hasPhrase(t, b, e, {"you'll", "see"}) ||
-      hasPhrase(t, b, e, {"you", "will", "see"}) || hasPhrase(t, b, e, {"you", "see"}) ||
+      hasPhrase(t, b, e, {"you", "will", "see"}) ||
+      (hasPhrase(t, b, e, {"you", "see"}) && !hasPhrase(t, b, e, {"until", "you", "see"}) &&
+       !hasPhrase(t, b, e, {"till", "you", "see"})) ||
       hasPhrase(t, b, e, {"will", "be"}) || (first(0) == "with" && !hasPhrase(t, b, e, {"behind"})) ||
       ((first(0) == "the" || first(0) == "it's" || first(0) == "our" || first(0) == "it") &&
        (hasPhrase(t, b, e, {"is", "on"}) || hasPhrase(t, b, e, {"is", "the"}) || hasPhrase(t, b, e, {"is", "right"}) ||
