@@ -231,7 +231,13 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
       session.finish();
       return kExitErrors;
     }
-    instruction = backend::lowerManeuvers(*sequence);
+    std::string unsupported;
+    instruction = backend::lowerManeuvers(*sequence, &unsupported);
+    if (!unsupported.empty()) {  // never plan with part of the instruction
+      session.finish();
+      context.err << "humanav plan: error: " << unsupported << "; translate --scenario places and lowers it\n";
+      return kExitErrors;
+    }
     std::optional<int> junctions = frontend::sequenceJunctions(*sequence);
     if (!args.has("--horizon")) {
       horizon = junctions.value_or(std::max<int>(3, static_cast<int>(sequence->steps.size()) + 1));

@@ -234,6 +234,13 @@ class Parser {
     // "stop" ends a name too ("the bus stop").
     while (peek().kind == Tok::Word && (!isReserved(peek().text) || (pos_ > first && word("stop"))) &&
            pos_ - first < 3) {
+      if (word("fork") || word("split") || word("y-junction")) {  // which branch is "left" is not a turn
+        builder_.refuse(range(pos_, pos_ + 1),
+                        "a fork is not a junction of the knowledge base: its branches may be a lane or a bend, "
+                        "not a turn; say 'turn left at the next junction' or 'go straight'");
+        failed_ = true;
+        return "";
+      }
       if (word("round") && word("about", 1)) {
         syntaxError(pos_, "did you mean 'roundabout'? ('round about' is not a landmark)");
         return "";
@@ -543,7 +550,8 @@ class Parser {
     return true;
   }
   bool uturn() {
-    if (accept("u-turn") || accept("uturn") || accept("u-turns")) return true;
+    if (accept("u-turn") || accept("uturn") || accept("u-turns") || accept("u-ey") || accept("u-ie") || accept("u-y"))
+      return true;
     if (word("u") && word("turn", 1)) {
       pos_ += 2;
       return true;
@@ -617,7 +625,7 @@ class Parser {
       side(p);  // "take the next left"
       accept("turn");
       accept("turning");
-    } else if (auto n = ordinal(); n && take) {
+    } else if (auto n = ordinal(); n && (take || article)) {  // "make your first right"
       accept("turning");
       accept("turn");
       accept("street");

@@ -266,8 +266,14 @@ bool Builder::pass(const Target& target, SourceRange range, bool require_kind) {
       refuse(range, "'after the same junction' names no junction; say 'at the next junction'");
       return false;
     case Target::Landmark: {
-      if (landmark_mode_) {
-        refuse(range, "only one landmark per instruction is supported (the " + landmark_ + " is one already)");
+      // Several landmarks are read; each is placed by the scenario (the lowering says what it needs).
+      if (!isIdentifier(target.landmark) ||
+          !ir::sortAdmits(ir::Sort::Landmark, ir::Term::constant(Symbol::intern(target.landmark)))) {
+        refuse(target.range, "'" + target.landmark + "' cannot name a landmark");
+        return false;
+      }
+      if (landmark_mode_ && target.landmark == landmark_ && cur_ == 0) {
+        refuse(range, "the car is already at the " + landmark_ + "; say what it does there");
         return false;
       }
       ir::ManeuverStep step;
@@ -373,8 +379,6 @@ bool Builder::place(const Target& target, ir::ManeuverStep step, SourceRange anc
                                     landmark_, describeLast(), words));
           return false;
         }
-        refuse(where, "only one landmark per instruction is supported (the " + landmark_ + " is one already)");
-        return false;
       }
       if (!isIdentifier(target.landmark) ||
           !ir::sortAdmits(ir::Sort::Landmark, ir::Term::constant(Symbol::intern(target.landmark)))) {
