@@ -108,6 +108,8 @@ class Parser {
   // Whether a noun of a target starts here (a junction or a feature noun, "one", "end of the road").
   bool nounStarts() const { return nounStartsAt(0); }
   bool nounStartsAt(std::size_t k) const {
+    if (word("dead", k) && word("end", k + 1)) return true;
+    if (word("main", k) && (word("road", k + 1) || word("street", k + 1))) return true;
     while (word("more", k) || word("other", k) || word("further", k) || word("mini", k) || word("big", k) ||
            word("main", k))
       ++k;
@@ -136,7 +138,20 @@ class Parser {
   bool noun(Target& out, bool want_plural, bool elided_ok) {
     bool plural = false;
     ir::JunctionKind kind = ir::JunctionKind::Unknown;
-    while (word("more") || word("other") || word("further") || word("mini") || word("big") || word("main")) ++pos_;
+    while (word("more") || word("other") || word("further") || word("mini") || word("big") ||
+           (word("main") && !word("road", 1) && !word("street", 1)))
+      ++pos_;
+    if (word("dead") && word("end", 1)) {  // "until you hit a dead end"
+      pos_ += 2;
+      countsFeature(out, ir::Feature::TJunction);
+      return true;
+    }
+    if (word("main") && (word("road", 1) || word("street", 1))) {  // "cross the main road": the junction with it
+      pos_ += 2;
+      out.junction = ir::JunctionKind::Unknown;
+      context_.last_feature = ir::Feature::None;
+      return true;
+    }
     if (word("end") && !word("of", 1)) {  // "right at the end": the end of the road
       ++pos_;
       countsFeature(out, ir::Feature::TJunction);
@@ -329,6 +344,7 @@ class Parser {
       tg.kind = Target::Count;
       tg.n = 1;
       if (!noun(tg, true, false)) return std::nullopt;
+      if (tg.feature != ir::Feature::None) tg.kind = Target::Next;  // "until you hit a dead end": the next one
     } else if (nounStarts() && !word("one") && !word("ones")) {
       bool plural = false;
       ir::JunctionKind kind;
@@ -433,16 +449,19 @@ class Parser {
     std::size_t start = pos_;
     Anchor a;
     if (((word("just") || word("immediately") || word("shortly")) &&
-         (word("after", 1) || word("past", 1) || word("at", 1) || word("beyond", 1))) ||
+         (word("after", 1) || word("past", 1) || word("at", 1) || word("beyond", 1) || word("before", 1))) ||
         (maneuver_seen_ && word("right") && (word("after", 1) || word("past", 1))))
       ++pos_;  // "just after the supermarket", "take a left right after the bridge"
     if (word("when") && (word("it's", 1) || word("safe", 1) || word("it", 1))) return std::nullopt;
+    if (exit_phrase && word("out") && word("of", 1)) ++pos_;  // "the first exit out of the roundabout"
     if (word("at") || word("on") || (exit_phrase && (word("of") || word("off") || word("from"))) ||
         (straight && (word("through") || word("across") || word("over")))) {
       if (word("on") && !(word("reaching", 1) || word("the", 1))) return std::nullopt;
       if (word("on") && word("the", 1) && (word("left", 2) || word("right", 2))) return std::nullopt;
       ++pos_;
       accept("reaching");
+      if (t_[pos_ - 1].text == "over" || t_[pos_ - 1].text == "through")
+        accept("at");  // "straight over at the crossroads"
       a.relation = Anchor::At;
     } else if (word("when") || word("once")) {
       ++pos_;
@@ -511,7 +530,7 @@ class Parser {
       }
     } else if (word("before")) {
       ++pos_;
-      builder_.refuse(range(start, pos_), "'" + t_[start].text +
+      builder_.refuse(range(start, pos_), "'" + t_[pos_ - 1].text +
                                               "' does not say at which junction to act; name the junction "
                                               "('at the second junction', 'at the bus stop')");
       failed_ = true;
@@ -1010,6 +1029,7 @@ class Parser {
     maneuver_seen_ = true;
     if (p.stop && !stopPlace(p)) return false;
     if (t_[maneuver_at].text == "cross" && peek().kind != Tok::End) {  // "cross the next junction"
+      accept("over");
       std::size_t at = pos_;
       auto tg = target(at);
       if (!tg) return false;

@@ -76,9 +76,7 @@ ClauseKind classify(const std::vector<Token>& t, Clause& c) {
       (oneOf(first(0), {"head", "go", "drive"}) && oneOf(first(1), {"north", "south", "east", "west"}) && e - b == 2))
     return ClauseKind::Orientation;
   // "make a right out of the parking lot": the turn onto the road, not at a junction.
-  if (hasPhrase(t, b, e, {"out", "of"}) &&
-      (hasPhrase(t, b, e, {"parking"}) || hasPhrase(t, b, e, {"lot"}) || hasPhrase(t, b, e, {"driveway"}) ||
-       hasPhrase(t, b, e, {"car", "park"}) || hasPhrase(t, b, e, {"garage"}) || hasPhrase(t, b, e, {"here"}))) {
+  if (hasPhrase(t, b, e, {"out", "of"}) && !hasPhrase(t, b, e, {"out", "of", "the", "roundabout"})) {
     c.leaves_a_place = true;
     return ClauseKind::Orientation;
   }
@@ -90,6 +88,7 @@ ClauseKind classify(const std::vector<Token>& t, Clause& c) {
   }
   // Road following: the road bends, the car stays on it; not a maneuver at a junction.
   if (hasPhrase(t, b, e, {"as", "it"}) || hasPhrase(t, b, e, {"follow", "the", "road"}) ||
+      hasPhrase(t, b, e, {"follow", "it"}) || hasPhrase(t, b, e, {"follow", "this"}) ||
       hasPhrase(t, b, e, {"follow", "this", "road"}) || hasPhrase(t, b, e, {"following", "the", "road"}) ||
       hasPhrase(t, b, e, {"stay", "on", "this", "road"}) || hasPhrase(t, b, e, {"stay", "on", "the", "road"}))
     return ClauseKind::RoadFollowing;
