@@ -21,8 +21,6 @@
 namespace humanav::cli {
 namespace {
 
-bool needsPlacementAny(const ir::ManeuverSequence& sequence) { return frontend::needsPlacement(sequence); }
-
 int runTranslate(const std::vector<std::string>& argv, CommandContext& context) {
   ArgParser args(
       "translate",
@@ -108,7 +106,7 @@ int runTranslate(const std::vector<std::string>& argv, CommandContext& context) 
   std::optional<planner::VerifyResult> verdict;
   std::vector<std::string> scenario_facts;             // named when the scenario forbids the instruction
   std::optional<ir::ManeuverSequence> shown = placed;  // the instruction's junctions, before the free ones
-  if (placed && needsPlacementAny(*sequence)) {
+  if (placed && !args.values("--scenario").empty()) {
     // Features and landmarks reported beyond the instruction's last junction are part of the
     // scenario too: the horizon reaches them, and the expected sequence leaves those junctions free.
     frontend::FeatureJunctions features;

@@ -492,6 +492,21 @@ class Parser {
       a.target.range = range(first, pos_);
       a.range = range(start, pos_);
       return a;
+    } else if ((word("after") || word("in")) && (cardinalWord(peek(1).text) || peek(1).kind == Tok::Number)) {
+      // "turn left after two blocks", "in two blocks": at the junction that ends the second block
+      std::size_t back = pos_++;
+      if (int n = blocks()) {
+        a.relation = Anchor::At;
+        a.target.kind = Target::Relative;
+        a.target.n = n;
+        a.range = range(start, pos_);
+        return a;
+      }
+      pos_ = back;
+      if (word("in")) return std::nullopt;
+      a.past = false;
+      ++pos_;
+      a.relation = Anchor::After;
     } else if (word("after") || word("past") || word("beyond")) {
       a.past = !word("after");
       ++pos_;
@@ -716,6 +731,8 @@ class Parser {
       ++pos_;
       n = 1;
     }
+    accept("more");
+    accept("further");
     if (n && (accept("blocks") || accept("block"))) return *n;
     pos_ = back;
     return 0;
@@ -1080,6 +1097,21 @@ class Parser {
       }
       if (accept("twice")) {
         p.repeat = 2;
+        continue;
+      }
+      // "go three lights and turn left": straight on through them
+      if (p.action == ir::Action::Straight && !p.stop && (peek().kind == Tok::Number || cardinalWord(peek().text)) &&
+          !word("a") && !word("an") && nounStartsAt(1)) {
+        std::size_t from = pos_;
+        auto tg = target(from);
+        if (!tg) return false;
+        Anchor a;
+        a.relation = Anchor::After;
+        a.at_each = true;
+        a.target = *tg;
+        a.range = range(from, pos_);
+        anchorWithExtras(anchors, a);
+        p.skip = true;
         continue;
       }
       if (auto n = cardinal(); n && accept("times")) {
