@@ -100,7 +100,8 @@ ClauseKind classify(const std::vector<Token>& t, Clause& c) {
   // Descriptions: what the car passes or will see.
   if (oneOf(first(0), {"passing", "there's"}) || (first(0) == "where" && first(1) != "you") ||
       (first(0) == "there" && oneOf(first(1), {"is", "are"})) || hasPhrase(t, b, e, {"you'll", "see"}) ||
-      hasPhrase(t, b, e, {"you", "will", "see"}) ||
+      hasPhrase(t, b, e, {"you", "will", "see"}) || hasPhrase(t, b, e, {"you'll", "pass"}) ||
+      hasPhrase(t, b, e, {"you", "will", "pass"}) ||
       (hasPhrase(t, b, e, {"you", "see"}) && !hasPhrase(t, b, e, {"until", "you", "see"}) &&
        !hasPhrase(t, b, e, {"till", "you", "see"})) ||
       hasPhrase(t, b, e, {"will", "be"}) || (first(0) == "with" && !hasPhrase(t, b, e, {"behind"})) ||
