@@ -1,6 +1,6 @@
 // The instruction compiler's errors: the words it does not understand are underlined at their
 // columns with what it expected; impossible and ambiguous instructions are refused with the reason.
-#include "frontend/Instruction.h"
+#include "frontend/nl/Instruction.h"
 
 #include <gtest/gtest.h>
 
@@ -88,8 +88,8 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{"stop", kRefused, "no maneuver at any junction", "stop"},
         Refusal{"turn left at the 100th junction", kRefused, "too far ahead", "at the 100th junction"},
         Refusal{"turn left at the 99999999999th junction", kRefused, "too far ahead", "at the 99999999999th junction"},
-        Refusal{"turn left at the gas station, then turn right at the bus stop", kRefused, "only one landmark",
-                "at the bus stop"},
+        Refusal{"turn left at the gas station, then turn right at the third junction", kRefused,
+                "not counted from the car", "at the third junction"},
         Refusal{"turn left at two junctions", kRefused, "at one junction, not at several", "at two junctions"},
         Refusal{"skip zero junctions and turn left", kRefused, "passing zero junctions", "skip zero junctions"},
         Refusal{"turn left at the gas station, then turn right at the second junction", kRefused,
@@ -107,7 +107,7 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{"turn lfet at the next junction", kSyntax, "expected 'left', 'right' or 'around' after 'turn'", "lfet"},
         Refusal{"turn left at the nxet junction", kSyntax, "did you mean 'next'?", "nxet"},
         Refusal{"turn left at the next jnuction", kSyntax, "did you mean 'junction'?", "jnuction"},
-        Refusal{"drive to the moon", kSyntax, "expected 'straight', 'left' or 'right' after 'drive'", "to"},
+        Refusal{"drive to the moon", kRefused, "says where to go but not what to do there", "to the moon"},
         Refusal{"turn left at the next junction and fly", kSyntax, "expected a maneuver", "fly"},
         Refusal{"turn left at the next junction turn right", kSyntax, "expected ',', 'then', 'and' or the end", "turn"},
         Refusal{"", kSyntax, "the instruction is empty", ""},
