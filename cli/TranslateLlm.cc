@@ -26,8 +26,13 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-const char* const kLlmOnlyFlags[] = {"--model",  "--rounds",          "--transcript",
-                                     "--expect", "--connect-timeout", "--request-timeout"};
+const char* const kLlmOnlyFlags[] = {"--model",
+                                     "--rounds",
+                                     "--transcript",
+                                     "--expect",
+                                     "--connect-timeout",
+                                     "--request-timeout",
+                                     "--llm-allow-plaintext-key"};
 
 std::optional<double> positiveSeconds(const std::string& text) {
   char* end = nullptr;
@@ -106,6 +111,8 @@ void addLlmClientFlags(ArgParser& args, const std::string& transcript_help, cons
   args.option("--replay", "FILE", replay_help);
   args.option("--connect-timeout", "SECONDS", "wait this long for a connection to the model's server", "10");
   args.option("--request-timeout", "SECONDS", "wait this long for one reply (including its download)", "120");
+  args.flag("--llm-allow-plaintext-key",
+            "send the API key over plain http:// to a host that is not loopback (anyone on the network can read it)");
 }
 
 std::optional<LlmClientFlags> readLlmClientFlags(const ArgParser& args, std::ostream& err) {
@@ -131,6 +138,7 @@ std::optional<LlmClientFlags> readLlmClientFlags(const ArgParser& args, std::ost
   }
   flags.connect_timeout_seconds = *connect_timeout;
   flags.request_timeout_seconds = *request_timeout;
+  flags.allow_plaintext_key = args.has("--llm-allow-plaintext-key");
   std::error_code ec;
   if (args.has("--transcript") && args.has("--replay") &&
       std::filesystem::weakly_canonical(args.value("--transcript"), ec) ==
@@ -148,6 +156,13 @@ std::optional<LlmClientFlags> readLlmClientFlags(const ArgParser& args, std::ost
 std::string apiKeyRefused() {
   return std::string(llm::kApiKeyVariable) +
          " holds a space or a control character (a line break?); the key is not sent and not shown";
+}
+
+std::string plaintextKeyRefusal(const ArgParser& args) {
+  if (!args.has("--llm") || args.has("--replay") || args.has("--llm-allow-plaintext-key")) return "";
+  auto key = llm::apiKeyFromEnvironment();
+  if (!key || key->empty()) return "";  // no key to leak (a refused key is reported on its own)
+  return llm::plaintextKeyProblem(args.value("--llm"));
 }
 
 bool wantsLlm(const ArgParser& args) { return args.has("--llm") || args.has("--replay"); }
@@ -197,6 +212,10 @@ int runTranslateLlm(const ArgParser& args, CommandContext& context) {
           .note("give the API's base URL, e.g. https://api.openai.com/v1 or http://127.0.0.1:11434/v1 (Ollama)");
       return fail(kExitUsage);
     }
+  if (std::string why = plaintextKeyRefusal(args); !why.empty()) {
+    llm::reportPlaintextKey(session.diagnostics(), args.value("--llm"), why);
+    return fail(kExitUsage);
+  }
 
   // The instruction, and the sequence the model's constraints must mean.
   const bool from_file = args.has("--file");
@@ -267,6 +286,7 @@ int runTranslateLlm(const ArgParser& args, CommandContext& context) {
   settings.model = args.value("--model");
   settings.connect_timeout_seconds = client_flags->connect_timeout_seconds;
   settings.request_timeout_seconds = client_flags->request_timeout_seconds;
+  settings.allow_plaintext_key = client_flags->allow_plaintext_key;
   llm::ClientOptions client_options =
       llm::askClientOptions(settings, std::move(*key), replay ? &replay->session() : nullptr);
   llm::Question question;

@@ -17,18 +17,22 @@ namespace humanav::cli {
 // --request-timeout on translate's parser.
 void addLlmFlags(ArgParser& args);
 // Declares the client's flags that translate and eval share: --rounds, --transcript, --replay,
-// --connect-timeout and --request-timeout.
+// --connect-timeout, --request-timeout and --llm-allow-plaintext-key.
 void addLlmClientFlags(ArgParser& args, const std::string& transcript_help, const std::string& replay_help);
 struct LlmClientFlags {
   int rounds = 3;
   double connect_timeout_seconds = 10;
   double request_timeout_seconds = 120;
+  bool allow_plaintext_key = false;  // --llm-allow-plaintext-key
 };
 // Reads them back; nullopt after a usage error on `err` (a bad number, --transcript equal to
 // --replay or a directory).
 std::optional<LlmClientFlags> readLlmClientFlags(const ArgParser& args, std::ostream& err);
 // The usage error for a key that llm::apiKeyFromEnvironment refuses.
 std::string apiKeyRefused();
+// Why the key in the environment must not go to --llm URL (http:// to a host that is not loopback,
+// without --llm-allow-plaintext-key), or "" when it may (or there is no key, or --replay sends none).
+std::string plaintextKeyRefusal(const ArgParser& args);
 
 // True when the LLM path was asked for (--llm or --replay).
 bool wantsLlm(const ArgParser& args);

@@ -100,8 +100,8 @@ int runEval(const std::vector<std::string>& argv, CommandContext& context) {
     return args.usageError(context.err,
                            "--responses DIR and --llm URL (or --replay FILE) are two sources of replies; give one");
   if (!asks) {
-    for (const char* flag :
-         {"--model", "--rounds", "--transcript", "--save-responses", "--connect-timeout", "--request-timeout"})
+    for (const char* flag : {"--model", "--rounds", "--transcript", "--save-responses", "--connect-timeout",
+                             "--request-timeout", "--llm-allow-plaintext-key"})
       if (args.has(flag))
         return args.usageError(context.err, std::string(flag) + " needs --llm URL (or --replay FILE)");
     if (!args.has("--responses"))
@@ -156,6 +156,10 @@ int runEval(const std::vector<std::string>& argv, CommandContext& context) {
   if (args.has("--llm"))
     if (std::string why = llm::checkBaseUrl(args.value("--llm")); !why.empty())
       return fail("--llm '" + llm::redactUrl(args.value("--llm")) + "' is not usable: " + why, "llm-bad-url");
+  if (std::string why = plaintextKeyRefusal(args); !why.empty())
+    return fail("--llm '" + llm::redactUrl(args.value("--llm")) + "' is refused: " + why +
+                    "; nothing was sent (use https://, a server on this machine, or --llm-allow-plaintext-key)",
+                "llm-plaintext-key");
   ReadResult read = suite_path == "-" ? readInputStream(context.in, "<stdin>") : readInputFile(suite_path, "the suite");
   if (!read.ok()) return fail(read.message);
   llm::Suite suite = llm::parseSuite(read.text);
@@ -186,6 +190,7 @@ int runEval(const std::vector<std::string>& argv, CommandContext& context) {
     if (args.has("--llm")) ask.client.base_url = args.value("--llm");
     ask.client.connect_timeout_seconds = client_flags->connect_timeout_seconds;
     ask.client.request_timeout_seconds = client_flags->request_timeout_seconds;
+    ask.client.allow_plaintext_key = client_flags->allow_plaintext_key;
     ask.rounds = client_flags->rounds;
     ask.target = args.value("--to") == "clingo" ? Dialect::Clingo : Dialect::Dlv;
     ask.keep_transcript = args.has("--transcript");

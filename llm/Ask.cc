@@ -30,6 +30,7 @@ ClientOptions askClientOptions(const AskSettings& settings, std::string api_key,
     options.redact_key = std::move(api_key);  // never sent, but never shown if a recorded body echoes it
   options.connect_timeout_seconds = settings.connect_timeout_seconds;
   options.request_timeout_seconds = settings.request_timeout_seconds;
+  options.allow_plaintext_key = settings.allow_plaintext_key;
   if (replay_session) {
     options.sleep = [](double) {};  // nothing to wait for
     if (replay_session->contains("key_sent") && (*replay_session)["key_sent"].is_boolean())

@@ -23,6 +23,7 @@ struct AskSettings {
   std::string model;     // --model
   double connect_timeout_seconds = 10;
   double request_timeout_seconds = 120;
+  bool allow_plaintext_key = false;  // --llm-allow-plaintext-key (ClientOptions::allow_plaintext_key)
 };
 
 // The key in HUMANAV_LLM_API_KEY ("" when it is unset). nullopt when it holds a space or a control

@@ -88,6 +88,16 @@ std::optional<std::size_t> unpairedSurrogate(const std::string& body, std::size_
 
 }  // namespace
 
+void reportPlaintextKey(DiagnosticEngine& diagnostics, const std::string& base_url, const std::string& why) {
+  diagnostics
+      .report(DiagId::LlmPlaintextKey, {},
+              "--llm '" + ir::programtext::displayValue(redactUrl(base_url)) +
+                  "' is refused: " + ir::programtext::displayValue(why, 300) + "; nothing was sent")
+      .note(std::string("use https://, or a server on this machine (http://127.0.0.1:PORT/v1); ") + "without a key (" +
+            kApiKeyVariable + " unset) nothing secret is sent; " +
+            "--llm-allow-plaintext-key sends the key in clear anyway");
+}
+
 bool retryableStatus(long status) { return status == 429 || status == 408 || (status >= 500 && status <= 599); }
 
 ChatClient::ChatClient(ClientOptions options, Transport& transport, TranscriptWriter* transcript)
@@ -165,8 +175,14 @@ std::optional<ChatReply> ChatClient::complete(const std::vector<ChatMessage>& me
         .note("give the API's base URL, e.g. https://api.openai.com/v1 or http://127.0.0.1:11434/v1 (Ollama)");
     return std::nullopt;
   }
+  if (!options_.api_key.empty() && !options_.allow_plaintext_key)
+    if (std::string why = plaintextKeyProblem(url); !why.empty()) {
+      reportPlaintextKey(diagnostics, options_.base_url, why);
+      return std::nullopt;
+    }
   HttpRequest request;
   request.url = url;
+  request.allow_plaintext_key = options_.allow_plaintext_key;
   request.body = requestBody(messages);
   request.bearer = options_.api_key;
   request.connect_timeout_seconds = options_.connect_timeout_seconds;
@@ -212,6 +228,7 @@ std::optional<ChatReply> ChatClient::interpret(const HttpResponse& response, Dia
     case TransportError::BadUrl:
       diagnostics.report(DiagId::LlmBadUrl, {}, "cannot send a request to " + shown + ": " + detail);
       return std::nullopt;
+    case TransportError::KeyInClear: reportPlaintextKey(diagnostics, options_.base_url, detail); return std::nullopt;
     case TransportError::NotHttp:
       diagnostics
           .report(DiagId::LlmBadResponse, {},

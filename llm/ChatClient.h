@@ -35,6 +35,9 @@ struct ClientOptions {
   // Whether the requests carry a key, for the messages (a replay sends none but says what the
   // recorded run did); unset: whether api_key is empty.
   std::optional<bool> key_sent;
+  // Send api_key over plain http:// to a host that is not loopback (--llm-allow-plaintext-key);
+  // false: such a request is refused with [llm-plaintext-key] before a connection is made.
+  bool allow_plaintext_key = false;
   double connect_timeout_seconds = 10;
   double request_timeout_seconds = 120;
   int max_attempts = 4;  // the first try and up to three retries
@@ -95,5 +98,10 @@ class ChatClient {
 
 // True for the statuses worth retrying: 429 and 5xx (and 408).
 bool retryableStatus(long status);
+
+// Reports [llm-plaintext-key]: a key that would go unencrypted to `base_url` for the reason `why`
+// (plaintextKeyProblem), with the ways out. The CLI reports it when it reads the flags, the client
+// before each request.
+void reportPlaintextKey(DiagnosticEngine& diagnostics, const std::string& base_url, const std::string& why);
 
 }  // namespace humanav::llm

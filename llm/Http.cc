@@ -1,5 +1,7 @@
 #include "llm/Http.h"
 
+#include <arpa/inet.h>
+
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -13,7 +15,7 @@
 namespace humanav::llm {
 namespace {
 
-constexpr std::array<std::pair<TransportError, std::string_view>, 11> kTransportNames = {{
+constexpr std::array<std::pair<TransportError, std::string_view>, 12> kTransportNames = {{
     {TransportError::None, "none"},
     {TransportError::BadUrl, "bad-url"},
     {TransportError::CouldNotResolve, "could-not-resolve"},
@@ -24,6 +26,7 @@ constexpr std::array<std::pair<TransportError, std::string_view>, 11> kTransport
     {TransportError::TooLarge, "too-large"},
     {TransportError::Tls, "tls"},
     {TransportError::NotHttp, "not-http"},
+    {TransportError::KeyInClear, "key-in-clear"},
     {TransportError::Other, "other"},
 }};
 
@@ -190,18 +193,43 @@ std::string redactUrl(std::string_view url) {
   return std::string(url.substr(0, start)) + "[credentials]@" + std::string(url.substr(start + at + 1));
 }
 
-bool isLoopbackUrl(std::string_view url) {
+namespace {
+
+// The host of an absolute URL, without user info, port and IPv6 brackets.
+std::string_view hostOf(std::string_view url) {
   std::string_view authority = authorityOf(url);
   std::size_t at = authority.rfind('@');
   std::string_view host = at == std::string_view::npos ? authority : authority.substr(at + 1);
   if (!host.empty() && host.front() == '[') {
     std::size_t close = host.find(']');
-    host = host.substr(1, close == std::string_view::npos ? host.size() - 1 : close - 1);
-  } else if (std::size_t colon = host.rfind(':'); colon != std::string_view::npos) {
-    host = host.substr(0, colon);
+    return host.substr(1, close == std::string_view::npos ? host.size() - 1 : close - 1);
   }
+  if (std::size_t colon = host.rfind(':'); colon != std::string_view::npos) host = host.substr(0, colon);
+  return host;
+}
+
+bool isLoopbackHost(std::string_view host) {
   std::string h = lower(host);
-  return h == "127.0.0.1" || h == "::1" || h == "localhost";
+  if (h == "localhost") return true;
+  // inet_pton reads only the four-part dotted decimal form (no 127.1, no octal, no hex).
+  in_addr v4{};
+  if (inet_pton(AF_INET, h.c_str(), &v4) == 1) return (ntohl(v4.s_addr) >> 24) == 127;
+  in6_addr v6{};
+  if (inet_pton(AF_INET6, h.c_str(), &v6) != 1) return false;  // also a zone ("::1%lo") is no address
+  if (IN6_IS_ADDR_LOOPBACK(&v6)) return true;
+  return IN6_IS_ADDR_V4MAPPED(&v6) && v6.s6_addr[12] == 127;
+}
+
+}  // namespace
+
+bool isLoopbackUrl(std::string_view url) { return isLoopbackHost(hostOf(url)); }
+
+std::string plaintextKeyProblem(std::string_view url) {
+  std::size_t scheme_end = url.find("://");
+  if (scheme_end != std::string_view::npos && lower(url.substr(0, scheme_end)) == "https") return "";
+  if (isLoopbackUrl(url)) return "";
+  return "the URL is http://, not https://, and its host '" + std::string(hostOf(url).substr(0, 100)) +
+         "' is not a loopback address, so the API key would cross the network unencrypted";
 }
 
 std::optional<double> parseRetryAfter(std::string_view value, std::int64_t now_unix_seconds) {
@@ -235,6 +263,13 @@ HttpResponse CurlTransport::post(const HttpRequest& request) {
     response.error = TransportError::BadUrl;
     response.detail = why;
     return response;
+  }
+  if (!request.bearer.empty() && !request.allow_plaintext_key) {
+    if (std::string why = plaintextKeyProblem(request.url); !why.empty()) {
+      response.error = TransportError::KeyInClear;
+      response.detail = why;
+      return response;
+    }
   }
   if (std::any_of(request.bearer.begin(), request.bearer.end(),
                   [](unsigned char c) { return c <= 0x20 || c == 0x7F; })) {

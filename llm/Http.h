@@ -22,6 +22,9 @@ struct HttpRequest {
   double connect_timeout_seconds = 10;
   double total_timeout_seconds = 120;
   std::size_t max_response_bytes = kDefaultMaxResponseBytes;
+  // Send `bearer` over plain http:// to a host that is not loopback (the key crosses the network
+  // unencrypted); false: such a request is refused before a connection is made.
+  bool allow_plaintext_key = false;
 };
 
 // What failed below HTTP (no status line, or a body that could not be read to its end).
@@ -36,6 +39,7 @@ enum class TransportError : std::uint8_t {
   TooLarge,           // the body passed max_response_bytes (reading stopped there)
   Tls,                // TLS handshake or certificate failure
   NotHttp,            // the server's reply is not HTTP (an SSH banner, HTTP/0.9, bad framing or encoding)
+  KeyInClear,         // refused before connecting: the key would go unencrypted to a host that is not loopback
   Other,
 };
 std::string_view transportErrorName(TransportError error);  // "connection-refused", ...
@@ -77,8 +81,15 @@ void initNetwork();
 std::string checkBaseUrl(std::string_view url);
 // `url` without a user:password@ part (what messages and transcripts show).
 std::string redactUrl(std::string_view url);
-// True when the URL's host is 127.0.0.1, ::1 or localhost (such a request never goes via a proxy).
+// True when the URL's host is a loopback address (127.0.0.0/8 in dotted decimal, ::1 or an
+// IPv4-mapped 127.x address in brackets) or localhost, which libcurl resolves to loopback itself
+// without asking DNS. Such a request never goes via a proxy.
 bool isLoopbackUrl(std::string_view url);
+// "" when a request that carries an API key may go to `url`: https://, or http:// to a loopback
+// host; else why not (for [llm-plaintext-key]). Other spellings of a loopback address (127.1,
+// 0x7f.0.0.1, a trailing dot) count as not loopback: refusing them costs a retyped URL, while
+// accepting a spelling that some resolver reads otherwise would send the key into the network.
+std::string plaintextKeyProblem(std::string_view url);
 // Parses a Retry-After value: delta-seconds, or an HTTP date (seconds from `now`, at least 0).
 std::optional<double> parseRetryAfter(std::string_view value, std::int64_t now_unix_seconds);
 

@@ -528,6 +528,38 @@ def case_bad_url():
         check(result.returncode == 2 and "llm-bad-url" in ids_in(result), f"[llm-bad-url] for {url}", result)
 
 
+def case_key_in_clear():
+    """A key over plain http:// to a host that is not loopback is refused before any connection. The
+    proxy variables point at the local server, so a request that went out anyway would arrive there
+    (and nothing ever leaves the machine)."""
+    remote = "http://models.example.invalid/v1"
+    with Server([("reply", "good-listing1.md")]) as server:
+        proxy = server.url.rsplit("/", 1)[0]
+        env = {"http_proxy": proxy, "HTTP_PROXY": proxy}
+        for url in (remote, "http://192.0.2.1:8080/v1", "http://127.1/v1"):
+            result = run([ID1, "--llm", url, "--model", "m"], env=env)
+            common(result)
+            check(result.returncode == 2 and "llm-plaintext-key" in ids_in(result), f"[llm-plaintext-key] for {url}",
+                  result)
+            check("nothing was sent" in result.err and "--llm-allow-plaintext-key" in result.err, "the message", result)
+        with tempfile.TemporaryDirectory() as tmp:
+            suite = pathlib.Path(tmp) / "suite.tsv"
+            suite.write_text(EVAL_SUITE)
+            result = eval_run([str(suite), "--llm", remote, "--model", "m"], env=env)
+            common(result)
+            check(result.returncode == 2 and "[llm-plaintext-key]" in result.err, "eval refuses it too", result)
+        check(not server.requests, "a request was sent")
+        # The flag says what it risks, and then the key is sent (here: to the local proxy).
+        result, doc = llm_json(remote, "--llm-allow-plaintext-key", env=env)
+        check(result.returncode == 0 and doc["verdict"] == "correct", "sent with the flag", result)
+        check(len(server.requests) == 1 and server.requests[0][0].get("Authorization") == f"Bearer {KEY}",
+              "the key went with the flag", result)
+        # Without a key nothing secret is sent, so plain http to another host is allowed.
+        result, doc = llm_json(remote, env={**env, "HUMANAV_LLM_API_KEY": ""})
+        check(result.returncode == 0 and len(server.requests) == 2, "sent without a key", result)
+        check("Authorization" not in server.requests[1][0], "no Authorization header without a key", result)
+
+
 def case_query_after_the_path():
     # An Azure-style base URL: the path goes before the query, never after it.
     with Server([("reply", "good-listing1.md")]) as server:
@@ -1046,6 +1078,7 @@ CASES = {
                                  "llm-bad-response", "not valid UTF-8"),
     "refused": case_refused,
     "bad_url": case_bad_url,
+    "key_in_clear": case_key_in_clear,
     "query_after_the_path": case_query_after_the_path,
     "not_http": expect_error([("raw", b"SSH-2.0-OpenSSH_9.6\r\n")], "llm-bad-response", "did not answer in HTTP"),
     "key_never_written": case_key_never_written,

@@ -15,6 +15,7 @@
 //   humanav-command: emit --to dlv      run this command instead of `check` (diagnostics as JSON)
 //   humanav-args: --from dlv            extra arguments, before the file name
 //   humanav-exit: 2                     the exit status (default: 1 with expected errors, else 0)
+//   humanav-env: NAME=VALUE ...         environment variables of the diagnostics run (e.g. an API key)
 // `{{text}}` must be contained in the message; `[id]`, when given, must equal the id.
 //
 // Sidecars next to NAME.EXT (compared exactly when present):
@@ -58,6 +59,7 @@ struct CaseSpec {
   bool expect_nothing = false;
   std::vector<std::string> command = {"check"};
   std::vector<std::string> args;
+  std::vector<std::string> env;  // NAME=VALUE, for the diagnostics run
   std::optional<int> exit_code;
   std::vector<std::string> fix_args;  // humanav-fix-args: for the NAME.fixed sidecar
   std::string expect;                 // humanav-expect: the sequence `verify` must call NAME.fixed correct for
@@ -96,6 +98,7 @@ CaseSpec readSpec(const std::string& text) {
     if (line.find("humanav-command:") != std::string::npos)
       spec.command = splitWords(directive(line, "humanav-command:"));
     if (line.find("humanav-args:") != std::string::npos) spec.args = splitWords(directive(line, "humanav-args:"));
+    if (line.find("humanav-env:") != std::string::npos) spec.env = splitWords(directive(line, "humanav-env:"));
     if (line.find("humanav-exit:") != std::string::npos) spec.exit_code = std::stoi(directive(line, "humanav-exit:"));
     if (line.find("humanav-fix-args:") != std::string::npos)
       spec.fix_args = splitWords(directive(line, "humanav-fix-args:"));
@@ -274,7 +277,12 @@ int main(int argc, char** argv) {
   // check and gate print their diagnostics on standard output with --format json; the others on
   // standard error with --diagnostics-format json.
   bool is_check = spec.command.front() == "check" || spec.command.front() == "gate";
-  std::vector<std::string> command = {humanav.string(), spec.command.front()};
+  std::vector<std::string> command;
+  if (!spec.env.empty()) {
+    command.push_back("env");
+    command.insert(command.end(), spec.env.begin(), spec.env.end());
+  }
+  command.insert(command.end(), {humanav.string(), spec.command.front()});
   if (is_check)
     command.insert(command.end(), {"--format", "json"});
   else

@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <optional>
 #include <sstream>
 
 #include "llm/ChatClient.h"
@@ -423,6 +425,124 @@ TEST(ChatClient, AKeyThatWouldAddAHeaderIsNeverSent) {
   EXPECT_THAT(d[0].message, HasSubstr("the API key holds a space or a control character, so it was not sent"));
   EXPECT_THAT(d[0].message, Not(HasSubstr("X-Injected")));
   EXPECT_EQ(server.connections(), 0u);
+}
+
+// Points libcurl's proxy at the local test server for one test, so that a request meant for a host
+// elsewhere would arrive there instead of leaving the machine: a test of "nothing was sent" that
+// can fail, with no traffic to any address but 127.0.0.1.
+class ProxyToLocalServer {
+ public:
+  explicit ProxyToLocalServer(const TestServer& server) {
+    for (const char* name : kNames) {
+      const char* old = std::getenv(name);
+      saved_.emplace_back(name, old ? std::optional<std::string>(old) : std::nullopt);
+    }
+    const std::string proxy = "http://127.0.0.1:" + std::to_string(server.port());
+    ::setenv("http_proxy", proxy.c_str(), 1);
+    ::setenv("HTTP_PROXY", proxy.c_str(), 1);
+    ::unsetenv("no_proxy");
+    ::unsetenv("NO_PROXY");
+  }
+  ~ProxyToLocalServer() {
+    for (const auto& [name, value] : saved_)
+      if (value)
+        ::setenv(name, value->c_str(), 1);
+      else
+        ::unsetenv(name);
+  }
+  ProxyToLocalServer(const ProxyToLocalServer&) = delete;
+  ProxyToLocalServer& operator=(const ProxyToLocalServer&) = delete;
+
+ private:
+  static constexpr const char* kNames[] = {"http_proxy", "HTTP_PROXY", "no_proxy", "NO_PROXY"};
+  std::vector<std::pair<const char*, std::optional<std::string>>> saved_;
+};
+
+// Hosts that are not loopback; .invalid never resolves (RFC 6761), 192.0.2.0/24 is TEST-NET-1.
+const char* const kRemoteHttpUrls[] = {"http://models.example.invalid/v1", "http://192.0.2.1:8080/v1",
+                                       "HTTP://[2001:db8::1]/v1", "http://127.0.0.1.example.invalid/v1",
+                                       "http://127.1/v1"};
+
+TEST(ChatClient, AKeyOverPlainHttpToAnotherHostIsRefusedBeforeAnyConnection) {
+  TestServer server({testing::reply(200, testing::completion("x."))});
+  ProxyToLocalServer proxy(server);
+  for (const char* url : kRemoteHttpUrls) {
+    Harness run;
+    CurlTransport transport;
+    ChatClient client(run.options(url), transport);
+    EXPECT_FALSE(client.complete(kMessages, 1, run.engine)) << url;
+    std::string message = run.only(DiagId::LlmPlaintextKey);
+    EXPECT_THAT(message, HasSubstr("not a loopback address")) << url;
+    EXPECT_THAT(message, HasSubstr("nothing was sent")) << url;
+    EXPECT_TRUE(client.lastAttempts().empty()) << url;
+  }
+  EXPECT_EQ(server.connections(), 0u);
+}
+
+TEST(Http, TheTransportItselfRefusesAKeyInClear) {
+  // Also when a caller skips the client's check: the header is never built.
+  TestServer server({testing::reply(200, testing::completion("x."))});
+  ProxyToLocalServer proxy(server);
+  HttpRequest request;
+  request.url = "http://models.example.invalid/v1/chat/completions";
+  request.body = "{}";
+  request.bearer = kKey;
+  HttpResponse response = CurlTransport().post(request);
+  EXPECT_EQ(response.error, TransportError::KeyInClear);
+  EXPECT_THAT(response.detail, HasSubstr("'models.example.invalid' is not a loopback address"));
+  EXPECT_THAT(response.detail, Not(HasSubstr(kKey)));
+  EXPECT_EQ(server.connections(), 0u);
+  EXPECT_EQ(transportErrorName(TransportError::KeyInClear), "key-in-clear");
+}
+
+TEST(ChatClient, WithTheFlagOrWithoutAKeyAPlainHttpRequestIsSent) {
+  // The request reaches the test server as the proxy; it never leaves the machine.
+  for (bool with_key : {true, false}) {
+    TestServer server({testing::reply(200, testing::completion("```\n:- not cross_left(1).\n```"))});
+    ProxyToLocalServer proxy(server);
+    Harness run;
+    CurlTransport transport;
+    ClientOptions options = run.options("http://models.example.invalid/v1");
+    if (with_key)
+      options.allow_plaintext_key = true;
+    else
+      options.api_key.clear();
+    ChatClient client(options, transport);
+    EXPECT_TRUE(client.complete(kMessages, 1, run.engine)) << with_key;
+    std::vector<ReceivedRequest> requests = server.requests();
+    ASSERT_EQ(requests.size(), 1u);
+    EXPECT_THAT(requests[0].head, HasSubstr("POST http://models.example.invalid/v1/chat/completions"));
+    EXPECT_EQ(requests[0].hasHeader(std::string("Authorization: Bearer ") + kKey), with_key);
+    EXPECT_TRUE(run.diagnostics().empty());
+  }
+}
+
+TEST(ChatClient, AKeyGoesOverPlainHttpToEveryLoopbackSpelling) {
+  TestServer server({testing::reply(200, testing::completion("x.")), testing::reply(200, testing::completion("x.")),
+                     testing::reply(200, testing::completion("x."))});
+  const std::string port = std::to_string(server.port());
+  for (std::string host : {"127.0.0.1", "localhost", "LocalHost"}) {
+    Harness run;
+    CurlTransport transport;
+    ChatClient client(run.options("http://" + host + ":" + port + "/v1"), transport);
+    EXPECT_TRUE(client.complete(kMessages, 1, run.engine)) << host;
+    EXPECT_TRUE(run.diagnostics().empty()) << host;
+  }
+  EXPECT_EQ(server.connections(), 3u);
+}
+
+TEST(Http, WhereAKeyMayGoInClear) {
+  for (const char* url :
+       {"http://127.0.0.1:8080/v1", "http://127.255.3.4/v1", "http://[::1]:8080/v1", "http://[0:0:0:0:0:0:0:1]/v1",
+        "http://[::ffff:127.0.0.1]/v1", "http://localhost:11434/v1", "http://LOCALHOST/v1",
+        "http://user:pw@localhost/v1", "https://models.example.invalid/v1", "HTTPS://192.0.2.1/v1"})
+    EXPECT_EQ(plaintextKeyProblem(url), "") << url;
+  for (const char* url : {"http://models.example.invalid/v1", "http://128.0.0.1/v1", "http://126.0.0.1/v1",
+                          "http://127.1/v1", "http://0177.0.0.1/v1", "http://0x7f.0.0.1/v1", "http://2130706433/v1",
+                          "http://127.0.0.1./v1", "http://localhost./v1", "http://localhost.example.invalid/v1",
+                          "http://[::1%25lo]/v1", "http://[::2]/v1", "http://[::ffff:10.0.0.1]/v1", "http://0.0.0.0/v1",
+                          "http://localhost@192.0.2.1/v1", "http://127.0.0.1@192.0.2.1/v1", "http://%6cocalhost/v1"})
+    EXPECT_THAT(plaintextKeyProblem(url), HasSubstr("is not a loopback address")) << url;
 }
 
 TEST(ChatClient, CredentialsInTheUrlAreNeverShown) {
