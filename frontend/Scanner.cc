@@ -2,6 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <optional>
+
+#include "frontend/Parser.h"
+
 namespace humanav::frontend {
 namespace {
 
@@ -96,6 +100,24 @@ bool StatementScanner::blockCommentsEnabled() const {
   return dialect_ != Dialect::Dlv && dialect_ != Dialect::Dlv2;
 }
 
+void StatementScanner::warnPercentStarReadAsLineComment(std::uint32_t at) {
+  // Once per buffer: every '%*' after an unclosed one is unclosed too. A file named as DLV or DLV2
+  // (.dl, .dlv, .asp) is read their way as a matter of course.
+  if (warned_percent_star_) return;
+  warned_percent_star_ = true;
+  std::optional<Dialect> named = dialectOfFileName(diagnostics_.sources().buffer(file_).name);
+  if (named == Dialect::Dlv || named == Dialect::Dlv2) return;
+  diagnostics_
+      .report(DiagId::PercentStarLineComment, range(at, at + 2),
+              "in clingo '%*' opens a block comment, and this one is never closed (clingo refuses the file: "
+              "'lexer error, unexpected <EOF>'); because of it --from auto read the file the DLV way here, where '%*' "
+              "starts a line comment and the lines after it are code")
+      .note(
+          "if it is a comment, write '%' (a line comment in every dialect) or close it with '*%'; pass --from dlv "
+          "to read the file as DLV, or --from clingo to have it refused")
+      .fix(range(at, at + 2), "%");
+}
+
 bool StatementScanner::skipBlockComment() {
   // clingo's block comments nest.
   std::uint32_t depth = 0;
@@ -164,6 +186,7 @@ bool StatementScanner::skipSpaceAndComments(ScannedStatement& out) {
         return false;
       }
       // --from auto: an unclosed '%*' is read the DLV2 way, as a line comment.
+      warnPercentStarReadAsLineComment(start);
     }
     std::uint32_t eol = pos_;
     while (eol < n && text_[eol] != '\n') ++eol;
@@ -313,6 +336,7 @@ bool StatementScanner::next(ScannedStatement& out) {
           pos_ = n;
           return true;
         }
+        warnPercentStarReadAsLineComment(comment_start);
       }
       while (p < n && text_[p] != '\n') ++p;
       blank(out, comment_start, p);

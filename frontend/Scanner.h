@@ -63,6 +63,8 @@ class StatementScanner {
   // Skips a block comment starting at pos_ (at "%*"); false if it is unterminated.
   bool skipBlockComment();
   bool blockCommentsEnabled() const;
+  // --from auto reads an unclosed '%*' as DLV does (a line comment): [percent-star-line-comment].
+  void warnPercentStarReadAsLineComment(std::uint32_t at);
   void blank(ScannedStatement& out, std::uint32_t from, std::uint32_t to);
   SourceRange range(std::uint32_t begin, std::uint32_t end) const { return SourceRange{file_, begin, end}; }
 
@@ -74,6 +76,7 @@ class StatementScanner {
   std::uint32_t pos_ = 0;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> blanks_;  // comment ranges inside the statement
   std::vector<std::string> end_comments_;                        // own-line comments since the last statement
+  bool warned_percent_star_ = false;
 };
 
 // Checks that the buffer is text: reports [binary-input] for NUL bytes and [invalid-utf8] for the
