@@ -24,6 +24,9 @@ void addInputFlags(ArgParser& args) {
   args.optionalValue("-Werror", "ID", "turn every warning (or only ID) into an error");
   args.option("--diagnostics-format", "FORMAT", "how diagnostics are written to standard error", "text")
       .choices({"text", "json", "sarif"});
+  args.option("--max-diagnostics", "N",
+              "show at most N errors and N warnings per file, and how many were left out (0: all; default: 20 "
+              "errors, 50 warnings)");
   args.option("--max-input-size", "BYTES", "refuse an input file larger than BYTES (suffixes K, M, G)", "64M");
   args.option("--maxint", "N", "DLV's integer bound when the program has no '#maxint = N.' (DLV's -N=N)").alias("-N");
 }
@@ -74,6 +77,17 @@ std::optional<InputOptions> readInputFlags(const ArgParser& args, std::ostream& 
       options.diagnostics.all_warnings_as_errors = true;
     else
       options.diagnostics.as_error.push_back(id);
+  }
+  options.diagnostics.max_errors = kDefaultMaxErrorsShown;
+  options.diagnostics.max_warnings = kDefaultMaxWarningsShown;
+  if (args.has("--max-diagnostics")) {
+    std::optional<std::uint64_t> n = parseCount(args.value("--max-diagnostics"));
+    if (!n || *n > 1000000000u) {
+      args.usageError(err, "--max-diagnostics takes a number of diagnostics per file (0: all), not '" +
+                               args.value("--max-diagnostics") + "'");
+      return std::nullopt;
+    }
+    options.diagnostics.max_errors = options.diagnostics.max_warnings = static_cast<std::size_t>(*n);
   }
   if (args.has("--maxint")) {
     std::optional<std::uint64_t> n = parseCount(args.value("--maxint"));

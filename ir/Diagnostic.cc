@@ -134,20 +134,63 @@ void DiagnosticEngine::flush() {
   ready.erase(std::unique(ready.begin(), ready.end(),
                           [&](const Diagnostic& a, const Diagnostic& b) { return key(a) == key(b); }),
               ready.end());
-  std::size_t errors_kept = 0;
   for (const Diagnostic& d : ready) {
-    if (d.severity >= Severity::Error) {
+    const bool error = d.severity >= Severity::Error;
+    if (error)
       ++delivered_errors_;
-      if (++errors_kept > options_.max_errors) continue;
-    } else if (d.severity == Severity::Warning) {
+    else if (d.severity == Severity::Warning)
       ++delivered_warnings_;
+    // The limits count per file, so that one flooded file does not hide the others.
+    if (options_.max_errors > 0 || options_.max_warnings > 0) {
+      FileTally& tally = tallies_[d.range.valid() ? sources_.spelling(d.range).file : kInvalidFile];
+      std::size_t& shown = error ? tally.errors_shown : tally.warnings_shown;
+      const std::size_t limit = error ? options_.max_errors : options_.max_warnings;
+      if (limit > 0 && shown >= limit) {
+        std::size_t NotShownCounts::*bucket = error                             ? &NotShownCounts::errors
+                                              : d.severity == Severity::Warning ? &NotShownCounts::warnings
+                                                                                : &NotShownCounts::notes;
+        ++(tally.not_shown.*bucket);
+        ++(not_shown_.*bucket);
+        continue;
+      }
+      ++shown;
     }
     for (DiagnosticConsumer* c : consumers_) c->handle(d, sources_);
   }
 }
 
+static std::string counted(std::size_t n, std::string_view what) {
+  return fmt::format("{} {}{}", n, what, n == 1 ? "" : "s");
+}
+
 void DiagnosticEngine::finish() {
   flush();
+  for (const auto& [file, tally] : tallies_) {
+    const NotShownCounts& left = tally.not_shown;
+    if (left.total() == 0) continue;
+    std::vector<std::string> parts;
+    if (left.errors) parts.push_back(counted(left.errors, "more error"));
+    if (left.warnings) parts.push_back(counted(left.warnings, "more warning"));
+    if (left.notes) parts.push_back(counted(left.notes, "more note"));
+    std::string listed;
+    for (std::size_t i = 0; i < parts.size(); ++i)
+      listed += (i == 0 ? "" : i + 1 == parts.size() ? " and " : ", ") + parts[i];
+    std::string where = file == kInvalidFile ? "without a location" : "in " + std::string(sources_.buffer(file).name);
+    auto limit = [](std::size_t n, std::string_view what) {
+      return n == 0 ? "all " + std::string(what) + "s" : "the first " + counted(n, what);
+    };
+    // Not capped itself, and not at a location: it is about the file as a whole.
+    Diagnostic d;
+    d.diag = DiagId::TooManyDiagnostics;
+    d.severity = Severity::Note;
+    d.message = fmt::format("{} {} {} not shown: {} and {} of each file are shown", listed, where,
+                            left.total() == 1 ? "was" : "were", limit(options_.max_errors, "error"),
+                            limit(options_.max_warnings, "warning"));
+    d.note("--max-diagnostics N shows N of each, --max-diagnostics 0 all of them");
+    for (DiagnosticConsumer* c : consumers_) c->handle(d, sources_);
+  }
+  if (not_shown_.total() > 0)
+    for (DiagnosticConsumer* c : consumers_) c->notShown(not_shown_);
   for (DiagnosticConsumer* c : consumers_) c->finish(sources_);
 }
 
@@ -346,9 +389,15 @@ void JsonDiagnosticConsumer::handle(const Diagnostic& d, const SourceManager& so
 void JsonDiagnosticConsumer::finish(const SourceManager&) {
   out_ << "{\"diagnostics\": [";
   for (std::size_t i = 0; i < items_.size(); ++i) out_ << (i ? ",\n  " : "\n  ") << items_[i];
-  out_ << (items_.empty() ? "" : "\n") << "], \"errors\": " << errors_ << ", \"warnings\": " << warnings_ << "}\n";
+  out_ << (items_.empty() ? "" : "\n") << "], \"errors\": " << errors_ + not_shown_.errors
+       << ", \"warnings\": " << warnings_ + not_shown_.warnings;
+  if (not_shown_.total() > 0)
+    out_ << ", \"not_shown\": {\"errors\": " << not_shown_.errors << ", \"warnings\": " << not_shown_.warnings
+         << ", \"notes\": " << not_shown_.notes << "}";
+  out_ << "}\n";
   items_.clear();
   errors_ = warnings_ = 0;
+  not_shown_ = {};
 }
 
 }  // namespace humanav

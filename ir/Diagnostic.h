@@ -55,11 +55,22 @@ struct Diagnostic {
   Diagnostic& fix(SourceRange where, std::string replacement);
 };
 
+// How many diagnostics the per-file limits kept from the consumers (DiagnosticOptions::max_errors,
+// max_warnings), over all files.
+struct NotShownCounts {
+  std::size_t errors = 0;
+  std::size_t warnings = 0;
+  std::size_t notes = 0;
+  std::size_t total() const { return errors + warnings + notes; }
+};
+
 // Receives the final, sorted diagnostics.
 class DiagnosticConsumer {
  public:
   virtual ~DiagnosticConsumer() = default;
   virtual void handle(const Diagnostic& diagnostic, const SourceManager& sources) = 0;
+  // Once, just before finish(), when the limits left some diagnostics out (never with zeros).
+  virtual void notShown(const NotShownCounts& /*counts*/) {}
   virtual void finish(const SourceManager& /*sources*/) {}
 };
 
@@ -68,8 +79,17 @@ struct DiagnosticOptions {
   std::vector<std::string> disable;     // --no-warn=ID
   std::vector<std::string> as_error;    // -Werror=ID
   bool all_warnings_as_errors = false;  // -Werror
-  std::size_t max_errors = 1000;        // further errors are counted, not kept
+  // Per file, how many errors and how many warnings and notes reach the consumers (0: all). The
+  // rest are counted (errorCount() and warningCount() include them) and finish() says how many of
+  // each file were left out ([too-many-diagnostics]). The library keeps everything by default; the
+  // CLI shows 20 errors and 50 warnings per file (--max-diagnostics N).
+  std::size_t max_errors = 0;
+  std::size_t max_warnings = 0;
 };
+
+// The CLI's defaults (clang shows 20 errors, -ferror-limit).
+inline constexpr std::size_t kDefaultMaxErrorsShown = 20;
+inline constexpr std::size_t kDefaultMaxWarningsShown = 50;
 
 // Collects diagnostics, applies options and inline suppressions (`% humanav-ignore(id)` on the line
 // before or the same line), and hands them, sorted by location, to the consumers on flush().
@@ -78,8 +98,12 @@ class DiagnosticEngine {
   explicit DiagnosticEngine(const SourceManager& sources, DiagnosticOptions options = {});
   Diagnostic& report(DiagId id, SourceRange range, std::string message);
   void addConsumer(DiagnosticConsumer* consumer) { consumers_.push_back(consumer); }
-  void flush();   // sorts, filters, delivers to the consumers, clears; may be called repeatedly
-  void finish();  // flush(), then lets each consumer write its trailer (the JSON document) once
+  void flush();  // sorts, filters, delivers to the consumers, clears; may be called repeatedly
+  // flush(), then one [too-many-diagnostics] note per file whose diagnostics the limits cut, then
+  // lets each consumer write its trailer (the JSON document) once.
+  void finish();
+  // What the limits have left out so far.
+  const NotShownCounts& notShown() const { return not_shown_; }
 
   std::size_t errorCount() const;
   std::size_t warningCount() const;
@@ -99,6 +123,14 @@ class DiagnosticEngine {
   std::vector<DiagnosticConsumer*> consumers_;
   std::size_t delivered_errors_ = 0;
   std::size_t delivered_warnings_ = 0;
+  // Per file (the spelled file of the range; kInvalidFile for none): shown and left out so far.
+  struct FileTally {
+    std::size_t errors_shown = 0;
+    std::size_t warnings_shown = 0;  // and notes
+    NotShownCounts not_shown;
+  };
+  std::map<FileId, FileTally> tallies_;
+  NotShownCounts not_shown_;
   // Per file, the lines that hold a `% humanav-ignore(` comment: found once by one scan, so that
   // a diagnostic does not rescan its (possibly 50 MB) line.
   mutable std::map<FileId, std::vector<std::uint32_t>> marker_lines_;
@@ -124,6 +156,10 @@ class JsonDiagnosticConsumer : public DiagnosticConsumer {
  public:
   explicit JsonDiagnosticConsumer(std::ostream& out) : out_(out) {}
   void handle(const Diagnostic& diagnostic, const SourceManager& sources) override;
+  void notShown(const NotShownCounts& counts) override { not_shown_ = counts; }
+  // {"diagnostics": [...], "errors": E, "warnings": W} where E and W count every error and warning,
+  // shown or not; with "not_shown": {"errors": e, "warnings": w, "notes": n} when the limits left
+  // some out.
   void finish(const SourceManager& sources) override;
 
  private:
@@ -131,6 +167,7 @@ class JsonDiagnosticConsumer : public DiagnosticConsumer {
   std::vector<std::string> items_;
   std::size_t errors_ = 0;
   std::size_t warnings_ = 0;
+  NotShownCounts not_shown_;
 };
 
 // Keeps everything, for tests and for callers that inspect diagnostics.

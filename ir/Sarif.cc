@@ -176,6 +176,10 @@ Json SarifDiagnosticConsumer::log() const {
   }
   run["columnKind"] = "unicodeCodePoints";
   run["results"] = results_;
+  if (not_shown_.total() > 0)
+    run["properties"] =
+        Json{{"notShown",
+              Json{{"errors", not_shown_.errors}, {"warnings", not_shown_.warnings}, {"notes", not_shown_.notes}}}};
 
   Json log;
   log["version"] = "2.1.0";
@@ -186,6 +190,7 @@ Json SarifDiagnosticConsumer::log() const {
 void SarifDiagnosticConsumer::finish(const SourceManager&) {
   out_ << log().dump(2) << "\n";
   results_.clear();
+  not_shown_ = {};
 }
 
 }  // namespace humanav

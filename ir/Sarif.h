@@ -29,6 +29,8 @@ class SarifDiagnosticConsumer : public DiagnosticConsumer {
  public:
   SarifDiagnosticConsumer(std::ostream& out, SarifToolInfo tool) : out_(out), tool_(std::move(tool)) {}
   void handle(const Diagnostic& diagnostic, const SourceManager& sources) override;
+  // Left out by the limits: the run's property bag holds "notShown": {"errors", "warnings", "notes"}.
+  void notShown(const NotShownCounts& counts) override { not_shown_ = counts; }
   void finish(const SourceManager& sources) override;
 
   // The whole log as JSON (what finish() writes), for callers that embed it.
@@ -38,6 +40,7 @@ class SarifDiagnosticConsumer : public DiagnosticConsumer {
   std::ostream& out_;
   SarifToolInfo tool_;
   std::vector<nlohmann::ordered_json> results_;
+  NotShownCounts not_shown_;
 };
 
 // Percent-encodes a file name into a relative URI reference (RFC 3986: unreserved characters and
