@@ -53,7 +53,7 @@ def clingo_unsatisfiable(clingo, files, extra, timeout):
 
 
 def humanav_check(humanav, files, args, timeout):
-    command = [humanav, "check", "--format", "json", *args, *map(str, files)]
+    command = [humanav, "check", "--format", "json", "--max-diagnostics", "0", *args, *map(str, files)]  # every warning counted
     try:
         proc = subprocess.run(command, capture_output=True, timeout=timeout)
     except subprocess.TimeoutExpired:
