@@ -31,6 +31,7 @@ Locality predicateLocality(std::string_view name, std::size_t arity) {
       {"one_way_against", 2, Locality::Local},
       {"landmark", 2, Locality::Local},
       {"closed_exit", 2, Locality::Local},
+      {"feature", 2, Locality::Local},
       {"junction", 2, Locality::Local},
       {"cross_left", 1, Locality::Local},
       {"cross_straight", 1, Locality::Local},
@@ -99,7 +100,7 @@ class Analysis {
     checkRecursion();
     for (const ir::Statement* statement : statements_) analyseStatement(*statement);
     // The junctions that hold a landmark keep every before/after relation when others are deleted.
-    if (reads_landmark_order_) protected_ += options_.landmark_names;
+    if (reads_landmark_order_ || counts_landmarks_) protected_ += options_.landmark_names;
     std::int64_t m = std::max<std::int64_t>({bound_.from, largest_, options_.largest_scenario_step});
     bound_.largest_number = largest_;
     bound_.witness_junctions = witness_;
@@ -164,7 +165,7 @@ class Analysis {
           if (locality == Locality::LandmarkOrder) reads_landmark_order_ = true;
           // The heading after a junction named by its number: junctions up to it are never deleted.
           if (locality == Locality::Prefix && !atom.args.empty() && atom.args[0].kind == ir::TermKind::Integer) return;
-          if (locality == Locality::RouteWide || locality == Locality::Unknown)
+          if (locality == Locality::RouteWide || locality == Locality::Unknown || locality == Locality::Prefix)
             fail(fmt::format("{} reads '{}/{}', which depends on the junctions before or after, not only on one "
                              "junction",
                              quoted(statement), atom.predicate.str(), atom.arity()),
@@ -490,7 +491,28 @@ class Analysis {
       }
     if (!local_step) return;  // the elements are at the junctions the statement names
     if (global) {
-      fail(fmt::format("{} counts junctions relative to another junction", quoted(statement)), statement.range);
+      // Counting relative to another junction ("the second light": #count{S : feature(S,traffic_light),
+      // S <= T} = 2) is covered when every element is at a sparse place: a landmark (one junction at
+      // most, kept) or a feature value the scenario places (at junctions <= m, never deleted).
+      for (const ir::AggregateElement& element : aggregate.elements) {
+        bool sparse = false;
+        for (const ir::Literal& c : element.condition) {
+          if (c.kind != ir::LiteralKind::Atom || c.sign != ir::NafSign::None || c.atom.arity() != 2) continue;
+          std::string name(c.atom.predicate.str());
+          const ir::Term& value = c.atom.args[1];
+          if (name == "landmark") {
+            sparse = true;
+            counts_landmarks_ = true;
+          } else if (value.kind == ir::TermKind::Constant &&
+                     options_.sparse_values.count({name, std::string(value.name.str())})) {
+            sparse = true;
+          }
+        }
+        if (!sparse) {
+          fail(fmt::format("{} counts junctions relative to another junction", quoted(statement)), statement.range);
+          return;
+        }
+      }
       return;
     }
     protected_ += static_cast<int>(std::min<std::int64_t>(largest_ + 1, 1 << 20)) * (1 + element_weight);
@@ -502,6 +524,7 @@ class Analysis {
   RouteBound bound_;
   bool failed_ = false;
   bool reads_landmark_order_ = false;
+  bool counts_landmarks_ = false;
   int offset_witness_ = 0;
   std::int64_t largest_ = 0;
   int witness_ = 0;

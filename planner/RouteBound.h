@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,9 @@ struct RouteBoundOptions {
   int cap = 64;                            // never check longer routes than this
   int unproven_span = 4;                   // routes checked beyond the reach when no bound is derived
   int landmark_names = 0;                  // landmarks that may be placed (named by constraints, sequence, scenario)
+  // (predicate, value) pairs that the scenario places and the check does not vary, e.g.
+  // ("feature", "traffic_light"): at junctions up to largest_scenario_step only.
+  std::set<std::pair<std::string, std::string>> sparse_values;
 };
 
 // `statements`: every constraint statement (rules, constraints, directives) in the fragment.

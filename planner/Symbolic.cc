@@ -50,17 +50,21 @@ std::set<std::string> landmarkNames(const Problem& problem, const ir::ManeuverSe
   return names;
 }
 
-// `{ p(T,a); p(T,b) } :- step(T).` for every value combination of the arguments after the junction.
-std::string freeChoice(const ir::PredicateSignature& signature, std::string* not_varied) {
+// `{ p(T,a); p(T,b) } :- step(T).` for every value combination of the arguments after the junction
+// (leaving out the values in `placed`, which the scenario places).
+std::string freeChoice(const ir::PredicateSignature& signature, const std::set<std::string>& placed,
+                       std::string* not_varied) {
   std::vector<std::vector<std::string>> values;
   for (std::size_t i = 1; i < signature.arguments.size(); ++i) {
     ir::Sort sort = signature.arguments[i];
     std::vector<std::string> domain;
-    for (std::string_view constant : ir::sortConstants(sort)) domain.emplace_back(constant);
+    for (std::string_view constant : ir::sortConstants(sort))
+      if (i != 1 || !placed.count(std::string(constant))) domain.emplace_back(constant);
     if (domain.empty())
       if (auto range = ir::sortIntegerRange(sort); range && range->high && *range->high - range->low < 64)
         for (std::int64_t v = range->low; v <= *range->high; ++v) domain.push_back(std::to_string(v));
     if (domain.empty()) {
+      if (i == 1 && !placed.empty()) return {};  // every value is placed by the scenario
       *not_varied = signature.display();
       return {};
     }
@@ -81,6 +85,17 @@ std::string freeChoice(const ir::PredicateSignature& signature, std::string* not
 }
 
 }  // namespace
+
+std::set<std::pair<std::string, std::string>> scenarioPlacedValues(const Problem& problem) {
+  std::set<std::pair<std::string, std::string>> placed;
+  for (const auto& fact : problem.scenarioFacts()) {
+    auto atom = splitAtom(fact.atom);
+    if (!atom || atom->args.size() != 2) continue;
+    const ir::PredicateSignature* signature = kb::Schema::builtin().lookup(atom->predicate, 2);
+    if (signature && signature->arguments[1] == ir::Sort::Feature) placed.emplace(atom->predicate, atom->args[1]);
+  }
+  return placed;
+}
 
 std::size_t landmarkNameCount(const Problem& problem, const ir::ManeuverSequence& expected) {
   std::set<std::string> fixed;
@@ -103,6 +118,7 @@ std::optional<SymbolicProgram> symbolicProgram(const Problem& problem, const ir:
 
   // Every sensor report the scenario leaves open.
   if (vary_reports) {
+    const auto placed_values = scenarioPlacedValues(problem);
     std::set<std::string> fixed;
     std::set<std::string> names = landmarkNames(problem, expected, fixed);
     for (const auto& signature : kb::Schema::builtin().signatures()) {
@@ -119,7 +135,10 @@ std::optional<SymbolicProgram> symbolicProgram(const Problem& problem, const ir:
         continue;
       }
       std::string not_varied;
-      std::string choice = freeChoice(signature, &not_varied);
+      std::set<std::string> placed;
+      for (const auto& [name, value] : placed_values)
+        if (name == signature.name.str()) placed.insert(value);
+      std::string choice = freeChoice(signature, placed, &not_varied);
       if (choice.empty()) continue;
       text += choice;
       // A witness's report as small as it can be (solved for the optimum only once a witness is

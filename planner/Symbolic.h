@@ -15,6 +15,7 @@
 #pragma once
 
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,11 @@ struct SymbolicProgram {
 // nullopt when a constraint cannot be emitted as a violation rule (diagnosed).
 std::optional<SymbolicProgram> symbolicProgram(const Problem& problem, const ir::ManeuverSequence& expected,
                                                bool vary_reports, DiagnosticEngine& diagnostics);
+
+// The values of a counted sensor input (a Feature) that the scenario places: the check keeps them
+// where the scenario says and nowhere else, as it does with landmarks, e.g. ("feature",
+// "traffic_light") when the scenario reports lights at junctions 1 and 3.
+std::set<std::pair<std::string, std::string>> scenarioPlacedValues(const Problem& problem);
 
 // The landmark names whose place the check varies or the scenario fixes.
 std::size_t landmarkNameCount(const Problem& problem, const ir::ManeuverSequence& expected);

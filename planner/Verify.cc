@@ -291,6 +291,7 @@ std::optional<VerifyResult> verify(const Problem& problem, const ir::ManeuverSeq
     bound_options.builtin_kb = problem.builtinKb();
     bound_options.cap = options.max_route;
     bound_options.landmark_names = static_cast<int>(landmarkNameCount(problem, expected));
+    bound_options.sparse_values = scenarioPlacedValues(problem);
     RouteBound bound = deriveRouteBound(statements, bound_options, sources);
     scope.from = bound.from;
     scope.checked_to = bound.to;
@@ -379,6 +380,7 @@ std::optional<bool> removalKeepsPlans(const Problem& problem, const std::vector<
   bound_options.largest_scenario_step = largestScenarioStep(problem);
   bound_options.builtin_kb = problem.builtinKb();
   bound_options.landmark_names = static_cast<int>(landmarkNameCount(problem, nothing));
+  bound_options.sparse_values = scenarioPlacedValues(problem);
   RouteBound bound = deriveRouteBound(statements, bound_options, sources);
   if (!bound.proven) return std::nullopt;
   auto laid_out = problem.overRouteLengths(bound.from, bound.to, sources, diagnostics);
