@@ -3,7 +3,7 @@
 
 A model is simulated by the test server of tests/llm/run_llm_tests.py on 127.0.0.1 (never the
 network), answering every request after LATENCY seconds with a good reply written for tests
-(tests/data/replies/fixture-good, tests/llm/replies/good-listing1.md). The suite is the paper's
+(tests/data/replies/fixture-good, tests/llm/replies/good-positional.md). The suite is the paper's
 ID0-ID2 (tests/data/paper-suite.tsv without ID3) times MODELS models. Paired, interleaved runs:
 each round runs --jobs 1, 2 and 4 (so a change in the machine's load hits all three), then the
 same rows from --replay of the transcript and from --responses of the saved replies (no network,

@@ -201,7 +201,7 @@ int runTranslate(const std::vector<std::string>& argv, CommandContext& context) 
   if (int written = writeTranslateOutput(args, context, out); written != kExitOk) return written;
   if (verdict && verdict->verdict != planner::Verdict::Correct) {
     // No plan realises the instruction: the scenario (a sign, a closed road) forbids it.
-    if (verdict->expected_plans == 0 || verdict->verdict == planner::Verdict::Inconsistent) {
+    if (!verdict->expected_possible || verdict->verdict == planner::Verdict::Inconsistent) {
       context.err << "humanav translate: the scenario forbids " << maneuvers
                   << ": no plan under the knowledge base and the scenario realises it";
       std::string facts;
@@ -210,8 +210,13 @@ int runTranslate(const std::vector<std::string>& argv, CommandContext& context) 
       context.err << "\n";
       return kExitErrors;
     }
-    context.err << "humanav translate: the constraints are " << planner::verdictName(verdict->verdict) << " for "
-                << maneuvers << " (an internal error of the built-in compiler)\n";
+    if (verdict->verdict == planner::Verdict::NotProven) {
+      context.err << "humanav translate: the constraints for " << maneuvers << " are " << planner::verdictLine(*verdict)
+                  << ": " << verdict->scope.not_proven << "\n";
+      return kExitErrors;
+    }
+    context.err << "humanav translate: the constraints are " << planner::verdictLine(*verdict) << " for " << maneuvers
+                << " (an internal error of the built-in compiler)\n";
     return kExitErrors;
   }
   // 0 means translated and verified correct; an unverified translation says why, and exits 1.

@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <functional>
 #include <limits>
 
 #include "frontend/TreeBuilder.h"
@@ -348,6 +349,14 @@ ir::AggregateElement TreeBuilder::buildBareAggregateElement(P::BareAggregateElem
   if (ctx->naf()) {
     literal.sign = buildNaf(ctx->naf());
     literal.range = SourceRange::join(range(ctx->naf()), literal.range);
+    // `not at(t,A,_)` projects its `_` away; in the tuple a `_` would be a variable that nothing
+    // binds (clingo: unsafe). Any constant in its place names the same element: when the negated
+    // literal holds, no atom with that tuple is true.
+    std::function<void(ir::Term&)> fill = [&](ir::Term& t) {
+      if (t.kind == ir::TermKind::Anonymous) t = ir::Term::integer(0, t.range);
+      for (auto& arg : t.args) fill(arg);
+    };
+    fill(element.tuple.back());
   }
   element.condition.push_back(std::move(literal));
   if (ctx->conditionList())

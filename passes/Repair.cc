@@ -211,7 +211,10 @@ bool removeProvenRedundant(ir::Program& kept, SourceManager& sources, Diagnostic
     std::size_t index = 0;
     for (auto& statement : kept.statements) {
       // Neither #maxint nor #show is a statement of the planner's problem (Problem::load).
-      bool is_maxint = statement.kind == ir::StatementKind::MaxInt || statement.kind == ir::StatementKind::Show;
+      bool is_maxint =
+          statement.kind == ir::StatementKind::MaxInt || statement.kind == ir::StatementKind::Show ||
+          (statement.kind == ir::StatementKind::Const && statement.as<ir::Const>().name.str() == "maxint" &&
+           statement.as<ir::Const>().value.kind == ir::TermKind::Integer);
       if (is_maxint || !gone.count(index)) smaller.statements.push_back(statement);
       if (!is_maxint) ++index;
     }

@@ -108,11 +108,21 @@ bool emitClingo(const ir::Program& program, const backend::EmitOptions& options,
   return out.ok;
 }
 
+// `#const maxint = N.`: clingo's spelling of DLV's `#maxint = N.` (what `fix --to clingo` writes).
+// The handbook declares the one bound of the program, so the constraints' bound is merged into it
+// (the larger wins) instead of being declared twice, which clingo refuses.
+bool isMaxIntConst(const ir::Statement& statement) {
+  return statement.kind == ir::StatementKind::Const && statement.as<ir::Const>().name.str() == "maxint" &&
+         statement.as<ir::Const>().value.kind == ir::TermKind::Integer;
+}
+
 // The largest `#maxint` among the statements (0 when none).
 std::int64_t maxIntOf(const ir::Program& program) {
   std::int64_t value = 0;
-  for (const auto& statement : program.statements)
+  for (const auto& statement : program.statements) {
     if (statement.kind == ir::StatementKind::MaxInt) value = std::max(value, statement.as<ir::MaxIntDecl>().value);
+    if (isMaxIntConst(statement)) value = std::max(value, statement.as<ir::Const>().value.value);
+  }
   return value;
 }
 
@@ -180,7 +190,9 @@ std::optional<Problem> Problem::load(const ProblemOptions& options, SourceManage
       for (auto& statement : program->statements) {
         // #maxint is merged into the horizon's; #show is the planner's own (a constraint's `#show
         // cross_left(2) : cross_right(2).` would show an atom the answer set does not hold).
-        if (statement.kind == ir::StatementKind::MaxInt || statement.kind == ir::StatementKind::Show) continue;
+        if (statement.kind == ir::StatementKind::MaxInt || statement.kind == ir::StatementKind::Show ||
+            isMaxIntConst(statement))
+          continue;
         ConstraintStatement constraint;
         std::size_t index = problem.constraints_.size();
         constraint.guard = guardAtom(index);

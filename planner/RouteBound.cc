@@ -139,6 +139,46 @@ class Analysis {
   }
 
   bool isOwn(const ir::Atom& atom) const { return own_.count(signatureOf(atom)) > 0; }
+  bool isMaxInt(const ir::Term& term) const {
+    return term.kind == ir::TermKind::MaxInt ||
+           (term.kind == ir::TermKind::Constant && term.name.str() == "maxint" && !constants_.count("maxint"));
+  }
+
+  // #maxint grows with the route (4N+2). Only DLV's bound on a junction number is let through
+  // (`T <= maxint`, `T = 0..maxint`, what `fix` writes for #succ): always true, as junction numbers
+  // stay far below it; anything else that reads it is not covered.
+  void checkMaxInt(const ir::Statement& statement, const std::set<std::string>& steps) {
+    if (!uses_maxint_.count(&statement)) return;
+    auto stepVar = [&](const ir::Term& t) {
+      return t.kind == ir::TermKind::Variable && steps.count(std::string(t.name.str()));
+    };
+    auto bound = [&](const ir::Term& t) {
+      return isMaxInt(t) || (t.kind == ir::TermKind::Interval && t.args.size() == 2 &&
+                             t.args[0].kind == ir::TermKind::Integer && t.args[0].value <= 0 && isMaxInt(t.args[1]));
+    };
+    bool covered = true;
+    ir::visit(statement, [&](const ir::Literal& literal) {
+      if (literal.kind != ir::LiteralKind::Comparison) return;
+      const ir::Comparison& c = literal.comparison;
+      bool lhs_bound = bound(c.lhs), rhs_bound = bound(c.rhs);
+      if (!lhs_bound && !rhs_bound) return;
+      const ir::Term& other = lhs_bound ? c.rhs : c.lhs;
+      ir::CompareOp op = lhs_bound ? ir::flip(c.op) : c.op;  // as `other op maxint`
+      bool upper =
+          op == ir::CompareOp::Le || op == ir::CompareOp::Lt ||
+          (op == ir::CompareOp::Eq && (c.lhs.kind == ir::TermKind::Interval || c.rhs.kind == ir::TermKind::Interval));
+      if (!stepVar(other) || !upper || literal.sign != ir::NafSign::None) covered = false;
+    });
+    int in_comparisons = 0, everywhere = 0;
+    ir::visit(statement, [&](const ir::Literal& literal) {
+      if (literal.kind == ir::LiteralKind::Comparison)
+        for (const ir::Term* side : {&literal.comparison.lhs, &literal.comparison.rhs})
+          ir::visit(*side, [&](const ir::Term& t) { in_comparisons += isMaxInt(t) ? 1 : 0; });
+    });
+    ir::visit(statement, [&](const ir::Term& t) { everywhere += isMaxInt(t) ? 1 : 0; });
+    if (!covered || in_comparisons != everywhere)
+      fail(fmt::format("{} uses #maxint, which grows with the route", quoted(statement)), statement.range);
+  }
 
   void collectOwnAndConstants() {
     for (const ir::Statement* statement : statements_) {
@@ -172,9 +212,7 @@ class Analysis {
                  statement.range);
         },
         [&](const ir::Term& term) {
-          if (term.kind == ir::TermKind::MaxInt ||
-              (term.kind == ir::TermKind::Constant && term.name.str() == "maxint" && !constants_.count("maxint")))
-            fail(fmt::format("{} uses #maxint, which grows with the route", quoted(statement)), statement.range);
+          if (isMaxInt(term)) uses_maxint_.insert(&statement);
           if (term.kind == ir::TermKind::Integer)
             largest_ = std::max<std::int64_t>(largest_, term.value < 0 ? -term.value : term.value);
           if (term.kind == ir::TermKind::Constant)
@@ -311,6 +349,8 @@ class Analysis {
     if (statement.kind != ir::StatementKind::Rule) return;
     const ir::Rule& rule = statement.as<ir::Rule>();
     std::set<std::string> steps = stepVariables(statement);
+    checkMaxInt(statement, steps);
+    if (failed_) return;
     auto isStep = [&](const ir::Term& v) {
       return v.kind == ir::TermKind::Variable && steps.count(std::string(v.name.str()));
     };
@@ -376,13 +416,20 @@ class Analysis {
         });
     if (failed_) return;
     if (!offset_from.empty()) {
+      // The anchor: a landmark's junction (one at most, kept) or a junction of a feature value the
+      // scenario places (at junctions <= m, never deleted).
       bool anchored = false;
-      for (const ir::Literal& literal : rule.body)
-        if (literal.kind == ir::LiteralKind::Atom && literal.sign == ir::NafSign::None &&
-            literal.atom.predicate.str() == "landmark" && literal.atom.arity() == 2 &&
-            literal.atom.args[0].kind == ir::TermKind::Variable &&
-            offset_from.count(std::string(literal.atom.args[0].name.str())))
+      for (const ir::Literal& literal : rule.body) {
+        if (literal.kind != ir::LiteralKind::Atom || literal.sign != ir::NafSign::None || literal.atom.arity() != 2 ||
+            literal.atom.args[0].kind != ir::TermKind::Variable ||
+            !offset_from.count(std::string(literal.atom.args[0].name.str())))
+          continue;
+        std::string name(literal.atom.predicate.str());
+        const ir::Term& value = literal.atom.args[1];
+        if (name == "landmark" || (value.kind == ir::TermKind::Constant &&
+                                   options_.sparse_values.count({name, std::string(value.name.str())})))
           anchored = true;
+      }
       if (!anchored) {
         fail(fmt::format("{} relates junctions by their numbers (an offset such as T+1) away from any landmark, so "
                          "a longer route can join junctions it could not join before",
@@ -524,6 +571,7 @@ class Analysis {
   RouteBound bound_;
   bool failed_ = false;
   bool reads_landmark_order_ = false;
+  std::set<const ir::Statement*> uses_maxint_;
   bool counts_landmarks_ = false;
   int offset_witness_ = 0;
   std::int64_t largest_ = 0;

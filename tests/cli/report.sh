@@ -8,7 +8,7 @@ ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 
 expect_exit 1 "$HUMANAV" verify --constraints "$ROOT/examples/paper/ID1-reversed.dl" --expect left,straight,right --report "$WORK/verify.html"
 expect_contains "$WORK/out" "verdict: wrong"   # standard output as without --report
-expect_exit 0 "$HUMANAV" verify --constraints "$ROOT/examples/paper/ID1.dl" --expect left,straight,right --report "$WORK/correct.html"
+expect_exit 0 "$HUMANAV" verify --constraints "$ROOT/examples/paper/ID1.dl" --expect left,straight,right --horizon 3 --report "$WORK/correct.html"
 expect_exit 1 "$HUMANAV" gate --constraints "$ROOT/examples/paper/ID1-reversed.dl" --expect left,straight,right --report "$WORK/gate.html"
 expect_contains "$WORK/out" "gate: FAILED (1 of 4 stages failed)"
 # A file name that is markup, and an error in it with its source line.

@@ -602,7 +602,7 @@ def case_key_in_clear():
     proxy variables point at the local server, so a request that went out anyway would arrive there
     (and nothing ever leaves the machine)."""
     remote = "http://models.example.invalid/v1"
-    with Server([("reply", "good-listing1.md")]) as server:
+    with Server([("reply", "good-positional.md")]) as server:
         proxy = server.url.rsplit("/", 1)[0]
         env = {"http_proxy": proxy, "HTTP_PROXY": proxy}
         for url in (remote, "http://192.0.2.1:8080/v1", "http://127.1/v1"):

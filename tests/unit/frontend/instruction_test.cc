@@ -165,7 +165,7 @@ TEST(Instruction, LandmarkNamesAreIdentifiersOnly) {
 TEST(Instruction, LimitsAreEnforced) {
   EXPECT_EQ(compile(std::string(20000, 'a')).diagnostics.at(0).diag, DiagId::LimitExceeded);
   std::string many;
-  for (int i = 0; i < 60; ++i) many += "turn left, ";
+  for (int i = 0; i < 70; ++i) many += "turn left, ";
   Result r = compile(many);
   ASSERT_FALSE(r.sequence);
   EXPECT_NE(r.diagnostics.at(0).message.find("too far ahead"), std::string::npos);
