@@ -562,7 +562,20 @@ class Analysis {
       }
       return;
     }
-    protected_ += static_cast<int>(std::min<std::int64_t>(largest_ + 1, 1 << 20)) * (1 + element_weight);
+    // K+1 contributors keep every comparison of the count with a number up to K: K is the count's
+    // own bound when it is written as a number, else the largest number the constraints name.
+    std::int64_t threshold = 0;
+    bool numeric = true;
+    for (const auto* guard : {&aggregate.left, &aggregate.right})
+      if (*guard) {
+        if ((*guard)->term.kind == ir::TermKind::Integer)
+          threshold = std::max<std::int64_t>(threshold,
+                                             (*guard)->term.value < 0 ? -(*guard)->term.value : (*guard)->term.value);
+        else
+          numeric = false;
+      }
+    if (!numeric) threshold = largest_;
+    protected_ += static_cast<int>(std::min<std::int64_t>(threshold + 1, 1 << 20)) * (1 + element_weight);
   }
 
   const std::vector<const ir::Statement*>& statements_;

@@ -315,20 +315,27 @@ std::optional<VerifyResult> verify(const Problem& problem, const ir::ManeuverSeq
     return f.status == solver::SolveStatus::Error || f.status == solver::SolveStatus::Unknown;
   };
 
-  Found consistent = solveMode(ground, "consistent", true);
-  if (failed(consistent)) return std::nullopt;
-  Found possible = solveMode(ground, "expected", false);
-  if (failed(possible)) return std::nullopt;
-  result.expected_possible = possible.status == solver::SolveStatus::Satisfiable;
-  if (consistent.status == solver::SolveStatus::Unsatisfiable) {
+  // Sound first: a counterexample is a plan, so the constraints are consistent; only without one
+  // is consistency a question of its own. A missing plan realises the sequence, so "is the
+  // sequence possible at all" is asked only when there is none.
+  Found sound = solveMode(ground, "sound", true);
+  if (failed(sound)) return std::nullopt;
+  bool consistent = sound.status == solver::SolveStatus::Satisfiable;
+  if (!consistent) {
+    Found any = solveMode(ground, "consistent", true);
+    if (failed(any)) return std::nullopt;
+    consistent = any.status == solver::SolveStatus::Satisfiable;
+  }
+  if (!consistent) {
+    Found possible = solveMode(ground, "expected", false);
+    if (failed(possible)) return std::nullopt;
+    result.expected_possible = possible.status == solver::SolveStatus::Satisfiable;
     result.verdict = Verdict::Inconsistent;
     result.conflict = findConflict(problem, sources, diagnostics);
     result.summary = "the constraints have no answer set with the knowledge base on any route in scope";
     if (!result.expected_possible) result.summary += " (and the expected sequence is impossible there too)";
     return result;
   }
-  Found sound = solveMode(ground, "sound", true);
-  if (failed(sound)) return std::nullopt;
   if (sound.status == solver::SolveStatus::Satisfiable) {
     auto best = shortest(ground, "sound", true, scope.from, std::move(sound));
     if (!best) return std::nullopt;
@@ -344,6 +351,11 @@ std::optional<VerifyResult> verify(const Problem& problem, const ir::ManeuverSeq
     result.missing_witness = readWitness(best->atoms, *laid_out, *program, sources);
     if (refuseNotOnePlan(result.missing_witness->plan, diagnostics)) return std::nullopt;
     result.missing = result.missing_witness->plan;
+    result.expected_possible = true;
+  } else {
+    Found possible = solveMode(ground, "expected", false);
+    if (failed(possible)) return std::nullopt;
+    result.expected_possible = possible.status == solver::SolveStatus::Satisfiable;
   }
 
   bool sound_ok = !result.counterexample;
