@@ -104,6 +104,20 @@ bool refuseBadLandmarks(const ir::ManeuverSequence& expected, DiagnosticEngine& 
   return true;
 }
 
+// The verdict when a counterexample (not sound) or a missing plan (not complete) was found.
+void judgeWitnesses(VerifyResult& result, bool sound, bool complete, const std::string& sequence) {
+  if (complete) {
+    result.verdict = Verdict::UnderConstrained;
+    result.summary = "the constraints admit a plan that breaks " + sequence;
+  } else if (sound) {
+    result.verdict = Verdict::OverConstrained;
+    result.summary = "the constraints exclude a plan that realises " + sequence;
+  } else {
+    result.verdict = Verdict::Wrong;
+    result.summary = "the constraints admit a plan that breaks " + sequence + " and exclude one that realises it";
+  }
+}
+
 }  // namespace
 
 std::optional<VerifyResult> verifyByEnumeration(const Problem& problem, const ir::ManeuverSequence& expected,
@@ -163,15 +177,8 @@ std::optional<VerifyResult> verifyByEnumeration(const Problem& problem, const ir
   if (sound && complete) {
     result.verdict = Verdict::Correct;
     result.summary = "every answer set follows " + sequence + " and every realisation of it is an answer set";
-  } else if (complete) {
-    result.verdict = Verdict::UnderConstrained;
-    result.summary = "the constraints admit a plan that breaks " + sequence;
-  } else if (sound) {
-    result.verdict = Verdict::OverConstrained;
-    result.summary = "the constraints exclude a plan that realises " + sequence;
   } else {
-    result.verdict = Verdict::Wrong;
-    result.summary = "the constraints admit a plan that breaks " + sequence + " and exclude one that realises it";
+    judgeWitnesses(result, sound, complete, sequence);
   }
   return result;
 }
@@ -369,15 +376,8 @@ std::optional<VerifyResult> verify(const Problem& problem, const ir::ManeuverSeq
                             : "no plan breaks " + sequence + " and no realisation of it is excluded on the routes " +
                                   "checked, but that is not proven for every route";
     if (!result.expected_possible) result.summary += " (no route in scope can realise it: no plan either)";
-  } else if (complete_ok) {
-    result.verdict = Verdict::UnderConstrained;
-    result.summary = "the constraints admit a plan that breaks " + sequence;
-  } else if (sound_ok) {
-    result.verdict = Verdict::OverConstrained;
-    result.summary = "the constraints exclude a plan that realises " + sequence;
   } else {
-    result.verdict = Verdict::Wrong;
-    result.summary = "the constraints admit a plan that breaks " + sequence + " and exclude one that realises it";
+    judgeWitnesses(result, sound_ok, complete_ok, sequence);
   }
   return result;
 }
