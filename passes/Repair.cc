@@ -8,7 +8,6 @@
 #include "backend/Emitter.h"
 #include "frontend/Reply.h"
 #include "passes/PassManager.h"
-#include "planner/Verify.h"
 
 namespace humanav::passes {
 namespace {
@@ -173,27 +172,16 @@ bool removeProvenRedundant(ir::Program& kept, SourceManager& sources, Diagnostic
   }
   std::vector<std::size_t> proven;
   if (!candidates.empty()) {
-    // The plans unchanged on every route and sensor report (the symbolic check, per scenario); a
-    // removal that no route bound covers is not made (the same answer sets on a few horizons are no
-    // proof).
-    auto sameAnswerSetsWithout = [&](const std::vector<SolverScenario>& scenarios,
-                                     const std::vector<std::size_t>& trial,
-                                     DiagnosticEngine& engine) -> std::optional<bool> {
-      for (const SolverScenario& scenario : scenarios) {
-        if (scenario.longer_route) continue;
-        auto same = planner::removalKeepsPlans(*scenario.problem, trial, sources, engine);
-        if (!same || !*same) return same;
-      }
-      return true;
-    };
-    auto all_same = sameAnswerSetsWithout(solver.scenarios, candidates, probe_engine);
+    // A removal that no route bound covers is not made: the same answer sets on a few horizons are
+    // no proof.
+    auto all_same = plansUnchangedWithout(solver.scenarios, candidates, sources, probe_engine);
     if (all_same && *all_same) {
       proven = candidates;
     } else {
       for (std::size_t c : candidates) {
         std::vector<std::size_t> trial = proven;
         trial.push_back(c);
-        auto same = sameAnswerSetsWithout(solver.scenarios, trial, probe_engine);
+        auto same = plansUnchangedWithout(solver.scenarios, trial, sources, probe_engine);
         if (same && *same) proven = trial;
       }
     }

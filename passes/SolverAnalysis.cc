@@ -9,6 +9,7 @@
 #include "backend/Emitter.h"
 #include "ir/Printer.h"
 #include "planner/Planner.h"
+#include "planner/Verify.h"
 
 namespace humanav::passes {
 
@@ -364,19 +365,13 @@ SolverFindings analyseWithSolver(const std::vector<SolverScenario>& scenarios, D
   return findings;
 }
 
-std::optional<bool> sameAnswerSetsWithout(const std::vector<SolverScenario>& scenarios,
-                                          const std::vector<std::size_t>& removed, DiagnosticEngine& diagnostics,
-                                          const SolverAnalysisOptions& options) {
+std::optional<bool> plansUnchangedWithout(const std::vector<SolverScenario>& scenarios,
+                                          const std::vector<std::size_t>& removed, SourceManager& sources,
+                                          DiagnosticEngine& diagnostics) {
   for (const SolverScenario& scenario : scenarios) {
-    Probe probe(*scenario.problem, Dialect::Auto, diagnostics, options);
-    if (!probe.grounded()) return std::nullopt;
-    std::vector<bool> on(probe.size(), true);
-    auto before = probe.models(on);
-    for (std::size_t r : removed)
-      if (r < on.size()) on[r] = false;
-    auto after = probe.models(on);
-    if (!before || !after) return std::nullopt;
-    if (*before != *after) return false;
+    if (scenario.longer_route) continue;
+    auto same = planner::removalKeepsPlans(*scenario.problem, removed, sources, diagnostics);
+    if (!same || !*same) return same;
   }
   return true;
 }

@@ -68,11 +68,12 @@ SolverFindings analyseWithSolver(const std::vector<SolverScenario>& scenarios, D
                                  DiagnosticEngine& diagnostics, const SolverAnalysisOptions& options = {});
 
 // True when the program without the statements `removed` (indices into Problem::constraints()) has
-// exactly the answer sets (shown plan atoms) of the whole program, in every scenario; nullopt when
-// the solver could not decide.
-std::optional<bool> sameAnswerSetsWithout(const std::vector<SolverScenario>& scenarios,
-                                          const std::vector<std::size_t>& removed, DiagnosticEngine& diagnostics,
-                                          const SolverAnalysisOptions& options = {});
+// the plans of the whole program on every route and sensor report, in every scenario
+// (planner::removalKeepsPlans; the longer-route problems add nothing to that); nullopt when no
+// route bound covers the constraints or the solver could not decide.
+std::optional<bool> plansUnchangedWithout(const std::vector<SolverScenario>& scenarios,
+                                          const std::vector<std::size_t>& removed, SourceManager& sources,
+                                          DiagnosticEngine& diagnostics);
 
 // What the solver-backed checks are given (by `check`, `fix` and `gate` with --kb): one problem per
 // scenario, all holding the same program. The findings are computed once, by the first check asking.

@@ -87,10 +87,6 @@ std::vector<ConflictEntry> findConflict(const Problem& problem, const SourceMana
   return conflict;
 }
 
-}  // namespace
-
-namespace {
-
 bool refuseBadLandmarks(const ir::ManeuverSequence& expected, DiagnosticEngine& diagnostics) {
   for (const ir::ManeuverStep& step : expected.steps) {
     if (step.landmark.empty()) continue;
@@ -123,15 +119,6 @@ void judgeWitnesses(VerifyResult& result, bool sound, bool complete, const std::
 std::optional<VerifyResult> verifyByEnumeration(const Problem& problem, const ir::ManeuverSequence& expected,
                                                 SourceManager& sources, DiagnosticEngine& diagnostics) {
   if (!refuseBadLandmarks(expected, diagnostics)) return std::nullopt;
-  for (const ir::ManeuverStep& step : expected.steps) {
-    if (step.landmark.empty()) continue;
-    if (auto problem_text = ir::programtext::landmarkProblem(step.landmark)) {
-      diagnostics.report(
-          DiagId::ScenarioBadValue, step.range,
-          "'" + ir::programtext::displayValue(step.landmark) + "' is not a landmark name: " + *problem_text);
-      return std::nullopt;
-    }
-  }
   GroundProblem ground(problem, diagnostics);
   ground.addText(expectedProgram(expected));
   if (!ground.ground()) return std::nullopt;
@@ -272,6 +259,21 @@ std::int64_t largestScenarioStep(const Problem& problem) {
   return largest;
 }
 
+// The route bound of the problem's constraints for a sequence reaching `reach` junctions.
+RouteBound routeBoundOf(const Problem& problem, const ir::ManeuverSequence& expected, int reach, int cap,
+                        const SourceManager& sources) {
+  std::vector<const ir::Statement*> statements;
+  for (const auto& constraint : problem.constraints()) statements.push_back(&constraint.statement);
+  RouteBoundOptions options;
+  options.reach = reach;
+  options.largest_scenario_step = largestScenarioStep(problem);
+  options.builtin_kb = problem.builtinKb();
+  options.cap = cap;
+  options.landmark_names = static_cast<int>(landmarkNameCount(problem, expected));
+  options.sparse_values = scenarioPlacedValues(problem);
+  return deriveRouteBound(statements, options, sources);
+}
+
 }  // namespace
 
 std::optional<VerifyResult> verify(const Problem& problem, const ir::ManeuverSequence& expected, SourceManager& sources,
@@ -290,16 +292,7 @@ std::optional<VerifyResult> verify(const Problem& problem, const ir::ManeuverSeq
     scope.to = scope.from;
     scope.checked_to = scope.from;
   } else {
-    std::vector<const ir::Statement*> statements;
-    for (const auto& constraint : problem.constraints()) statements.push_back(&constraint.statement);
-    RouteBoundOptions bound_options;
-    bound_options.reach = reach;
-    bound_options.largest_scenario_step = largestScenarioStep(problem);
-    bound_options.builtin_kb = problem.builtinKb();
-    bound_options.cap = options.max_route;
-    bound_options.landmark_names = static_cast<int>(landmarkNameCount(problem, expected));
-    bound_options.sparse_values = scenarioPlacedValues(problem);
-    RouteBound bound = deriveRouteBound(statements, bound_options, sources);
+    RouteBound bound = routeBoundOf(problem, expected, reach, options.max_route, sources);
     scope.from = bound.from;
     scope.checked_to = bound.to;
     if (bound.proven)
@@ -384,16 +377,8 @@ std::optional<VerifyResult> verify(const Problem& problem, const ir::ManeuverSeq
 
 std::optional<bool> removalKeepsPlans(const Problem& problem, const std::vector<std::size_t>& removed,
                                       SourceManager& sources, DiagnosticEngine& diagnostics) {
-  std::vector<const ir::Statement*> statements;
-  for (const auto& constraint : problem.constraints()) statements.push_back(&constraint.statement);
   const ir::ManeuverSequence nothing;
-  RouteBoundOptions bound_options;
-  bound_options.reach = 1;
-  bound_options.largest_scenario_step = largestScenarioStep(problem);
-  bound_options.builtin_kb = problem.builtinKb();
-  bound_options.landmark_names = static_cast<int>(landmarkNameCount(problem, nothing));
-  bound_options.sparse_values = scenarioPlacedValues(problem);
-  RouteBound bound = deriveRouteBound(statements, bound_options, sources);
+  RouteBound bound = routeBoundOf(problem, nothing, 1, VerifyOptions{}.max_route, sources);
   if (!bound.proven) return std::nullopt;
   auto laid_out = problem.overRouteLengths(bound.from, bound.to, sources, diagnostics);
   if (!laid_out) return std::nullopt;

@@ -31,4 +31,27 @@ inline std::vector<std::string> fileStems(const std::filesystem::path& directory
   return names;
 }
 
+// The rows of a tab-separated table of tests/data: (line number, fields), without blank lines and
+// `#` comments; empty when the file cannot be read.
+struct TsvRow {
+  std::size_t line = 0;
+  std::vector<std::string> fields;
+  // Field i, or "" past the end of the row.
+  std::string field(std::size_t i) const { return i < fields.size() ? fields[i] : std::string(); }
+};
+inline std::vector<TsvRow> tsvRows(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::vector<TsvRow> rows;
+  std::string line;
+  for (std::size_t number = 1; std::getline(in, line); ++number) {
+    if (line.empty() || line[0] == '#') continue;
+    TsvRow row;
+    row.line = number;
+    std::stringstream fields(line);
+    for (std::string field; std::getline(fields, field, '\t');) row.fields.push_back(field);
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 }  // namespace humanav::test_support

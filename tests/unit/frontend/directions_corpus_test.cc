@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "frontend/nl/Instruction.h"
+#include "tests/unit/TestFiles.h"
 
 namespace humanav::frontend {
 namespace {
@@ -20,21 +21,16 @@ struct Row {
 };
 
 std::vector<Row> corpus() {
-  std::ifstream in(std::filesystem::path(HUMANAV_SOURCE_DIR) / "tests" / "data" / "directions.tsv");
   std::vector<Row> rows;
-  std::string line;
-  std::size_t number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty() || line[0] == '#') continue;
+  for (const auto& tsv :
+       test_support::tsvRows(std::filesystem::path(HUMANAV_SOURCE_DIR) / "tests" / "data" / "directions.tsv")) {
     Row row;
-    row.line = number;
-    std::stringstream fields(line);
-    std::getline(fields, row.text, '\t');
-    std::getline(fields, row.expected, '\t');
-    std::getline(fields, row.stop, '\t');
-    std::getline(fields, row.scenario, '\t');
-    std::getline(fields, row.note, '\t');
+    row.line = tsv.line;
+    row.text = tsv.field(0);
+    row.expected = tsv.field(1);
+    row.stop = tsv.field(2);
+    row.scenario = tsv.field(3);
+    row.note = tsv.field(4);
     rows.push_back(row);
   }
   return rows;

@@ -16,6 +16,7 @@
 #include "planner/Plan.h"
 #include "planner/Planner.h"
 #include "planner/Verify.h"
+#include "tests/unit/TestFiles.h"
 
 namespace humanav::planner {
 namespace {
@@ -26,19 +27,14 @@ struct Row {
 };
 
 std::vector<Row> table() {
-  std::ifstream in(std::filesystem::path(HUMANAV_SOURCE_DIR) / "tests" / "data" / "instructions.tsv");
   std::vector<Row> rows;
-  std::string line;
-  std::size_t number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (line.empty() || line[0] == '#') continue;
+  for (const auto& tsv :
+       test_support::tsvRows(std::filesystem::path(HUMANAV_SOURCE_DIR) / "tests" / "data" / "instructions.tsv")) {
     Row row;
-    row.line = number;
-    std::stringstream fields(line);
-    std::getline(fields, row.instruction, '\t');
-    std::getline(fields, row.expected, '\t');
-    std::getline(fields, row.scenario, '\t');
+    row.line = tsv.line;
+    row.instruction = tsv.field(0);
+    row.expected = tsv.field(1);
+    row.scenario = tsv.field(2);
     rows.push_back(row);
   }
   return rows;
