@@ -30,6 +30,21 @@ namespace humanav::cli {
 
 namespace {
 
+// A session of the server's own for the CLI's checks and repairs: what they would write to the
+// terminal goes into strings the server drops.
+struct QuietSession {
+  explicit QuietSession(Dialect dialect) : session(context, inputFor(dialect)) { session.useTextOutput(out); }
+  static InputOptions inputFor(Dialect dialect) {
+    InputOptions input;
+    input.parse.dialect = dialect;
+    return input;
+  }
+  std::istringstream in;
+  std::ostringstream out, err;
+  CommandContext context{in, out, err};
+  Session session;
+};
+
 using Json = nlohmann::json;
 
 // A request whose params are not what the method needs: answered with InvalidParams.
@@ -635,13 +650,8 @@ class Server {
     }
     std::string kb = kb_ == "none" ? "" : kb_;
     if (kb == "auto") kb = readsKnowledgeBase(doc) ? "builtin" : "";
-    std::istringstream in;
-    std::ostringstream out, err;
-    CommandContext context{in, out, err};
-    InputOptions input;
-    input.parse.dialect = dialect_;
-    Session session(context, input);
-    session.useTextOutput(out);
+    QuietSession quiet(dialect_);
+    Session& session = quiet.session;
     CollectingDiagnosticConsumer collected;
     session.diagnostics().addConsumer(&collected);
     FileId file = session.sources().addBuffer(doc.name, doc.text);
@@ -909,13 +919,8 @@ class Server {
   // base): the whole text replaced by the repaired program. Computed once per version.
   Json fixAll(Document& doc) {
     if (doc.fix_all && doc.fix_all->first == doc.version) return doc.fix_all->second;
-    std::istringstream in;
-    std::ostringstream out, err;
-    CommandContext context{in, out, err};
-    InputOptions input;
-    input.parse.dialect = dialect_;
-    Session session(context, input);
-    session.useTextOutput(out);
+    QuietSession quiet(dialect_);
+    Session& session = quiet.session;
     FileId file = session.sources().addBuffer(doc.name, doc.text);
     passes::RepairOptions options;
     options.parse.dialect = dialect_;
