@@ -713,11 +713,11 @@ class Parser {
   bool ellipsisStarts() const {
     std::size_t k = 0;
     if (word("a") || word("an") || word("the") || word("your") || word("another")) k = 1;
-    if (peek(k).kind == Tok::Number && peek(k).ordinal)
-      ++k;
-    else if (peek(k).kind == Tok::Word &&
-             (ordinalWordValue(peek(k).text) || peek(k).text == "next" || peek(k).text == "following"))
-      ++k;
+    const auto& at = peek(k);
+    const bool ordinal_number = at.kind == Tok::Number && at.ordinal;
+    const bool ordinal_word =
+        at.kind == Tok::Word && (ordinalWordValue(at.text) || at.text == "next" || at.text == "following");
+    if (ordinal_number || ordinal_word) ++k;
     while (word("sharp", k) || word("quick", k) || word("hard", k) || word("immediate", k)) ++k;
     if (k > 1 && (word("on", k) || word("to", k)) && word("the", k + 1)) k += 2;  // "the second on the right"
     return (k > 0 || word("another")) &&
@@ -846,6 +846,7 @@ class Parser {
         p.along = true;
       }
       if (p.along) {
+        // "follow the road" has its action
       } else if (verb == "carry") {
         if (!accept("on")) {
           if (!accept("straight")) {
@@ -868,6 +869,7 @@ class Parser {
         p.action = ir::Action::Straight;
         accept("straight");
       } else if (side(p)) {
+        // "bear left": side() took the action
       } else if (accept("any")) {
         if (!(accept("way") || accept("direction"))) {
           syntaxError(pos_, "expected 'any way'");

@@ -138,7 +138,7 @@ void Builder::pushFeature(ir::Feature feature, int n, ir::Action action, SourceR
   if (isTurn(action) && !enumerating_) origin_step_ = static_cast<int>(steps_.size());
 }
 
-bool Builder::placeFeature(const Target& target, ir::ManeuverStep step, SourceRange where) {
+bool Builder::placeFeature(const Target& target, const ir::ManeuverStep& step, SourceRange where) {
   std::string noun = featureWords(target.feature);
   int n = 1;
   int from = -1;

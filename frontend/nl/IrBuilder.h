@@ -89,7 +89,7 @@ class Builder {
   bool passTo(int junction, SourceRange range);  // absolute
   void pushStraight(SourceRange range);
   bool checkJunction(int n, SourceRange range);
-  bool placeFeature(const Target& target, ir::ManeuverStep step, SourceRange where);
+  bool placeFeature(const Target& target, const ir::ManeuverStep& step, SourceRange where);
   bool passFeature(const Target& target, SourceRange range);
   void pushFeature(ir::Feature feature, int n, ir::Action action, SourceRange range);
   std::string describeLast() const;

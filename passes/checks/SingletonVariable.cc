@@ -66,7 +66,8 @@ class MeantIndex {
     for (std::size_t i = 0; i < all.size(); ++i)
       if (all[i].count >= 2) {
         std::string name = lower(all[i].name.str());
-        by_length_[name.size()].push_back({i, std::move(name)});
+        const std::size_t length = name.size();
+        by_length_[length].push_back({i, std::move(name)});
       }
   }
 
