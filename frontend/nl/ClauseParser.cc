@@ -845,8 +845,8 @@ class Parser {
         p.action = ir::Action::Straight;
         p.along = true;
       }
-      if (p.along) {
-        // "follow the road" has its action
+      // Two branches are empty on purpose: "follow the road" and "bear left" (side()) have their action.
+      if (p.along) {  // NOLINT(bugprone-branch-clone)
       } else if (verb == "carry") {
         if (!accept("on")) {
           if (!accept("straight")) {
@@ -869,7 +869,6 @@ class Parser {
         p.action = ir::Action::Straight;
         accept("straight");
       } else if (side(p)) {
-        // "bear left": side() took the action
       } else if (accept("any")) {
         if (!(accept("way") || accept("direction"))) {
           syntaxError(pos_, "expected 'any way'");
