@@ -44,6 +44,9 @@ std::string specific(Feature feature, Dialect dialect) {
     case Feature::DisjunctionSemicolon:
       return dlv ? "write 'v' or '|' between the head atoms" : "write '|' between the head atoms";
     case Feature::DisjunctionBar: return "write 'v' between the head atoms";
+    case Feature::DisjunctionComma:
+      return dlv ? "',' between head atoms is clingo's 'or': write 'v' for 'or', or one rule per atom for 'and'"
+                 : "',' between head atoms is clingo's 'or': write '|' for 'or', or one rule per atom for 'and'";
     case Feature::BodySemicolon: return "write ',' between the body literals";
     case Feature::DoubleNegation: return "introduce an auxiliary atom: write 'not aux' with 'aux :- not p.'";
     case Feature::EqualsDouble: return "write '=' instead of '=='";

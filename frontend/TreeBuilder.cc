@@ -184,6 +184,8 @@ void TreeBuilder::buildDisjunctionSeparator(P::DisjunctionSeparatorContext* ctx)
     use(Feature::DisjunctionBar, range(ctx));
   else if (ctx->SEMICOLON())
     use(Feature::DisjunctionSemicolon, range(ctx));
+  else if (ctx->COMMA())
+    use(Feature::DisjunctionComma, range(ctx));
   else
     use(Feature::DisjunctionV, range(ctx));
 }

@@ -26,7 +26,9 @@ head
   ;
 
 disjunction : headLiteral (disjunctionSeparator headLiteral)* ;
-disjunctionSeparator : BAR | SEMICOLON | VEL ;
+// clingo also reads ',' between head literals as 'or' (`a, b :- c.`); after a condition the comma
+// continues the condition (`a : b, c :- d.`), as the loop in conditionList is greedy.
+disjunctionSeparator : BAR | SEMICOLON | VEL | COMMA ;
 headLiteral : existentials? naf? literal (COLON conditionList?)? ;
 existentials : EXISTS variableList ;   // DLV2 `\E X,Y` (refused by the builder)
 variableList : VARIABLE (COMMA VARIABLE)* ;

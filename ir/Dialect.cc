@@ -44,6 +44,8 @@ constexpr Support kSupport[] = {
     {Feature::DisjunctionV, true, false, false, false},
     {Feature::DisjunctionBar, true, true, true, true},
     {Feature::DisjunctionSemicolon, true, false, true, false},
+    // clingo reads `a, b :- c.` as `a ; b :- c.` (gringo's grammar: `disjunctionsep`).
+    {Feature::DisjunctionComma, false, false, true, false},
     {Feature::ConditionalHead, false, false, true, false},
     {Feature::ConditionalBody, false, false, true, false},
     {Feature::BodySemicolon, false, false, true, false},

@@ -18,6 +18,7 @@ std::optional<Dialect> parseDialect(std::string_view name);  // "auto", "dlv", "
   X(DisjunctionV, "disjunction 'v'")                                       \
   X(DisjunctionBar, "disjunction '|'")                                     \
   X(DisjunctionSemicolon, "disjunction ';'")                               \
+  X(DisjunctionComma, "disjunction ',' (clingo)")                          \
   X(ConditionalHead, "conditional literal in a head")                      \
   X(ConditionalBody, "conditional literal in a body")                      \
   X(BodySemicolon, "';' as conjunction in a body")                         \

@@ -28,4 +28,21 @@ std::string describeKbPredicate(const ir::PredicateSignature& signature) {
                      signature.doc);
 }
 
+std::optional<SourceRange> separatorBetween(const SourceManager& sources, SourceRange left, SourceRange right,
+                                            char separator) {
+  if (!left.valid() || !right.valid() || left.file != right.file || right.begin < left.end) return std::nullopt;
+  std::string_view gap = sources.text(SourceRange{left.file, left.end, right.begin});
+  for (std::size_t i = 0; i < gap.size(); ++i) {
+    if (gap[i] == '%') {  // a comment runs to the end of its line
+      while (i < gap.size() && gap[i] != '\n') ++i;
+      continue;
+    }
+    if (gap[i] == separator) {
+      auto at = left.end + static_cast<std::uint32_t>(i);
+      return SourceRange{left.file, at, at + 1};
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace humanav::passes

@@ -3,6 +3,7 @@
 #include "passes/Registry.h"
 
 #include "passes/checks/ArityMismatch.h"
+#include "passes/checks/CommaHead.h"
 #include "passes/checks/Contradiction.h"
 #include "passes/checks/DialectMixing.h"
 #include "passes/checks/DuplicateRule.h"
@@ -24,6 +25,7 @@ void registerAll(CheckRegistry& r) {
   // --- statement-local static checks
   r.registerCheck<DialectMixingCheck>(DiagId::DialectMixing);
   r.registerCheck<PrologOrCheck>(DiagId::PrologSyntax);
+  r.registerCheck<CommaHeadCheck>(DiagId::CommaHead);
   r.registerCheck<ScriptCallCheck>(DiagId::ScriptRefused);
   r.registerCheck<UnsafeVariableCheck>(DiagId::UnsafeVariable);
   r.registerCheck<SingletonVariableCheck>(DiagId::SingletonVariable);

@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <cstring>
+#include <set>
+#include <utility>
 
 #include "ir/Printer.h"
+#include "passes/CheckSupport.h"
 #include "passes/SolverAnalysis.h"
 
 namespace humanav::passes {
@@ -26,6 +29,77 @@ const ir::Literal* single(const std::vector<ir::Literal>& literals) {
   if (l.kind != ir::LiteralKind::Atom || l.conditional || l.sign == ir::NafSign::NotNot || !groundAtom(l.atom))
     return nullptr;
   return &l;
+}
+
+// The predicates (name/arity) of the atoms in a statement's body, and in its head when `heads`.
+void predicatesOf(const ir::Statement& s, std::set<std::pair<Symbol, std::size_t>>& out) {
+  ir::forEachAtom(s, [&](const ir::Atom& atom, bool in_head, bool) {
+    if (!in_head) out.insert({atom.predicate, atom.arity()});
+  });
+}
+
+// For a conflict that a body with ';' may explain: clingo reads `ok :- cross_straight(1) ;
+// cross_right(1).` as "and", so `ok` needs two maneuvers at one junction and `:- not ok.` leaves no
+// plan. For each rule with ';' in its body that defines a predicate the conflicting statements read
+// (directly or through other rules), a note says so and a fix-it writes Prolog's "or": one rule per
+// ';'-separated group (',' binds tighter, as in Prolog). At most kMaxNotes rules.
+void noteBodySemicolons(const ir::Program& program, const std::vector<SourceRange>& conflict, PassContext& context,
+                        Diagnostic& d) {
+  constexpr int kMaxNotes = 3;
+  if (!program.features.has(Feature::BodySemicolon)) return;
+  std::set<std::pair<Symbol, std::size_t>> needed;
+  for (const auto& s : program.statements)
+    if (std::any_of(conflict.begin(), conflict.end(), [&](const SourceRange& r) {
+          return r.file == s.range.file && r.begin == s.range.begin && r.end == s.range.end;
+        }))
+      predicatesOf(s, needed);
+  // Through the rules that define what is needed, to a fixpoint (each round adds a predicate or stops).
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (const auto& s : program.statements) {
+      if (s.kind != ir::StatementKind::Rule) continue;
+      const auto& rule = s.as<ir::Rule>();
+      bool defines = false;
+      for (const auto& h : rule.head.disjuncts)
+        if (h.kind == ir::LiteralKind::Atom && needed.count({h.atom.predicate, h.atom.arity()})) defines = true;
+      if (!defines) continue;
+      std::size_t before = needed.size();
+      predicatesOf(s, needed);
+      grew = grew || needed.size() > before;
+    }
+  }
+  int notes = 0;
+  for (const auto& s : program.statements) {
+    if (notes == kMaxNotes) break;
+    if (s.kind != ir::StatementKind::Rule || !s.features.has(Feature::BodySemicolon)) continue;
+    const auto& rule = s.as<ir::Rule>();
+    if (rule.head.kind != ir::HeadKind::Disjunction || rule.head.disjuncts.size() != 1 || rule.body.size() < 2)
+      continue;
+    const ir::Literal& head = rule.head.disjuncts.front();
+    if (head.kind != ir::LiteralKind::Atom || !needed.count({head.atom.predicate, head.atom.arity()})) continue;
+    // The ';'-separated groups of the body; a conditional literal's ';' is clingo's own separator.
+    std::vector<std::string> groups(1);
+    bool plain = true;
+    for (std::size_t i = 0; i < rule.body.size() && plain; ++i) {
+      const ir::Literal& l = rule.body[i];
+      plain = !l.conditional && l.range.valid();
+      if (!plain) break;
+      if (!groups.back().empty()) groups.back() += ", ";
+      groups.back() += context.sources.text(l.range);
+      if (i + 1 < rule.body.size() && separatorBetween(context.sources, l.range, rule.body[i + 1].range, ';'))
+        groups.emplace_back();
+    }
+    if (!plain || groups.size() < 2) continue;
+    std::string head_text(context.sources.text(head.range));
+    std::string rules;
+    for (const auto& group : groups) rules += fmt::format("{}{} :- {}.", rules.empty() ? "" : "\n", head_text, group);
+    d.note(fmt::format("';' between body literals is 'and' in clingo: '{}' holds only when all of its body holds "
+                       "at once; for 'or' (Prolog's ';'), write one rule per alternative (the fix-it)",
+                       head_text),
+           s.range);
+    d.fix(s.range, rules);
+    ++notes;
+  }
 }
 
 }  // namespace
@@ -154,6 +228,7 @@ void ContradictionCheck::runOnProgram(ir::Program& program, PassContext& context
     d.note(fmt::format("part of the smallest conflicting set: '{}'", context.sources.text(range)), range);
   d.note(n == 1 ? "remove or correct it: no maneuver sequence satisfies it"
                 : "remove or correct one of them: without any one of them a plan exists");
+  noteBodySemicolons(program, findings.conflict, context, d);
 }
 
 }  // namespace humanav::passes

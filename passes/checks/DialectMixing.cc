@@ -71,6 +71,7 @@ std::map<int, std::string> fixesFor(Feature f, SourceRange where, const ir::Stat
       fixes[kCore2] = "|";
       break;
     case Feature::DisjunctionSemicolon:
+    case Feature::DisjunctionComma:
       fixes[kDlv] = " v ";
       fixes[kCore2] = "|";
       break;

@@ -5,21 +5,11 @@
 #include <algorithm>
 
 #include "ir/Visitor.h"
+#include "passes/CheckSupport.h"
 
 namespace humanav::passes {
 
 namespace {
-// The offset of a ';' in the text between two literals, outside comments; npos when none.
-std::size_t semicolonBetween(std::string_view gap) {
-  for (std::size_t i = 0; i < gap.size(); ++i) {
-    if (gap[i] == '%') {
-      while (i < gap.size() && gap[i] != '\n') ++i;
-      continue;
-    }
-    if (gap[i] == ';') return i;
-  }
-  return std::string_view::npos;
-}
 std::vector<Symbol> variables(const ir::Literal& l) {
   std::vector<Symbol> out;
   ir::visit(l, ir::Occurrence{}, [&](const ir::Term& t) {
@@ -46,17 +36,13 @@ void PrologOrCheck::runOnStatement(const ir::Statement& s, PassContext& context)
   for (std::size_t i = 0; i + 1 < body.size(); ++i) {
     const ir::Literal& l = body[i];
     const ir::Literal& next = body[i + 1];
-    if (l.conditional || !l.range.valid() || !next.range.valid() || l.range.file != next.range.file ||
-        next.range.begin < l.range.end)
-      continue;
+    if (l.conditional) continue;
     // clingo code writes ';' for 'and' too; it reads as Prolog's 'or' when both sides are
     // alternatives: plain atoms over the same variables (`cross_left(T) ; cross_right(T)`).
     if (!alternatives(l, next)) continue;
-    SourceRange gap{l.range.file, l.range.end, next.range.begin};
-    std::size_t at = semicolonBetween(context.sources.text(gap));
-    if (at == std::string_view::npos) continue;
-    SourceRange where{gap.file, gap.begin + static_cast<std::uint32_t>(at),
-                      gap.begin + static_cast<std::uint32_t>(at) + 1};
+    std::optional<SourceRange> semicolon = separatorBetween(context.sources, l.range, next.range, ';');
+    if (!semicolon) continue;
+    const SourceRange& where = *semicolon;
     context.diagnostics
         .report(DiagId::PrologSyntax, where,
                 "';' between body literals is Prolog's 'or', but clingo reads it as 'and' (and DLV not at all): "

@@ -38,6 +38,8 @@ const Case kCases[] = {
     {"a v b :- c.", Dialect::Dlv, "rule a | b :- c.\n", {Feature::DisjunctionV}},
     {"a | b :- c.", Dialect::Dlv2, "rule a | b :- c.\n", {Feature::DisjunctionBar}},
     {"a ; b :- c.", Dialect::Clingo, "rule a | b :- c.\n", {Feature::DisjunctionSemicolon}},
+    {"a, b :- c.", Dialect::Clingo, "rule a | b :- c.\n", {Feature::DisjunctionComma}},
+    {"a : c, b :- d.", Dialect::Clingo, "rule a:c, b :- d.\n", {Feature::ConditionalHead}},
     {"p(v). v :- a.", Dialect::Clingo, "rule p(v).\nrule v :- a.\n", {}},
     // weak constraints, both forms
     {":~ p(X). [1@2, X]", Dialect::Clingo, "weak-constraint :~ p(X). [1@2,X]\n", {Feature::WeakAt, Feature::WeakTerms}},
