@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <ostream>
@@ -18,11 +19,17 @@
 
 #include "cli/CheckRun.h"
 #include "cli/JsonRpc.h"
+#include "cli/LspEmit.h"
+#include "cli/LspHandbook.h"
+#include "cli/LspText.h"
+#include "cli/QuietSession.h"
 #include "cli/Session.h"
 #include "cli/Supervisor.h"
 #include "ir/Ir.h"
 #include "ir/JsonDepth.h"
+#include "ir/Printer.h"
 #include "kb/KnowledgeBase.h"
+#include "kb/Scenario.h"
 #include "kb/Schema.h"
 #include "passes/Repair.h"
 
@@ -30,87 +37,19 @@ namespace humanav::cli {
 
 namespace {
 
-// A session of the server's own for the CLI's checks and repairs: what they would write to the
-// terminal goes into strings the server drops.
-struct QuietSession {
-  explicit QuietSession(Dialect dialect) : session(context, inputFor(dialect)) { session.useTextOutput(out); }
-  static InputOptions inputFor(Dialect dialect) {
-    InputOptions input;
-    input.parse.dialect = dialect;
-    return input;
-  }
-  std::istringstream in;
-  std::ostringstream out, err;
-  CommandContext context{in, out, err};
-  Session session;
-};
+using lsp::Json;
+using lsp::LineIndex;
+using lsp::member;
+using lsp::oneLine;
+using lsp::ParamsError;
+using lsp::pathToUri;
+using lsp::stringMember;
+using lsp::uriToPath;
 
-using Json = nlohmann::json;
-
-// A request whose params are not what the method needs: answered with InvalidParams.
-struct ParamsError : std::runtime_error {
+// A request that is well-formed but cannot be answered (formatting that would lose text):
+// answered with RequestFailed and the reason.
+struct RequestFailed : std::runtime_error {
   using std::runtime_error::runtime_error;
-};
-
-const Json& member(const Json& object, const char* name) {
-  if (!object.is_object() || !object.contains(name)) throw ParamsError(std::string("missing '") + name + "'");
-  return object[name];
-}
-std::string stringMember(const Json& object, const char* name) {
-  const Json& value = member(object, name);
-  if (!value.is_string()) throw ParamsError(std::string("'") + name + "' is not a string");
-  return value.get<std::string>();
-}
-std::int64_t intMember(const Json& object, const char* name) {
-  const Json& value = member(object, name);
-  if (!value.is_number_integer()) throw ParamsError(std::string("'") + name + "' is not an integer");
-  return value.get<std::int64_t>();
-}
-
-// Line starts of a text, and conversions between byte offsets and LSP positions (UTF-16 units).
-class LineIndex {
- public:
-  explicit LineIndex(const std::string& text) : text_(text) {
-    starts_.push_back(0);
-    for (std::size_t i = 0; i < text.size(); ++i)
-      if (text[i] == '\n') starts_.push_back(i + 1);
-  }
-  Json position(std::size_t offset) const {
-    offset = std::min(offset, text_.size());
-    std::size_t line =
-        static_cast<std::size_t>(std::upper_bound(starts_.begin(), starts_.end(), offset) - starts_.begin()) - 1;
-    std::size_t units = 0;
-    for (std::size_t i = starts_[line]; i < offset;) {
-      auto byte = static_cast<unsigned char>(text_[i]);
-      std::size_t length = byte < 0x80 ? 1 : byte >> 5 == 6 ? 2 : byte >> 4 == 14 ? 3 : byte >> 3 == 30 ? 4 : 1;
-      units += length == 4 ? 2 : 1;
-      i += length;
-    }
-    return {{"line", line}, {"character", units}};
-  }
-  Json range(std::size_t begin, std::size_t end) const { return {{"start", position(begin)}, {"end", position(end)}}; }
-  // The byte offset of an LSP position (clamped to its line).
-  std::size_t offset(const Json& position) const {
-    std::int64_t line = intMember(position, "line"), character = intMember(position, "character");
-    if (line < 0 || character < 0) throw ParamsError("a negative position");
-    if (static_cast<std::size_t>(line) >= starts_.size()) return text_.size();
-    std::size_t at = starts_[static_cast<std::size_t>(line)];
-    std::size_t end = static_cast<std::size_t>(line) + 1 < starts_.size()
-                          ? starts_[static_cast<std::size_t>(line) + 1] - 1
-                          : text_.size();
-    std::int64_t units = 0;
-    while (at < end && units < character) {
-      auto byte = static_cast<unsigned char>(text_[at]);
-      std::size_t length = byte < 0x80 ? 1 : byte >> 5 == 6 ? 2 : byte >> 4 == 14 ? 3 : byte >> 3 == 30 ? 4 : 1;
-      units += length == 4 ? 2 : 1;
-      at += length;
-    }
-    return std::min(at, end);
-  }
-
- private:
-  const std::string& text_;
-  std::vector<std::size_t> starts_;
 };
 
 struct AtomUse {
@@ -180,43 +119,9 @@ struct Document {
   Dialect dialect = Dialect::Auto;                       // what the document was read as
   std::string kb;                                        // the knowledge base its checks used ("" none)
   std::optional<std::pair<std::int64_t, Json>> fix_all;  // the "fix all" action of a version, once computed
+  // The "emit as" programs of a version (clingo, DLV), once computed.
+  std::map<Dialect, std::pair<std::int64_t, lsp::EmittedDocument>> emitted;
 };
-
-std::string uriToPath(const std::string& uri) {
-  std::string path = uri.starts_with("file://") ? uri.substr(7) : uri;
-  std::string decoded;
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    auto hex = [](char c) {
-      return c >= '0' && c <= '9'   ? c - '0'
-             : c >= 'a' && c <= 'f' ? c - 'a' + 10
-             : c >= 'A' && c <= 'F' ? c - 'A' + 10
-                                    : -1;
-    };
-    if (path[i] == '%' && i + 2 < path.size() && hex(path[i + 1]) >= 0 && hex(path[i + 2]) >= 0) {
-      decoded += static_cast<char>(hex(path[i + 1]) * 16 + hex(path[i + 2]));
-      i += 2;
-    } else {
-      decoded += path[i];
-    }
-  }
-  return decoded;
-}
-
-std::string pathToUri(const std::string& path) {
-  std::string uri = "file://";
-  for (char c : path) {
-    auto byte = static_cast<unsigned char>(c);
-    if (std::isalnum(byte) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') {
-      uri += c;
-    } else {
-      static constexpr char kHex[] = "0123456789ABCDEF";
-      uri += '%';
-      uri += kHex[byte >> 4];
-      uri += kHex[byte & 15];
-    }
-  }
-  return uri;
-}
 
 int lspSeverity(Severity severity) {
   switch (severity) {
@@ -225,25 +130,6 @@ int lspSeverity(Severity severity) {
     case Severity::Warning: return 2;
     default: return 3;
   }
-}
-
-std::string oneLine(std::string_view text, std::size_t limit) {
-  std::string line;
-  bool space = false;
-  for (char c : text) {
-    if (c == '\n' || c == '\r' || c == '\t' || c == ' ') {
-      space = !line.empty();
-      continue;
-    }
-    if (space) line += ' ';
-    space = false;
-    line += c;
-    if (line.size() >= limit) {
-      line += "...";
-      break;
-    }
-  }
-  return line;
 }
 
 class Server {
@@ -329,6 +215,9 @@ class Server {
       } else {
         handleNotification(method, params);
       }
+    } catch (const RequestFailed& e) {
+      log_ << "humanav lsp: '" << method << "': " << e.what() << "\n";
+      if (request) respondError(id, kRequestFailed, e.what());
     } catch (const ParamsError& e) {
       if (request)
         respondError(id, kInvalidParams, std::string("invalid params of '") + method + "': " + e.what());
@@ -359,6 +248,8 @@ class Server {
     if (method == "textDocument/documentSymbol") return documentSymbols(params);
     if (method == "textDocument/codeAction") return codeActions(params);
     if (method == "textDocument/completion") return completion(params);
+    if (method == "textDocument/references") return references(params);
+    if (method == "textDocument/formatting") return formatting(params);
     return std::nullopt;
   }
 
@@ -400,7 +291,11 @@ class Server {
       if (params.contains("settings") && params["settings"].is_object()) {
         const Json& settings = params["settings"];
         configure(settings.contains("humanav") ? settings["humanav"] : settings);
-        for (auto& [uri, doc] : documents_) doc.dirty = true;
+        handbooks_.clear();  // a knowledge-base file is read again
+        for (auto& [uri, doc] : documents_) {
+          doc.dirty = true;
+          doc.emitted.clear();
+        }
       }
     }
     // Every other notification ($/cancelRequest, initialized, $/setTrace, ...) needs nothing.
@@ -410,14 +305,18 @@ class Server {
     if (initialized_) throw ParamsError("'initialize' was sent twice");
     // Options that cannot be used are an error of this request; the client may initialize again.
     if (params.is_object() && params.contains("initializationOptions")) configure(params["initializationOptions"]);
+    readClientCapabilities(params);
     initialized_ = true;
     Json capabilities = {
         {"textDocumentSync", {{"openClose", true}, {"change", 1}}},
         {"hoverProvider", true},
         {"definitionProvider", true},
+        {"referencesProvider", true},
         {"documentSymbolProvider", true},
-        {"codeActionProvider", {{"codeActionKinds", Json::array({"quickfix", "source.fixAll"})}}},
-        {"completionProvider", {{"triggerCharacters", Json::array({"#"})}}},
+        {"documentFormattingProvider", true},
+        {"codeActionProvider",
+         {{"codeActionKinds", Json::array({"quickfix", "source.fixAll", kEmitClingoKind, kEmitDlvKind})}}},
+        {"completionProvider", {{"triggerCharacters", Json::array({"#", "(", ","})}}},
         // Whether memoryLimit is applied in this build (not under AddressSanitizer).
         {"experimental", {{"humanavMemoryLimit", memoryLimitAvailable()}}},
     };
@@ -438,6 +337,7 @@ class Server {
       if (horizon < 0 || horizon > 10000) throw ParamsError("horizon must be a number of junctions from 1 to 10000");
       horizon_ = static_cast<int>(horizon);
     }
+    if (settings.contains("scenario")) readScenarios(settings["scenario"]);
     if (settings.contains("solverChecks") && settings["solverChecks"].is_boolean())
       solver_checks_ = settings["solverChecks"].get<bool>();
     if (settings.contains("timeLimit") && settings["timeLimit"].is_number_integer()) {
@@ -658,6 +558,7 @@ class Server {
     CheckFlags flags;
     flags.kb = kb;
     flags.horizon = horizon_;
+    flags.scenarios = scenarios_;
     CheckRun run = runChecksOnBuffers(session, flags, {file}, /*keep_program=*/true, with_solver);
     session.finish();
     doc.dialect = run.program.dialect;
@@ -820,6 +721,13 @@ class Server {
         for (std::size_t i = 0; i < signature->arguments.size(); ++i)
           text += "\n- argument " + std::to_string(i + 1) + ": " + std::string(ir::sortName(signature->arguments[i])) +
                   " (" + std::string(ir::sortDescription(signature->arguments[i])) + ")";
+        if (const lsp::HandbookIndex* handbook = handbookFor(doc)) {
+          std::string rules = handbookRules(*handbook, atom->name, atom->arity);
+          if (!rules.empty())
+            text += "\n\n" + rules;
+          else if (signature->role == ir::PredicateRole::Input)
+            text += "\n\nno rule of " + handbook->displayName() + " defines it: the scenario (perception) reports it";
+        }
         parts.push_back(text);
       } else {
         std::string text = "`" + atom->name + "/" + std::to_string(atom->arity) + "`";
@@ -861,6 +769,7 @@ class Server {
     for (const auto& use : doc.atoms)
       if (use.in_head && use.name == atom->name && use.arity == atom->arity)
         locations.push_back({{"uri", doc.uri}, {"range", index.range(use.begin, use.end)}});
+    for (auto& location : handbookLocations(doc, atom->name, atom->arity, true)) locations.push_back(location);
     return locations.empty() ? Json(nullptr) : locations;
   }
 
@@ -886,6 +795,7 @@ class Server {
     std::size_t begin = index.offset(member(range, "start")), end = index.offset(member(range, "end"));
     Json actions = Json::array();
     for (const auto& d : doc.diagnostics) {
+      if (!wanted(params, "quickfix")) break;
       if (d.fixes.empty() || d.end < begin || d.begin > end) continue;
       Json edits = Json::array();
       std::string title;
@@ -904,9 +814,15 @@ class Server {
                          {"isPreferred", true},
                          {"edit", {{"changes", {{doc.uri, edits}}}}}});
     }
-    if (!actions.empty() || hasFixes(doc)) {
+    if ((!actions.empty() || hasFixes(doc)) && wanted(params, "source.fixAll")) {
       Json all = fixAll(doc);
       if (!all.is_null()) actions.push_back(all);
+    }
+    if (doc.text.size() <= options_.max_document_bytes) {
+      if (wanted(params, kEmitClingoKind))
+        if (auto action = emitAction(doc, Dialect::Clingo)) actions.push_back(*action);
+      if (wanted(params, kEmitDlvKind))
+        if (auto action = emitAction(doc, Dialect::Dlv)) actions.push_back(*action);
     }
     return actions;
   }
@@ -955,6 +871,13 @@ class Server {
   // Knowledge-base predicates as snippets with their sorts, and the directives of the dialect.
   Json completion(const Json& params) {
     Document& doc = document(params);
+    LineIndex index(doc.text);
+    std::size_t offset = params.contains("position") ? index.offset(params["position"]) : doc.text.size();
+    if (auto values = argumentCompletion(doc, offset)) return {{"isIncomplete", false}, {"items", *values}};
+    // Typing '(' or ',' outside such an argument asks for nothing.
+    if (params.contains("context") && params["context"].is_object() && params["context"].contains("triggerCharacter") &&
+        params["context"]["triggerCharacter"] != "#")
+      return {{"isIncomplete", false}, {"items", Json::array()}};
     Json items = Json::array();
     for (const auto& signature : kb::Schema::builtin().signatures()) {
       if (signature.role == ir::PredicateRole::Internal) continue;
@@ -988,6 +911,287 @@ class Server {
     return {{"isIncomplete", false}, {"items", items}};
   }
 
+  // ------------------------------------------------------------------ client, scenario, handbook
+
+  void readClientCapabilities(const Json& params) {
+    if (!params.is_object() || !params.contains("capabilities") || !params["capabilities"].is_object()) return;
+    const Json& caps = params["capabilities"];
+    auto at = [](const Json& object, std::initializer_list<const char*> path) -> const Json* {
+      const Json* j = &object;
+      for (const char* key : path) {
+        if (!j->is_object() || !j->contains(key)) return nullptr;
+        j = &(*j)[key];
+      }
+      return j;
+    };
+    const Json* changes = at(caps, {"workspace", "workspaceEdit", "documentChanges"});
+    const Json* operations = at(caps, {"workspace", "workspaceEdit", "resourceOperations"});
+    bool creates = operations && operations->is_array() &&
+                   std::any_of(operations->begin(), operations->end(), [](const Json& o) { return o == "create"; });
+    client_creates_files_ = changes && changes->is_boolean() && changes->get<bool>() && creates;
+    const Json* disabled = at(caps, {"textDocument", "codeAction", "disabledSupport"});
+    client_shows_disabled_ = disabled && disabled->is_boolean() && disabled->get<bool>();
+  }
+
+  // `scenario`: a file or a list of files (as `check --scenario`): the checks read them, and
+  // completion offers their landmark names.
+  void readScenarios(const Json& value) {
+    std::vector<std::string> paths;
+    if (value.is_string()) {
+      paths.push_back(value.get<std::string>());
+    } else if (value.is_array()) {
+      for (const auto& item : value) {
+        if (!item.is_string()) throw ParamsError("'scenario' is a file or a list of files");
+        paths.push_back(item.get<std::string>());
+      }
+    } else if (!value.is_null()) {
+      throw ParamsError("'scenario' is a file or a list of files");
+    }
+    if (paths.size() > 64) throw ParamsError("'scenario' names more than 64 files");
+    std::vector<std::string> landmarks;
+    for (const auto& path : paths) {
+      SourceManager sources;
+      DiagnosticEngine diagnostics(sources);
+      std::optional<kb::Scenario> scenario = kb::loadScenarioFile(path, sources, diagnostics);
+      if (!scenario) throw ParamsError("cannot read the scenario '" + path + "'");
+      for (const kb::ScenarioFact& fact : scenario->facts) {
+        const ir::Atom& atom = fact.atom();
+        if (atom.predicate.str() != "landmark" || atom.arity() != 2) continue;
+        std::string name = ir::dumpTerm(atom.args[1]);
+        if (std::find(landmarks.begin(), landmarks.end(), name) == landmarks.end()) landmarks.push_back(name);
+      }
+    }
+    scenarios_ = std::move(paths);
+    landmarks_ = std::move(landmarks);
+  }
+
+  // The index of the knowledge base the document was checked against (nullptr: none, or unreadable).
+  const lsp::HandbookIndex* handbookFor(const Document& doc) {
+    if (doc.kb.empty()) return nullptr;
+    auto it = handbooks_.find(doc.kb);
+    if (it == handbooks_.end())
+      it = handbooks_.emplace(doc.kb, lsp::HandbookIndex::build(doc.kb, options_.handbook_path)).first;
+    return it->second.get();
+  }
+
+  // The rules of the handbook that define a predicate, for hover.
+  std::string handbookRules(const lsp::HandbookIndex& handbook, const std::string& name, std::size_t arity) {
+    constexpr std::size_t kShown = 6;
+    std::vector<std::size_t> rules;
+    for (const auto& use : handbook.uses())
+      if (use.in_head && use.name == name && use.arity == arity &&
+          std::find(rules.begin(), rules.end(), use.rule) == rules.end())
+        rules.push_back(use.rule);
+    if (rules.empty()) return "";
+    LineIndex index(handbook.text());
+    std::string lines;
+    std::string text = "```asp\n";
+    for (std::size_t i = 0; i < rules.size(); ++i) {
+      const auto& rule = handbook.rules()[rules[i]];
+      lines += (i ? ", " : "") + std::to_string(index.line(rule.begin));
+      if (i < kShown)
+        text += oneLine(std::string_view(handbook.text()).substr(rule.begin, rule.end - rule.begin), 300) + "\n";
+    }
+    text += "```";
+    std::string head = std::to_string(rules.size()) + " rule" + (rules.size() == 1 ? "" : "s") + " of " +
+                       handbook.displayName() + " define" + (rules.size() == 1 ? "s" : "") + " it (line" +
+                       (rules.size() == 1 ? " " : "s ") + lines + ")";
+    if (rules.size() > kShown) head += "; the first " + std::to_string(kShown) + ":";
+    return head + "\n" + text;
+  }
+
+  // Locations in the handbook of `name/arity`: its heads (definitions) or every use.
+  Json handbookLocations(const Document& doc, const std::string& name, std::size_t arity, bool heads_only,
+                         bool with_heads = true) {
+    Json locations = Json::array();
+    const lsp::HandbookIndex* handbook = handbookFor(doc);
+    if (!handbook || handbook->uri().empty() || !handbook->mentions(name, arity)) return locations;
+    LineIndex index(handbook->text());
+    for (const auto& use : handbook->uses()) {
+      if (use.name != name || use.arity != arity || (heads_only && !use.in_head) || (!with_heads && use.in_head))
+        continue;
+      locations.push_back({{"uri", handbook->uri()}, {"range", index.range(use.begin, use.end)}});
+    }
+    return locations;
+  }
+
+  // ------------------------------------------------------------------ references, formatting
+
+  Json references(const Json& params) {
+    Document& doc = document(params);
+    LineIndex index(doc.text);
+    const AtomUse* atom = atomAt(doc, index.offset(member(params, "position")));
+    if (!atom) return Json(nullptr);
+    bool declarations = true;
+    if (params.contains("context") && params["context"].is_object() &&
+        params["context"].contains("includeDeclaration") && params["context"]["includeDeclaration"].is_boolean())
+      declarations = params["context"]["includeDeclaration"].get<bool>();
+    const std::string name = atom->name;
+    const std::size_t arity = atom->arity;
+    Json locations = Json::array();
+    for (const auto& use : doc.atoms)
+      if (use.name == name && use.arity == arity && (declarations || !use.in_head))
+        locations.push_back({{"uri", doc.uri}, {"range", index.range(use.begin, use.end)}});
+    for (auto& location : handbookLocations(doc, name, arity, false, declarations)) locations.push_back(location);
+    return locations;
+  }
+
+  // The emitter in the document's own dialect; refused (RequestFailed, and logged) rather than
+  // losing text: a reply's prose, what does not parse, a comment the emitter would drop.
+  Json formatting(const Json& params) {
+    Document& doc = document(params);
+    if (doc.text.size() > options_.max_document_bytes)
+      throw RequestFailed("the document is " + std::to_string(doc.text.size()) + " bytes; formatting stops at " +
+                          std::to_string(options_.max_document_bytes) + " bytes");
+    lsp::EmittedDocument formatted = lsp::formatDocument(doc.name, doc.text, dialect_);
+    if (!formatted.ok) throw RequestFailed("formatting refused: " + formatted.problem);
+    if (formatted.text == doc.text) return Json::array();
+    LineIndex index(doc.text);
+    return Json::array({{{"range", index.range(0, doc.text.size())}, {"newText", formatted.text}}});
+  }
+
+  // ------------------------------------------------------------------ emit as clingo / DLV
+
+  static constexpr const char* kEmitClingoKind = "source.emit.clingo";
+  static constexpr const char* kEmitDlvKind = "source.emit.dlv";
+
+  const lsp::EmittedDocument& emittedAs(Document& doc, Dialect target) {
+    auto it = doc.emitted.find(target);
+    if (it == doc.emitted.end() || it->second.first != doc.version)
+      it = doc.emitted
+               .insert_or_assign(target,
+                                 std::make_pair(doc.version, lsp::emitDocument(doc.name, doc.text, dialect_, target)))
+               .first;
+    return it->second.second;
+  }
+
+  // A file next to the document that neither exists nor is open: x.lp -> x.clingo.lp, x.dlv.dl
+  // (x.clingo-2.lp, ... when taken). "" when the document is no file.
+  std::string newFileFor(const Document& doc, Dialect target) {
+    if (!doc.uri.starts_with("file://")) return "";
+    std::filesystem::path path(doc.name);
+    std::string stem = (path.parent_path() / path.stem()).string();
+    std::string middle = target == Dialect::Dlv ? ".dlv" : ".clingo";
+    std::string extension = target == Dialect::Dlv ? ".dl" : ".lp";
+    for (int n = 1; n <= 100; ++n) {
+      std::string candidate = stem + middle + (n == 1 ? "" : "-" + std::to_string(n)) + extension;
+      std::error_code error;
+      if (!std::filesystem::exists(candidate, error) && !error && !documents_.count(pathToUri(candidate)))
+        return candidate;
+    }
+    return "";
+  }
+
+  // "emit as clingo / DLV": the program `humanav emit --to D` prints, as a new document when the
+  // client can create files (CreateFile + TextDocumentEdit), else replacing this document's text.
+  std::optional<Json> emitAction(Document& doc, Dialect target) {
+    const char* kind = target == Dialect::Dlv ? kEmitDlvKind : kEmitClingoKind;
+    std::string title = target == Dialect::Dlv ? "emit as DLV" : "emit as clingo";
+    const lsp::EmittedDocument& emitted = emittedAs(doc, target);
+    if (!emitted.ok) {
+      if (!client_shows_disabled_) return std::nullopt;
+      return Json{{"title", title}, {"kind", kind}, {"disabled", {{"reason", emitted.problem}}}};
+    }
+    std::string note;
+    if (!emitted.dlv_options.empty()) {
+      note = " (run DLV with";
+      for (const auto& option : emitted.dlv_options) note += " " + option;
+      note += ")";
+    }
+    std::string file = client_creates_files_ ? newFileFor(doc, target) : "";
+    if (!file.empty()) {
+      std::string uri = pathToUri(file);
+      Json edit = {{"range", {{"start", {{"line", 0}, {"character", 0}}}, {"end", {{"line", 0}, {"character", 0}}}}},
+                   {"newText", emitted.text}};
+      Json changes = Json::array(
+          {{{"kind", "create"}, {"uri", uri}, {"options", {{"overwrite", false}, {"ignoreIfExists", false}}}},
+           {{"textDocument", {{"uri", uri}, {"version", nullptr}}}, {"edits", Json::array({edit})}}});
+      return Json{{"title", title + ": a new document " + std::filesystem::path(file).filename().string() + note},
+                  {"kind", kind},
+                  {"edit", {{"documentChanges", changes}}}};
+    }
+    LineIndex index(doc.text);
+    return Json{
+        {"title", title + " (replaces this document's text)" + note},
+        {"kind", kind},
+        {"edit",
+         {{"changes",
+           {{doc.uri, Json::array({{{"range", index.range(0, doc.text.size())}, {"newText", emitted.text}}})}}}}}};
+  }
+
+  // Whether a code action of `kind` was asked for (context.only; none: every kind).
+  static bool wanted(const Json& params, const std::string& kind) {
+    if (!params.contains("context") || !params["context"].is_object() || !params["context"].contains("only") ||
+        !params["context"]["only"].is_array())
+      return true;
+    for (const auto& only : params["context"]["only"]) {
+      if (!only.is_string()) continue;
+      const std::string prefix = only.get<std::string>();
+      if (kind == prefix || (kind.starts_with(prefix) && kind[prefix.size()] == '.')) return true;
+    }
+    return false;
+  }
+
+  // ------------------------------------------------------------------ completion of arguments
+
+  // The atom whose argument list holds `offset`: its name and the 0-based argument.
+  static std::optional<std::pair<std::string, std::size_t>> enclosingArgument(const std::string& text,
+                                                                              std::size_t offset) {
+    constexpr std::size_t kLookBack = 2000;
+    int depth = 0;
+    std::size_t argument = 0;
+    offset = std::min(offset, text.size());
+    for (std::size_t i = offset; i-- > 0 && offset - i < kLookBack;) {
+      char c = text[i];
+      if (c == ')') {
+        ++depth;
+      } else if (c == '(') {
+        if (depth > 0) {
+          --depth;
+          continue;
+        }
+        std::size_t end = i;
+        while (i > 0 && (std::isalnum(static_cast<unsigned char>(text[i - 1])) || text[i - 1] == '_')) --i;
+        if (i == end || !std::islower(static_cast<unsigned char>(text[i]))) return std::nullopt;
+        return std::make_pair(text.substr(i, end - i), argument);
+      } else if (c == ',' && depth == 0) {
+        ++argument;
+      } else if (c == '.' && (i + 1 >= text.size() || text[i + 1] != '.') && (i == 0 || text[i - 1] != '.')) {
+        return std::nullopt;  // the end of the statement before
+      } else if (c == '"' || c == '%') {
+        return std::nullopt;  // a string or a comment: not worth the guess
+      }
+    }
+    return std::nullopt;
+  }
+
+  // Inside a KB atom's argument: the values of its sort (landmark names from the scenario, the
+  // constants of an enumerated sort). nullopt: not inside one.
+  std::optional<Json> argumentCompletion(const Document& doc, std::size_t offset) {
+    auto argument = enclosingArgument(doc.text, offset);
+    if (!argument) return std::nullopt;
+    std::optional<ir::Sort> sort;
+    for (const ir::PredicateSignature* signature : kb::Schema::builtin().lookupName(argument->first))
+      if (argument->second < signature->arguments.size()) {
+        sort = signature->arguments[argument->second];
+        break;
+      }
+    if (!sort) return std::nullopt;
+    Json items = Json::array();
+    if (*sort == ir::Sort::Landmark) {
+      for (const auto& landmark : landmarks_)
+        items.push_back({{"label", landmark}, {"kind", 21}, {"detail", "landmark of the scenario"}});
+    } else {
+      for (std::string_view constant : ir::sortConstants(*sort))
+        items.push_back(
+            {{"label", std::string(constant)},
+             {"kind", 21},
+             {"detail", std::string(ir::sortName(*sort)) + ": " + std::string(ir::sortDescription(*sort))}});
+    }
+    if (items.empty()) return std::nullopt;
+    return items;
+  }
+
   MessageReader reader_;
   int reader_fd_;
   MessageWriter writer_;
@@ -1003,6 +1207,11 @@ class Server {
   rlim_t memory_limit_mib_ = 2048;
   std::optional<SolverRun> solver_run_;
   std::map<std::string, Document> documents_;
+  std::vector<std::string> scenarios_;                                    // initializationOptions.scenario
+  std::vector<std::string> landmarks_;                                    // the landmark names they report
+  std::map<std::string, std::unique_ptr<lsp::HandbookIndex>> handbooks_;  // by knowledge base
+  bool client_creates_files_ = false;   // workspaceEdit.documentChanges with resourceOperations "create"
+  bool client_shows_disabled_ = false;  // codeAction.disabledSupport
 };
 
 }  // namespace

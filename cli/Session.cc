@@ -209,6 +209,14 @@ std::optional<ParsedFile> Session::parse(FileId file, std::optional<Dialect> dia
   ir::Program program = frontend::parseProgram(parsed->code, *sources_, *diagnostics_, parse_options, &parsed->summary);
   if (into.statements.empty() && into.dialect == Dialect::Auto) into.dialect = program.dialect;
   into.features.merge(program.features);
+  // The comments after an earlier file's last statement stay before this file's first one; this
+  // file's own last comments end the program (emit writes them; they were dropped before).
+  if (!into.end_comments.empty() && !program.statements.empty()) {
+    auto& first = program.statements.front().comments;
+    first.insert(first.begin(), into.end_comments.begin(), into.end_comments.end());
+    into.end_comments.clear();
+  }
+  into.end_comments.insert(into.end_comments.end(), program.end_comments.begin(), program.end_comments.end());
   for (auto& statement : program.statements) into.statements.push_back(std::move(statement));
   return parsed;
 }

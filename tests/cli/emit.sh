@@ -33,6 +33,15 @@ printf 'p(1). q(2).\n#show p/1.\n' > "$WORK/show.lp"
 expect_exit 0 "$HUMANAV" emit --to dlv "$WORK/show.lp"
 expect_contains "$WORK/err" "-filter=p"
 
+# The comments after the last statement are kept; with two files, the first file's stay before
+# the second file's statements.
+printf 'a.\n%% after a\n' > "$WORK/c1.lp"
+printf 'b.\n%% the end\n' > "$WORK/c2.lp"
+expect_exit 0 "$HUMANAV" emit --to clingo "$WORK/c1.lp"
+expect_contains "$WORK/out" "% after a"
+expect_exit 0 "$HUMANAV" emit --to clingo "$WORK/c1.lp" "$WORK/c2.lp"
+[ "$(cat "$WORK/out")" = "$(printf 'a.\n%% after a\nb.\n%% the end')" ] || { fail "end comments of two files"; cat "$WORK/out"; }
+
 # Errors: nothing is written.
 printf 'a :- b\n' > "$WORK/bad.lp"
 expect_exit 1 "$HUMANAV" emit --to clingo "$WORK/bad.lp"

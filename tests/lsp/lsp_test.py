@@ -159,6 +159,257 @@ def completion_and_fix_all():
     check(s.close() == 0, "exit 0")
 
 
+CREATES = {"workspace": {"workspaceEdit": {"documentChanges": True, "resourceOperations": ["create", "rename"]}},
+           "textDocument": {"codeAction": {"disabledSupport": True}}}
+
+
+def initialize_with(s, capabilities, options=None):
+    reply = s.request("initialize", {"processId": os.getpid(), "rootUri": None, "capabilities": capabilities,
+                                     "initializationOptions": options or {}})
+    s.notify("initialized", {})
+    return reply
+
+
+def emitted(path, target):
+    run = subprocess.run([HUMANAV, "emit", "--to", target, path], capture_output=True, text=True)
+    return run.stdout
+
+
+def whole(text):
+    lines = text.split("\n")
+    return {"start": {"line": 0, "character": 0}, "end": {"line": len(lines) - 1, "character": len(lines[-1])}}
+
+
+@case
+def emit_as_clingo_and_dlv():
+    import tempfile
+    work = tempfile.mkdtemp()
+    path = os.path.join(work, "rules.lp")
+    text = "% the car turns left at 1\n:- not cross_left(1).\n#show cross_left/1. % what is shown\n"
+    open(path, "w").write(text)
+    open(os.path.join(work, "rules.clingo.lp"), "w").write("% a file of the user's\n")  # taken: -2
+    uri = "file://" + path
+    s = Server(HUMANAV)
+    caps = initialize_with(s, CREATES)["result"]["capabilities"]
+    check("source.emit.clingo" in caps["codeActionProvider"]["codeActionKinds"], caps)
+    s.notify("textDocument/didOpen", {"textDocument": {"uri": uri, "version": 1, "text": text}})
+    s.diagnostics(uri, 1)
+    actions = s.request("textDocument/codeAction", {**doc(uri), "range": whole(""), "context": {"diagnostics": []}})["result"]
+    by_kind = {a["kind"]: a for a in actions}
+    check(set(by_kind) == {"source.emit.clingo", "source.emit.dlv"}, actions)
+    for kind, target, name in (("source.emit.clingo", "clingo", "rules.clingo-2.lp"), ("source.emit.dlv", "dlv", "rules.dlv.dl")):
+        action = by_kind[kind]
+        create, edit = action["edit"]["documentChanges"]
+        new_uri = "file://" + os.path.join(work, name)
+        check(create == {"kind": "create", "uri": new_uri, "options": {"overwrite": False, "ignoreIfExists": False}}, create)
+        check(edit["textDocument"] == {"uri": new_uri, "version": None}, edit)
+        # The same text as `humanav emit --to D` prints, comments kept.
+        want = emitted(path, target)
+        check(want and edit["edits"][0]["newText"] == want, (edit, want))
+        check("% the car turns left at 1" in want, want)
+    check("-filter=cross_left" in by_kind["source.emit.dlv"]["title"], by_kind["source.emit.dlv"]["title"])
+    # context.only: what was asked for alone.
+    only = s.request("textDocument/codeAction", {**doc(uri), "range": whole(""),
+                                                 "context": {"diagnostics": [], "only": ["source.emit.dlv"]}})["result"]
+    check([a["kind"] for a in only] == ["source.emit.dlv"], only)
+    only = s.request("textDocument/codeAction", {**doc(uri), "range": whole(""), "context": {"diagnostics": [], "only": ["quickfix"]}})["result"]
+    check(only == [], only)
+    # A document with an error: the actions are there, disabled with the reason.
+    s.notify("textDocument/didChange", {"textDocument": {"uri": uri, "version": 2}, "contentChanges": [{"text": ":- not cross_left(1)\n"}]})
+    s.diagnostics(uri, 2)
+    actions = s.request("textDocument/codeAction", {**doc(uri), "range": whole(""), "context": {"diagnostics": [], "only": ["source"]}})["result"]
+    disabled = [a for a in actions if a["kind"].startswith("source.emit")]
+    check(len(disabled) == 2 and all("disabled" in a and "edit" not in a for a in disabled), actions)
+    check("1:" in disabled[0]["disabled"]["reason"], disabled)
+    s.request("shutdown")
+    s.notify("exit")
+    check(s.close() == 0, "exit 0")
+    # A client that cannot create files: the emitted program replaces the document's text; a client
+    # without disabledSupport gets no action for a document with an error.
+    s = Server(HUMANAV)
+    s.initialize()
+    s.notify("textDocument/didOpen", {"textDocument": {"uri": uri, "version": 1, "text": text}})
+    s.diagnostics(uri, 1)
+    actions = s.request("textDocument/codeAction", {**doc(uri), "range": whole(""), "context": {"diagnostics": []}})["result"]
+    clingo = [a for a in actions if a["kind"] == "source.emit.clingo"][0]
+    check("replaces this document's text" in clingo["title"], clingo)
+    check(clingo["edit"]["changes"][uri] == [{"range": whole(text), "newText": emitted(path, "clingo")}], clingo)
+    s.notify("textDocument/didChange", {"textDocument": {"uri": uri, "version": 2}, "contentChanges": [{"text": ":- not cross_left(1)\n"}]})
+    s.diagnostics(uri, 2)
+    actions = s.request("textDocument/codeAction", {**doc(uri), "range": whole(""), "context": {"diagnostics": []}})["result"]
+    check(not [a for a in actions if a["kind"].startswith("source.emit")], actions)
+    # An LLM reply: its code, as `emit` cuts it out.
+    reply_uri = "file://" + os.path.join(ROOT, "tests/golden/repair/rename-go-straight.md")
+    s.notify("textDocument/didOpen", {"textDocument": {"uri": reply_uri, "version": 1,
+                                                        "text": open(reply_uri[len("file://"):]).read()}})
+    s.diagnostics(reply_uri, 1)
+    actions = s.request("textDocument/codeAction", {**doc(reply_uri), "range": whole(""), "context": {"diagnostics": [], "only": ["source.emit"]}})["result"]
+    want = emitted(reply_uri[len("file://"):], "dlv")
+    check([a["edit"]["changes"][reply_uri][0]["newText"] for a in actions if a["kind"] == "source.emit.dlv"] == [want], (actions, want))
+    s.request("shutdown")
+    s.notify("exit")
+    check(s.close() == 0, "exit 0")
+
+
+def format_request(s, uri):
+    return s.request("textDocument/formatting", {**doc(uri), "options": {"tabSize": 2, "insertSpaces": True}})
+
+
+@case
+def formatting_keeps_comments_or_refuses():
+    s = Server(HUMANAV)
+    s.initialize({"kb": "none"})
+    uri = "file:///w/format.lp"
+    text = ("% a rule with its comment\np(X):-q(X),   not r(X).   % why\n\nq(1..3).\n"
+            "#show p/1.\n% the last comment\n")
+    s.notify("textDocument/didOpen", {"textDocument": {"uri": uri, "version": 1, "text": text}})
+    s.diagnostics(uri, 1)
+    r = format_request(s, uri)
+    edits = r["result"]
+    check(len(edits) == 1 and edits[0]["range"] == whole(text), r)
+    formatted = edits[0]["newText"]
+    for comment in ("% a rule with its comment", "% why", "% the last comment"):
+        check(comment in formatted, (comment, formatted))
+    check("p(X) :- q(X), not r(X)." in formatted and "#show p/1." in formatted, formatted)
+    # Formatting the formatted text changes nothing.
+    s.notify("textDocument/didChange", {"textDocument": {"uri": uri, "version": 2}, "contentChanges": [{"text": formatted}]})
+    s.diagnostics(uri, 2)
+    check(format_request(s, uri)["result"] == [], "formatting is idempotent")
+    # A DLV file stays DLV.
+    dlv = "% DLV\n#maxint = 5.\np(X) :- #int(X),X<3. % small\n"
+    s.notify("textDocument/didOpen", {"textDocument": {"uri": "file:///w/f.dl", "version": 1, "text": dlv}})
+    s.diagnostics("file:///w/f.dl", 1)
+    edits = format_request(s, "file:///w/f.dl")["result"]
+    out = edits[0]["newText"] if edits else dlv
+    check("#int(X)" in out and "#maxint" in out and "% small" in out and "% DLV" in out, out)
+    # A comment the emitter drops (a clingo block comment): refused, the reason said and logged.
+    block = "a.\n%* a block\n   comment *%\nb :- a.\n"
+    s.notify("textDocument/didChange", {"textDocument": {"uri": uri, "version": 3}, "contentChanges": [{"text": block}]})
+    s.diagnostics(uri, 3)
+    r = format_request(s, uri)
+    check(r.get("error", {}).get("code") == -32803 and "a block comment" in r["error"]["message"], r)
+    # Errors: what does not parse would go.
+    s.notify("textDocument/didChange", {"textDocument": {"uri": uri, "version": 4}, "contentChanges": [{"text": "% c\na :- b\nc.\n"}]})
+    s.diagnostics(uri, 4)
+    r = format_request(s, uri)
+    check(r.get("error", {}).get("code") == -32803 and "errors" in r["error"]["message"], r)
+    # An LLM reply: its prose would go.
+    lines = REPLY.split("\n")
+    lines[4] += "."   # without its error
+    s.notify("textDocument/didOpen", {"textDocument": {"uri": "file:///w/r.md", "version": 1, "text": "\n".join(lines)}})
+    s.diagnostics("file:///w/r.md", 1)
+    r = format_request(s, "file:///w/r.md")
+    check(r.get("error", {}).get("code") == -32803 and "LLM reply" in r["error"]["message"], r)
+    # Not open; no textDocument.
+    r = format_request(s, "file:///w/never-opened.lp")
+    check(r.get("error", {}).get("code") == -32602 and "not open" in r["error"]["message"], r)
+    r = s.request("textDocument/formatting", {})
+    check(r.get("error", {}).get("code") == -32602, r)
+    s.request("shutdown")
+    s.notify("exit")
+    check(s.close() == 0, "exit 0")
+    check("formatting refused" in s.stderr(), "a refusal is logged")
+
+
+HANDBOOK = os.path.abspath(os.path.join(ROOT, "kb/handbook.dl"))
+
+
+def text_at(path, location):
+    lines = open(path).read().split("\n")
+    start, end = location["range"]["start"], location["range"]["end"]
+    check(start["line"] == end["line"], location)
+    return lines[start["line"]][start["character"]:end["character"]]
+
+
+@case
+def references_definition_and_hover_into_the_handbook():
+    s = Server(HUMANAV)
+    s.initialize({"kb": "builtin"})
+    uri = "file:///w/refs.lp"
+    text = ":- cross_left(1), cross_right(2).\nmine(T) :- cross_left(T).\n:- mine(3).\n"
+    s.notify("textDocument/didOpen", {"textDocument": {"uri": uri, "version": 1, "text": text}})
+    s.diagnostics(uri, 1)
+    refs = s.request("textDocument/references", {**at(uri, 0, 5), "context": {"includeDeclaration": True}})["result"]
+    here = [l for l in refs if l["uri"] == uri]
+    there = [l for l in refs if l["uri"] != uri]
+    check([l["range"]["start"]["line"] for l in here] == [0, 1], here)
+    check(there and all(l["uri"] == "file://" + HANDBOOK for l in there), there)
+    check(all(text_at(HANDBOOK, l).startswith("cross_left(") for l in there), [text_at(HANDBOOK, l) for l in there])
+    # Without declarations: the handbook's heads go.
+    uses = s.request("textDocument/references", {**at(uri, 0, 5), "context": {"includeDeclaration": False}})["result"]
+    check(0 < len(uses) < len(refs), (uses, refs))
+    # A predicate of the file: the file only.
+    refs = s.request("textDocument/references", {**at(uri, 2, 4), "context": {"includeDeclaration": True}})["result"]
+    check([(l["uri"], l["range"]["start"]["line"]) for l in refs] == [(uri, 1), (uri, 2)], refs)
+    # Definition of a KB predicate: its rules in the handbook.
+    found = s.request("textDocument/definition", at(uri, 0, 5))["result"]
+    check(found and all(l["uri"] == "file://" + HANDBOOK for l in found), found)
+    check(all(text_at(HANDBOOK, l).startswith("cross_left(") for l in found), found)
+    # Hover shows the handbook rules that define it, their text as in the handbook.
+    hover = s.request("textDocument/hover", at(uri, 0, 22))["result"]["contents"]["value"]   # cross_right
+    check("of kb/handbook.dl define" in hover and "```asp" in hover, hover)
+    handbook_text = " ".join(open(HANDBOOK).read().split())
+    rules = hover.split("```asp\n")[1].split("```")[0].strip().split("\n")
+    check(rules and all(r in handbook_text for r in rules), rules)
+    # Hostile: past the end, a negative position, a document not open.
+    r = s.request("textDocument/references", {**at(uri, 10 ** 9, 10 ** 9), "context": {"includeDeclaration": True}})
+    check(r.get("result", "missing") is None, r)
+    r = s.request("textDocument/references", {**at(uri, 0, -1), "context": {"includeDeclaration": True}})
+    check(r.get("error", {}).get("code") == -32602, r)
+    r = s.request("textDocument/references", {**at("file:///w/nope.lp", 0, 0), "context": {}})
+    check(r.get("error", {}).get("code") == -32602, r)
+    r = s.request("textDocument/references", {**at(uri, 0, 5), "context": "x"})
+    check(isinstance(r.get("result"), list), r)
+    s.request("shutdown")
+    s.notify("exit")
+    check(s.close() == 0, "exit 0")
+    # Without a knowledge base: the file alone, and no rules in the hover.
+    s = Server(HUMANAV)
+    s.initialize({"kb": "none"})
+    s.notify("textDocument/didOpen", {"textDocument": {"uri": uri, "version": 1, "text": text}})
+    s.diagnostics(uri, 1)
+    refs = s.request("textDocument/references", {**at(uri, 0, 5), "context": {"includeDeclaration": True}})["result"]
+    check(all(l["uri"] == uri for l in refs), refs)
+    s.request("shutdown")
+    s.notify("exit")
+    check(s.close() == 0, "exit 0")
+
+
+@case
+def completion_of_landmarks_from_the_scenario():
+    scenario = os.path.join(ROOT, "examples/scenarios/landmark.jsonl")
+    s = Server(HUMANAV)
+    s.initialize({"kb": "builtin", "scenario": scenario})
+    uri = "file:///w/landmark.lp"
+    text = ":- after_landmark(T, ), cross_left(T).\n:- blocked(2, ).\n:- cross_left(\n"
+    s.notify("textDocument/didOpen", {"textDocument": {"uri": uri, "version": 1, "text": text}})
+    s.diagnostics(uri, 1)
+    items = s.request("textDocument/completion", at(uri, 0, 21))["result"]["items"]
+    check([i["label"] for i in items] == ["gas_station"], items)
+    items = s.request("textDocument/completion", {**at(uri, 0, 21), "context": {"triggerKind": 2, "triggerCharacter": ","}})["result"]["items"]
+    check([i["label"] for i in items] == ["gas_station"], items)
+    # An enumerated sort offers its constants; '(' before a step offers nothing.
+    items = s.request("textDocument/completion", at(uri, 1, 14))["result"]["items"]
+    check({"left", "straight", "right"} <= {i["label"] for i in items}, items)
+    items = s.request("textDocument/completion", {**at(uri, 2, 14), "context": {"triggerKind": 2, "triggerCharacter": "("}})["result"]["items"]
+    check(items == [], items)
+    # Outside an argument: the predicates.
+    items = s.request("textDocument/completion", at(uri, 2, 0))["result"]["items"]
+    check("cross_left" in [i["label"] for i in items], "predicates outside an argument")
+    s.request("shutdown")
+    s.notify("exit")
+    check(s.close() == 0, "exit 0")
+    # A scenario that cannot be read: initialize is refused and may come again.
+    s = Server(HUMANAV)
+    for bad in ("/nonexistent/scenario.jsonl", ROOT, 5, ["a", 3]):
+        r = s.request("initialize", {"initializationOptions": {"scenario": bad}})
+        check(r.get("error", {}).get("code") == -32602, (bad, r))
+    check("capabilities" in s.initialize({"scenario": [scenario]})["result"], "initialize after")
+    s.request("shutdown")
+    s.notify("exit")
+    check(s.close() == 0, "exit 0")
+
+
 def solver_publications(s, uri, version, timeout=60):
     """The static and then the solver-backed publication of a version."""
     return s.diagnostics(uri, version, timeout), s.diagnostics(uri, version, timeout)
@@ -344,6 +595,12 @@ def huge_and_binary_documents():
     check(len(diags) == 1 and diags[0]["code"] == "limit-exceeded" and "run 'humanav check'" in diags[0]["message"], diags)
     r = s.request("textDocument/documentSymbol", doc("file:///big.lp"), timeout=60)
     check(r["result"] == [], r)
+    r = s.request("textDocument/formatting", {**doc("file:///big.lp"), "options": {}}, timeout=60)
+    check(r.get("error", {}).get("code") == -32803 and "bytes" in r["error"]["message"], r)
+    r = s.request("textDocument/references", {**at("file:///big.lp", 5, 0), "context": {"includeDeclaration": True}}, timeout=60)
+    check(r.get("result", "missing") is None, r)
+    r = s.request("textDocument/codeAction", {**doc("file:///big.lp"), "range": whole(""), "context": {"diagnostics": []}}, timeout=60)
+    check(r.get("result") == [], r)
     print("  50 MB document answered in %.1f s" % (time.monotonic() - started))
     binary = "p(\x00).\n\udcff".encode("utf-8", "surrogateescape").decode("latin-1") + "é€😀\x7f\n:- q(X)"
     s.notify("textDocument/didOpen", {"textDocument": {"uri": "file:///bin.lp", "version": 1, "text": binary}})
