@@ -169,6 +169,7 @@ CheckRun runChecksOn(Session& session, const CheckFlags& flags, std::size_t coun
       request.scenarios.emplace_back(flags.scenarios[i], sensorFacts(run.scenarios[i]));
     setup = loadKbSetup(session, run.program, request);
     if (setup) context.solver = &setup->solverContext();
+    if (setup && flags.solver_time_limit) setup->solverContext().options.time_limit_seconds = *flags.solver_time_limit;
   }
   if (keep) manager->runOnProgram(run.program, context);
   context.solver = nullptr;

@@ -26,6 +26,10 @@ struct CheckFlags {
   std::vector<std::string> scenarios;  // --scenario FILE...
   passes::PassManagerOptions passes;   // --passes, --disable-pass, --time-passes
   bool list_passes = false;            // --list-passes
+  // Seconds per solve of the solver-backed checks (0: none; not given: passes::SolverAnalysisOptions'
+  // default). The language server's child gives 0: the server ends the whole run at its own limit,
+  // and a solve without a limit runs in the calling thread (no hand-over to clingo's per model).
+  std::optional<double> solver_time_limit;
 };
 
 // Declares --to, --kb, --horizon, --scenario, --passes, --disable-pass, --time-passes, --list-passes.

@@ -559,6 +559,9 @@ class Server {
     flags.kb = kb;
     flags.horizon = horizon_;
     flags.scenarios = scenarios_;
+    // In the child the server's deadline (timeLimit) ends the run: no limit per solve, which lets
+    // clingo search in this thread instead of handing each result over from its own.
+    if (with_solver) flags.solver_time_limit = 0.0;
     CheckRun run = runChecksOnBuffers(session, flags, {file}, /*keep_program=*/true, with_solver);
     session.finish();
     doc.dialect = run.program.dialect;
