@@ -145,8 +145,11 @@ std::optional<Json> Server::emitAction(Document& doc, Dialect target) {
     std::string uri = pathToUri(file);
     Json edit = {{"range", {{"start", {{"line", 0}, {"character", 0}}}, {"end", {{"line", 0}, {"character", 0}}}}},
                  {"newText", emitted.text}};
+    // The name is free (newFileFor); should a file appear there before the edit is applied, it is
+    // kept: ignoreIfExists leaves it, and the program is inserted at its top (Neovim 0.7 empties an
+    // existing file unless ignoreIfExists is true, whatever overwrite says).
     Json changes =
-        Json::array({{{"kind", "create"}, {"uri", uri}, {"options", {{"overwrite", false}, {"ignoreIfExists", false}}}},
+        Json::array({{{"kind", "create"}, {"uri", uri}, {"options", {{"overwrite", false}, {"ignoreIfExists", true}}}},
                      {{"textDocument", {{"uri", uri}, {"version", nullptr}}}, {"edits", Json::array({edit})}}});
     return Json{{"title", title + ": a new document " + std::filesystem::path(file).filename().string() + note},
                 {"kind", kind},

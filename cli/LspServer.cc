@@ -242,7 +242,10 @@ void Server::readClientCapabilities(const Json& params) {
   const Json* operations = at(caps, {"workspace", "workspaceEdit", "resourceOperations"});
   bool creates = operations && operations->is_array() &&
                  std::any_of(operations->begin(), operations->end(), [](const Json& o) { return o == "create"; });
-  client_creates_files_ = changes && changes->is_boolean() && changes->get<bool>() && creates;
+  // Resource operations exist only inside documentChanges, so a client that lists "create" has
+  // them (Neovim 0.7 lists it without saying documentChanges); only an explicit false says no.
+  bool refuses_changes = changes && (!changes->is_boolean() || !changes->get<bool>());
+  client_creates_files_ = creates && !refuses_changes;
   const Json* disabled = at(caps, {"textDocument", "codeAction", "disabledSupport"});
   client_shows_disabled_ = disabled && disabled->is_boolean() && disabled->get<bool>();
 }

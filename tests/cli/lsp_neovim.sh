@@ -1,6 +1,6 @@
 # A real editor as the client: Neovim (Debian's neovim) headless, its built-in LSP client against
 # `humanav lsp` on a reply with a known error (tests/lsp/neovim_client.lua): the diagnostics it
-# received, a hover text and the quick fix applied. Skipped, saying so, when nvim is absent.
+# received, a hover text, the quick fix applied and "emit as clingo" applied (a new document). Skipped, saying so, when nvim is absent.
 . "$(dirname "$0")/lib.sh"
 ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 if ! command -v nvim >/dev/null 2>&1; then
@@ -20,6 +20,12 @@ expect_contains "$WORK/nvim.out" "hover: \`\`\` | cross_straight(step) | \`\`\` 
 expect_contains "$WORK/nvim.out" "action: insert '.' [missing-period]"
 expect_contains "$WORK/nvim.out" "line 5 after the fix: cross_straight(2)."
 expect_contains "$WORK/nvim.out" "missing-period after the fix: gone"
+# The new document holds what `humanav emit --to clingo` writes for the fixed reply.
+sed '5s/$/./' "$ROOT/tests/golden/reply/missing-period.md" > "$WORK/fixed.md"
+expected=$("$HUMANAV" emit --to clingo "$WORK/fixed.md" 2>/dev/null | sed ':a;N;$!ba;s/\n/ | /g')
+[ -n "$expected" ] || fail "emit wrote nothing for the fixed reply"
+expect_contains "$WORK/nvim.out" "emit: emit as clingo: a new document reply.clingo.lp"
+expect_contains "$WORK/nvim.out" "emitted: $expected"
 expect_contains "$WORK/nvim.out" "stopped: true"
 [ "$FAILURES" -eq 0 ] || { echo "$FAILURES failure(s)"; exit 1; }
 echo "lsp_neovim: all passed"

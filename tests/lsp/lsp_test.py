@@ -201,7 +201,7 @@ def emit_as_clingo_and_dlv():
         action = by_kind[kind]
         create, edit = action["edit"]["documentChanges"]
         new_uri = "file://" + os.path.join(work, name)
-        check(create == {"kind": "create", "uri": new_uri, "options": {"overwrite": False, "ignoreIfExists": False}}, create)
+        check(create == {"kind": "create", "uri": new_uri, "options": {"overwrite": False, "ignoreIfExists": True}}, create)
         check(edit["textDocument"] == {"uri": new_uri, "version": None}, edit)
         # The same text as `humanav emit --to D` prints, comments kept.
         want = emitted(path, target)
@@ -238,6 +238,24 @@ def emit_as_clingo_and_dlv():
     s.diagnostics(uri, 2)
     actions = s.request("textDocument/codeAction", {**doc(uri), "range": whole(""), "context": {"diagnostics": []}})["result"]
     check(not [a for a in actions if a["kind"].startswith("source.emit")], actions)
+    s.request("shutdown")
+    s.notify("exit")
+    check(s.close() == 0, "exit 0")
+    # resourceOperations with "create" and no documentChanges (Neovim 0.7): a new document;
+    # documentChanges false: the full-document alternative.
+    for workspace_edit, creates in (({"resourceOperations": ["create"]}, True),
+                                    ({"documentChanges": False, "resourceOperations": ["create"]}, False)):
+        s = Server(HUMANAV)
+        initialize_with(s, {"workspace": {"workspaceEdit": workspace_edit}})
+        s.notify("textDocument/didOpen", {"textDocument": {"uri": uri, "version": 1, "text": text}})
+        s.diagnostics(uri, 1)
+        actions = s.request("textDocument/codeAction", {**doc(uri), "range": whole(""), "context": {"diagnostics": [], "only": ["source.emit.clingo"]}})["result"]
+        check(len(actions) == 1 and ("documentChanges" in actions[0]["edit"]) == creates, (workspace_edit, actions))
+        s.request("shutdown")
+        s.notify("exit")
+        check(s.close() == 0, "exit 0")
+    s = Server(HUMANAV)
+    s.initialize()
     # An LLM reply: its code, as `emit` cuts it out.
     reply_uri = "file://" + os.path.join(ROOT, "tests/golden/repair/rename-go-straight.md")
     s.notify("textDocument/didOpen", {"textDocument": {"uri": reply_uri, "version": 1,

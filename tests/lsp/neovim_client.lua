@@ -1,6 +1,6 @@
 -- Neovim's built-in LSP client against `humanav lsp` (tests/cli/lsp_neovim.sh): opens a reply with a
 -- known error, waits for the diagnostics, asks for a hover, applies the quick fix and waits for the
--- error to go. Writes what it saw, one `key: value` line each, to $HUMANAV_NVIM_OUT; any error is
+-- error to go, then applies "emit as clingo" (a new document). Writes what it saw, one `key: value` line each, to $HUMANAV_NVIM_OUT; any error is
 -- written there too, and Neovim quits in every case (the shell test has a timeout besides).
 local out = assert(io.open(os.getenv("HUMANAV_NVIM_OUT"), "w"))
 local function say(key, value) out:write(key .. ": " .. tostring(value) .. "\n") end
@@ -43,6 +43,19 @@ local ok, failure = pcall(function()
     return true
   end, 50)
   say("missing-period after the fix", gone and "gone" or "still there")
+  -- "emit as clingo": Neovim creates the new document beside the reply and writes the program into it.
+  local emit = client.request_sync("textDocument/codeAction", {
+    textDocument = { uri = vim.uri_from_bufnr(buffer) },
+    range = { start = { line = 0, character = 0 }, ["end"] = { line = 0, character = 0 } },
+    context = { diagnostics = {}, only = { "source.emit.clingo" } },
+  }, 10000, buffer)
+  assert(emit and emit.result and #emit.result == 1, "no emit action")
+  say("emit", emit.result[1].title)
+  vim.lsp.util.apply_workspace_edit(emit.result[1].edit, client.offset_encoding or "utf-16")
+  local emitted = vim.fn.bufnr((os.getenv("HUMANAV_NVIM_FILE"):gsub("%.md$", ".clingo.lp")))
+  local lines = vim.api.nvim_buf_get_lines(emitted, 0, -1, false)
+  while #lines > 0 and lines[#lines] == "" do table.remove(lines) end
+  say("emitted", table.concat(lines, " | "))
   client.stop()
   vim.wait(5000, function() return client.is_stopped() end, 50)
   say("stopped", client.is_stopped())
