@@ -115,9 +115,16 @@ EmittedDocument formatDocument(const std::string& name, const std::string& text,
         "actions write its code)";
     return result;
   }
+  // The emitter keeps the comments in their order, so each is looked for after the one before:
+  // one pass over the text, not one per comment (a file of 100 000 comments took 21 s).
   std::string formatted = words(result.text);
+  std::size_t at = 0;
   for (const std::string& comment : commentsOf(text)) {
-    if (formatted.find(comment) != std::string::npos) continue;
+    std::size_t found = formatted.find(comment, at);
+    if (found != std::string::npos) {
+      at = found + comment.size();
+      continue;
+    }
     result.ok = false;
     result.problem = "the emitter would drop the comment '" + comment.substr(0, 60) +
                      (comment.size() > 60 ? "..." : "") + "': the document is left as it is, so that no text is lost";

@@ -30,7 +30,7 @@ std::vector<std::string> commentsOf(const std::string& text);
 
 // The document formatted: the program in the dialect it is read as, comments kept. Not ok for an
 // LLM reply (the prose would go), a document with errors (what does not parse would go), or when a
-// comment of the document is not in the formatted text (the emitter would drop it).
+// comment of the document is not in the formatted text, in order (the emitter would drop it).
 EmittedDocument formatDocument(const std::string& name, const std::string& text, Dialect from);
 
 }  // namespace humanav::cli::lsp

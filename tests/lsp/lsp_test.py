@@ -318,6 +318,13 @@ def formatting_keeps_comments_or_refuses():
     s.diagnostics("file:///w/r.md", 1)
     r = format_request(s, "file:///w/r.md")
     check(r.get("error", {}).get("code") == -32803 and "LLM reply" in r["error"]["message"], r)
+    # 100 000 comments (3 MB, under the document limit): answered (each comment is looked for once;
+    # one search per comment over the whole text took 21 s), already formatted.
+    many = "".join("p(%d). %% comment number %d\n" % (i, i) for i in range(100000))
+    s.notify("textDocument/didOpen", {"textDocument": {"uri": "file:///w/many.lp", "version": 1, "text": many}})
+    s.diagnostics("file:///w/many.lp", 1, timeout=60)
+    r = s.request("textDocument/formatting", {**doc("file:///w/many.lp"), "options": {}}, timeout=60)
+    check(r.get("result") == [], str(r)[:300])
     # Not open; no textDocument.
     r = format_request(s, "file:///w/never-opened.lp")
     check(r.get("error", {}).get("code") == -32602 and "not open" in r["error"]["message"], r)
