@@ -269,8 +269,21 @@ void Server::readScenarios(const Json& value) {
   for (const auto& path : paths) {
     SourceManager sources;
     DiagnosticEngine diagnostics(sources);
+    CollectingDiagnosticConsumer collected;
+    diagnostics.addConsumer(&collected);
     std::optional<kb::Scenario> scenario = kb::loadScenarioFile(path, sources, diagnostics);
-    if (!scenario) throw ParamsError("cannot read the scenario '" + path + "'");
+    diagnostics.flush();
+    if (!scenario || !scenario->ok) {
+      // The first error, at its line, as `check --scenario` would report it.
+      std::string why = "it cannot be read";
+      for (const Diagnostic& d : collected.diagnostics) {
+        if (d.severity < Severity::Error) continue;
+        PresumedLocation where = sources.presumedBegin(d.range);
+        why = (where.valid() ? "line " + std::to_string(where.line) + ": " : std::string()) + d.message;
+        break;
+      }
+      throw ParamsError(why.find(path) != std::string::npos ? why : "the scenario '" + path + "': " + why);
+    }
     for (const kb::ScenarioFact& fact : scenario->facts) {
       const ir::Atom& atom = fact.atom();
       if (atom.predicate.str() != "landmark" || atom.arity() != 2) continue;

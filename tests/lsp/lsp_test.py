@@ -426,7 +426,8 @@ def completion_of_landmarks_from_the_scenario():
     check(s.close() == 0, "exit 0")
     # A scenario that cannot be read: initialize is refused and may come again.
     s = Server(HUMANAV)
-    for bad in ("/nonexistent/scenario.jsonl", ROOT, 5, ["a", 3]):
+    for bad in ("/nonexistent/scenario.jsonl", ROOT, 5, ["a", 3], "/dev/zero", "/proc/self/status",
+                os.path.join(ROOT, "tests/lsp/lsp_test.py")):
         r = s.request("initialize", {"initializationOptions": {"scenario": bad}})
         check(r.get("error", {}).get("code") == -32602, (bad, r))
     check("capabilities" in s.initialize({"scenario": [scenario]})["result"], "initialize after")
