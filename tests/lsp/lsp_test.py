@@ -388,6 +388,21 @@ def references_definition_and_hover_into_the_handbook():
     s.request("shutdown")
     s.notify("exit")
     check(s.close() == 0, "exit 0")
+    # A knowledge-base file: locations in that file.
+    import tempfile
+    kb_file = os.path.join(tempfile.mkdtemp(), "my kb.dl")
+    open(kb_file, "w").write("step(1..3).\n% mine\ncross_left(T) :- step(T), not cross_right(T).\ncross_right(T) :- step(T), not cross_left(T).\n")
+    s = Server(HUMANAV)
+    s.initialize({"kb": kb_file})
+    s.notify("textDocument/didOpen", {"textDocument": {"uri": uri, "version": 1, "text": text}})
+    s.diagnostics(uri, 1)
+    found = s.request("textDocument/definition", at(uri, 0, 5))["result"]
+    check([(l["uri"], l["range"]["start"]["line"]) for l in found] == [("file://" + kb_file.replace(" ", "%20"), 2)], found)
+    hover = s.request("textDocument/hover", at(uri, 0, 5))["result"]["contents"]["value"]
+    check("cross_left(T) :- step(T), not cross_right(T)." in hover and "(line 3)" in hover, hover)
+    s.request("shutdown")
+    s.notify("exit")
+    check(s.close() == 0, "exit 0")
     # Without a knowledge base: the file alone, and no rules in the hover.
     s = Server(HUMANAV)
     s.initialize({"kb": "none"})
