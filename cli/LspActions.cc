@@ -93,8 +93,21 @@ Json Server::formatting(const Json& params) {
   lsp::EmittedDocument formatted = lsp::formatDocument(doc.name, doc.text, dialect_);
   if (!formatted.ok) throw RequestFailed("formatting refused: " + formatted.problem);
   if (formatted.text == doc.text) return Json::array();
-  LineIndex index(doc.text);
-  return Json::array({{{"range", index.range(0, doc.text.size())}, {"newText", formatted.text}}});
+  // One edit over the lines that differ: the lines before and after it (and the cursor and marks
+  // on them) stay as they are.
+  const std::string& old_text = doc.text;
+  const std::string& new_text = formatted.text;
+  std::size_t prefix = 0;  // bytes of whole equal lines at the start
+  for (std::size_t i = 0; i < old_text.size() && i < new_text.size() && old_text[i] == new_text[i]; ++i)
+    if (old_text[i] == '\n') prefix = i + 1;
+  std::size_t suffix = 0;  // bytes of whole equal lines at the end, not overlapping the prefix
+  for (std::size_t i = 1; i <= old_text.size() - prefix && i <= new_text.size() - prefix &&
+                          old_text[old_text.size() - i] == new_text[new_text.size() - i];
+       ++i)
+    if (old_text[old_text.size() - i] == '\n') suffix = i - 1;
+  LineIndex index(old_text);
+  return Json::array({{{"range", index.range(prefix, old_text.size() - suffix)},
+                       {"newText", new_text.substr(prefix, new_text.size() - suffix - prefix)}}});
 }
 
 const lsp::EmittedDocument& Server::emittedAs(Document& doc, Dialect target) {

@@ -269,6 +269,15 @@ def emit_as_clingo_and_dlv():
     check(s.close() == 0, "exit 0")
 
 
+def apply_edits(text, edits):
+    """The text after non-overlapping edits (ASCII positions)."""
+    starts = [0] + [i + 1 for i, c in enumerate(text) if c == "\n"]
+    offset = lambda p: min(starts[p["line"]] + p["character"], len(text)) if p["line"] < len(starts) else len(text)  # noqa: E731
+    for e in sorted(edits, key=lambda e: offset(e["range"]["start"]), reverse=True):
+        text = text[:offset(e["range"]["start"])] + e["newText"] + text[offset(e["range"]["end"]):]
+    return text
+
+
 def format_request(s, uri):
     return s.request("textDocument/formatting", {**doc(uri), "options": {"tabSize": 2, "insertSpaces": True}})
 
@@ -284,8 +293,12 @@ def formatting_keeps_comments_or_refuses():
     s.diagnostics(uri, 1)
     r = format_request(s, uri)
     edits = r["result"]
-    check(len(edits) == 1 and edits[0]["range"] == whole(text), r)
-    formatted = edits[0]["newText"]
+    # One edit over the lines that change: the unchanged first line is left out of it.
+    check(len(edits) == 1 and edits[0]["range"]["start"] == {"line": 1, "character": 0}, r)
+    formatted = apply_edits(text, edits)
+    path = os.path.join(__import__("tempfile").mkdtemp(), "format.lp")
+    open(path, "w").write(text)
+    check(formatted == emitted(path, "clingo"), (formatted, emitted(path, "clingo")))
     for comment in ("% a rule with its comment", "% why", "% the last comment"):
         check(comment in formatted, (comment, formatted))
     check("p(X) :- q(X), not r(X)." in formatted and "#show p/1." in formatted, formatted)
@@ -298,7 +311,7 @@ def formatting_keeps_comments_or_refuses():
     s.notify("textDocument/didOpen", {"textDocument": {"uri": "file:///w/f.dl", "version": 1, "text": dlv}})
     s.diagnostics("file:///w/f.dl", 1)
     edits = format_request(s, "file:///w/f.dl")["result"]
-    out = edits[0]["newText"] if edits else dlv
+    out = apply_edits(dlv, edits)
     check("#int(X)" in out and "#maxint" in out and "% small" in out and "% DLV" in out, out)
     # A comment the emitter drops (a clingo block comment): refused, the reason said and logged.
     block = "a.\n%* a block\n   comment *%\nb :- a.\n"

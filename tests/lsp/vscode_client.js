@@ -86,7 +86,9 @@ async function main() {
   const formatted = await connection.sendRequest(lsp.DocumentFormattingRequest.type,
     { textDocument: { uri: programUri }, options: { tabSize: 2, insertSpaces: true } });
   check(formatted.length === 1 && lsp.TextEdit.is(formatted[0]), "formatting is one text edit");
-  check(formatted[0].newText === "% the rule\n:- not cross_left(1). % why\n", "formatted: " + formatted[0].newText);
+  // The first line is formatted already: the edit covers the second.
+  check(formatted[0].range.start.line === 1 && formatted[0].range.end.line === 2 &&
+        formatted[0].newText === ":- not cross_left(1). % why\n", "formatted: " + JSON.stringify(formatted[0]));
   let refused = null;
   try {
     await connection.sendRequest(lsp.DocumentFormattingRequest.type,
