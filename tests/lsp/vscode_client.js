@@ -1,7 +1,8 @@
 // Protocol conformance with Microsoft's own client library: vscode-languageserver-protocol (over
 // vscode-jsonrpc) from npm drives `humanav lsp`: initialize, didOpen, 100 fast didChange, the
 // diagnostics of the last version, codeAction, hover, definition, completion, documentSymbol,
-// shutdown, exit. usage: node vscode_client.js HUMANAV ROOT (NODE_PATH names the npm modules).
+// references, formatting, "emit as clingo" into a new document (CreateFile + TextDocumentEdit, as
+// the library types them), shutdown, exit. usage: node vscode_client.js HUMANAV ROOT (NODE_PATH names the npm modules).
 // Prints "vscode-client: ok" or throws (exit 1); a 60 s timer fails a server that does not answer.
 "use strict";
 const { spawn } = require("child_process");
@@ -31,8 +32,11 @@ async function main() {
   });
   connection.listen();
 
+  const capabilities = { workspace: { workspaceEdit: { documentChanges: true,
+    resourceOperations: [lsp.ResourceOperationKind.Create] } } };
   const init = await connection.sendRequest(lsp.InitializeRequest.type, {
-    processId: process.pid, rootUri: null, capabilities: {}, initializationOptions: { kb: "auto" } });
+    processId: process.pid, rootUri: null, capabilities, initializationOptions: { kb: "auto" } });
+  check(init.capabilities.referencesProvider && init.capabilities.documentFormattingProvider, "references, formatting");
   check(init.capabilities.textDocumentSync.change === lsp.TextDocumentSyncKind.Full, "full sync");
   check(init.capabilities.hoverProvider && init.capabilities.definitionProvider && init.capabilities.completionProvider, "capabilities");
   await connection.sendNotification(lsp.InitializedNotification.type, {});
@@ -68,6 +72,39 @@ async function main() {
   check(completion.items.some((i) => i.label === "cross_left" && i.insertTextFormat === lsp.InsertTextFormat.Snippet), "completion");
   const symbols = await connection.sendRequest(lsp.DocumentSymbolRequest.type, { textDocument: { uri } });
   check(symbols.length === 3 && lsp.DocumentSymbol.is(symbols[0]), "document symbols");
+  const references = await connection.sendRequest(lsp.ReferencesRequest.type,
+    { textDocument: { uri }, position: { line: 4, character: 3 }, context: { includeDeclaration: true } });
+  check(Array.isArray(references) && references.every((l) => lsp.Location.is(l)), "references are locations");
+  check(references.some((l) => l.uri === uri) && references.some((l) => l.uri.endsWith("/kb/handbook.dl")),
+        "references in the reply and in the handbook");
+
+  // A program of its own with comments: formatting keeps them; emit as clingo makes a new document.
+  const program = "% the rule\n:-   not cross_left(1).  % why\n";
+  const programUri = "file:///vscode/program.lp";
+  await connection.sendNotification(lsp.DidOpenTextDocumentNotification.type,
+    { textDocument: { uri: programUri, languageId: "asp", version: 1, text: program } });
+  const formatted = await connection.sendRequest(lsp.DocumentFormattingRequest.type,
+    { textDocument: { uri: programUri }, options: { tabSize: 2, insertSpaces: true } });
+  check(formatted.length === 1 && lsp.TextEdit.is(formatted[0]), "formatting is one text edit");
+  // The first line is formatted already: the edit covers the second.
+  check(formatted[0].range.start.line === 1 && formatted[0].range.end.line === 2 &&
+        formatted[0].newText === ":- not cross_left(1). % why\n", "formatted: " + JSON.stringify(formatted[0]));
+  let refused = null;
+  try {
+    await connection.sendRequest(lsp.DocumentFormattingRequest.type,
+      { textDocument: { uri: "file:///vscode/never-opened.lp" }, options: { tabSize: 2, insertSpaces: true } });
+  } catch (error) { refused = error; }
+  check(refused && refused.code === rpc.ErrorCodes.InvalidParams, "formatting an unopened document is InvalidParams");
+  const sources = await connection.sendRequest(lsp.CodeActionRequest.type, { textDocument: { uri: programUri },
+    range: { start: { line: 0, character: 0 }, end: { line: 0, character: 0 } },
+    context: { diagnostics: [], only: [lsp.CodeActionKind.Source] } });
+  const emit = sources.find((a) => a.kind === "source.emit.clingo");
+  check(emit && lsp.CodeAction.is(emit) && emit.edit.documentChanges.length === 2, "emit as clingo");
+  const [create, write] = emit.edit.documentChanges;
+  check(lsp.CreateFile.is(create) && create.uri === "file:///vscode/program.clingo.lp", "CreateFile " + JSON.stringify(create));
+  check(lsp.TextDocumentEdit.is(write) && write.textDocument.uri === create.uri, "TextDocumentEdit");
+  check(write.edits[0].newText === "% the rule\n:- not cross_left(1). % why\n", "the emitted program");
+
   let unknown = null;
   try { await connection.sendRequest("humanav/none", {}); } catch (error) { unknown = error; }
   check(unknown && unknown.code === rpc.ErrorCodes.MethodNotFound, "an unknown method is MethodNotFound");
