@@ -5,14 +5,19 @@
 #include "solver/Solver.h"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <clingo.hh>
+#include <condition_variable>
 #include <functional>
 #include <mutex>
+#include <optional>
+#include <thread>
 #include <utility>
+#include <vector>
 
 #include "solver/ClingoMessage.h"
 #include "solver/GuardRewrite.h"
@@ -27,6 +32,112 @@ using Clock = std::chrono::steady_clock;
 constexpr unsigned kMessageLimit = 200;
 
 double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// Interrupts synchronous solves at their deadlines: one thread per process that sleeps until the
+// earliest deadline. A solve arms it (a lock and a notify) and disarms it (a lock): the solving
+// thread never waits for the watchdog to be scheduled, which on a loaded machine is what a thread
+// per solve, or clingo's asynchronous mode, costs at every hand-over. disarm() removes the entry
+// under the lock that the watchdog interrupts under, so after it the control is never touched; an
+// interrupt that lands after the search ended but before disarm() stops this solve's handle, which
+// is still open (the caller reports the time limit: the deadline had passed).
+class SolveWatchdog {
+ public:
+  // The process's watchdog. After fork() the child has no watchdog thread (and maybe a held lock):
+  // it gets a new one; the parent's copy is left unused.
+  static SolveWatchdog& instance() {
+    static std::mutex creating;
+    static SolveWatchdog* current = nullptr;
+    static pid_t owner = 0;
+    std::lock_guard<std::mutex> lock(creating);
+    if (!current || owner != ::getpid()) {
+      current = new SolveWatchdog();  // never deleted: its detached thread may outlive main()
+      owner = ::getpid();
+    }
+    return *current;
+  }
+
+  std::uint64_t arm(clingo_control_t* control, Clock::time_point deadline) {
+    std::uint64_t token = 0;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!started_) {
+        std::thread([this] { run(); }).detach();
+        started_ = true;
+      }
+      token = next_token_++;
+      entries_.push_back({token, control, deadline, false});
+    }
+    wake_.notify_one();
+    return token;
+  }
+  // Whether the deadline of `token` fired.
+  bool disarm(std::uint64_t token) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto it = entries_.begin(); it != entries_.end(); ++it)
+      if (it->token == token) {
+        bool fired = it->fired;
+        entries_.erase(it);
+        return fired;
+      }
+    return false;
+  }
+
+ private:
+  struct Entry {
+    std::uint64_t token;
+    clingo_control_t* control;
+    Clock::time_point deadline;
+    bool fired;
+  };
+  SolveWatchdog() = default;
+
+  [[noreturn]] void run() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      const auto now = Clock::now();
+      auto next = Clock::time_point::max();
+      for (Entry& e : entries_) {
+        if (e.fired) continue;
+        if (e.deadline <= now) {
+          e.fired = true;
+          clingo_control_interrupt(e.control);
+        } else {
+          next = std::min(next, e.deadline);
+        }
+      }
+      if (next == Clock::time_point::max())
+        wake_.wait(lock);
+      else
+        wake_.wait_until(lock, next);
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::vector<Entry> entries_;  // one per solve in progress: a handful
+  std::uint64_t next_token_ = 1;
+  bool started_ = false;
+};
+
+// Arms the watchdog for one solve; disarmed when it goes out of scope, or by stop().
+class SolveDeadline {
+ public:
+  SolveDeadline(clingo_control_t* control, Clock::time_point deadline)
+      : token_(SolveWatchdog::instance().arm(control, deadline)) {}
+  SolveDeadline(const SolveDeadline&) = delete;
+  SolveDeadline& operator=(const SolveDeadline&) = delete;
+  ~SolveDeadline() { stop(); }
+  // Whether the deadline fired (only the first call can say so).
+  bool stop() {
+    if (token_ == 0) return false;
+    const bool fired = SolveWatchdog::instance().disarm(token_);
+    token_ = 0;
+    return fired;
+  }
+
+ private:
+  std::uint64_t token_;
+};
 
 std::uint32_t countLines(const std::string& text) {
   return 1 + static_cast<std::uint32_t>(std::count(text.begin(), text.end(), '\n'));
@@ -402,28 +513,22 @@ struct Solver::Impl {
     Clingo::SolveResult summary;
     try {
       configure(options);
-      const bool limited = options.time_limit_seconds > 0;
-      const auto deadline = start + std::chrono::duration_cast<Clock::duration>(
-                                        std::chrono::duration<double>(options.time_limit_seconds));
-      // With a time limit clingo searches in its own thread and we wait for each model with a
-      // timeout; without one the search runs in this thread (no hand-over per model).
-      auto handle = control.solve(Clingo::LiteralSpan{literals.data(), literals.size()}, nullptr, limited, true);
+      // The search runs in this thread, with or without a time limit: clingo's asynchronous mode
+      // hands every model and the result over between two threads, and on a loaded machine each
+      // hand-over waits for a CPU (hundreds of short solves per check). The limit is a watchdog that
+      // interrupts this control at the deadline.
+      std::optional<SolveDeadline> watchdog;
+      if (options.time_limit_seconds > 0)
+        watchdog.emplace(control.to_c(), start + std::chrono::duration_cast<Clock::duration>(
+                                                     std::chrono::duration<double>(options.time_limit_seconds)));
+      auto handle = control.solve(Clingo::LiteralSpan{literals.data(), literals.size()}, nullptr, false, true);
       for (;;) {
-        if (limited) {
-          const double remaining = std::chrono::duration<double>(deadline - Clock::now()).count();
-          if (!handle.wait(std::max(remaining, 0.0))) {
-            // clingo.hh 5.4.1's SolveHandle::cancel() releases the handle that its destructor
-            // releases again; the C call only stops the search.
-            Clingo::Detail::handle_error(clingo_solve_handle_cancel(handle.to_c()));
-            timed_out = true;
-            break;
-          }
-        }
         const Clingo::Model& model = handle.model();
         if (!model) break;
         collector.take(model);
         handle.resume();
       }
+      if (watchdog) timed_out = watchdog->stop();
       summary = handle.get();
     } catch (const std::exception& error) {
       reportFailure(error, drainMessages());
