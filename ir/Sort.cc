@@ -1,5 +1,6 @@
 #include "ir/Sort.h"
 
+#include <algorithm>
 #include <array>
 
 namespace humanav::ir {
@@ -63,6 +64,17 @@ std::optional<IntegerRange> sortIntegerRange(Sort sort, std::int64_t horizon) {
 
 bool sortAdmits(Sort sort, const Term& term, std::int64_t horizon) {
   if (!term.isGround()) return true;
+  // `step(1..2)`, `exit(J, 1;2)`: every value the interval or the pool stands for. An empty interval
+  // (`3..1`) stands for none, which no sort refuses.
+  if (term.kind == TermKind::Pool)
+    return std::all_of(term.args.begin(), term.args.end(),
+                       [&](const Term& element) { return sortAdmits(sort, element, horizon); });
+  if (term.kind == TermKind::Interval && term.args.size() == 2) {
+    const Term& low = term.args[0];
+    const Term& high = term.args[1];
+    if (low.kind != TermKind::Integer || high.kind != TermKind::Integer) return true;  // arithmetic: unknown here
+    return low.value > high.value || (sortAdmits(sort, low, horizon) && sortAdmits(sort, high, horizon));
+  }
   if (auto range = sortIntegerRange(sort, horizon)) {
     if (term.kind != TermKind::Integer) return false;
     return term.value >= range->low && (!range->high || term.value <= *range->high);

@@ -143,6 +143,11 @@ TEST(Sort, AdmitsValuesOfItsKind) {
   EXPECT_FALSE(ir::sortAdmits(Sort::Step, Term::integer(9), 3));
   EXPECT_TRUE(ir::sortAdmits(Sort::Stage, Term::integer(0), 3));
   EXPECT_TRUE(ir::sortAdmits(Sort::Landmark, Term::constant(Symbol::intern("bus_stop"))));
+  // An interval stands for its values (`step(1..2)`): both ends are checked, an empty one admits.
+  EXPECT_TRUE(ir::sortAdmits(Sort::Step, Term::interval(Term::integer(1), Term::integer(2))));
+  EXPECT_FALSE(ir::sortAdmits(Sort::Step, Term::interval(Term::integer(0), Term::integer(2))));
+  EXPECT_FALSE(ir::sortAdmits(Sort::Exit, Term::interval(Term::integer(3), Term::integer(5))));
+  EXPECT_TRUE(ir::sortAdmits(Sort::Exit, Term::interval(Term::integer(5), Term::integer(1))));
   EXPECT_TRUE(ir::sortAdmits(Sort::Direction, Term::variable(Symbol::intern("D"))));
   EXPECT_EQ(ir::parseSort("junction_kind"), Sort::JunctionKind);
   EXPECT_EQ(ir::parseSort("nope"), std::nullopt);
