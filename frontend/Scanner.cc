@@ -172,7 +172,22 @@ bool StatementScanner::skipSpaceAndComments(ScannedStatement& out) {
     if (pos_ + 1 < n && text_[pos_ + 1] == '*' && blockCommentsEnabled()) {
       if (skipBlockComment()) {
         out.block_comment = true;
-        out.comments.clear();
+        if (line_has_code) {
+          out.comments.clear();
+        } else {
+          // On its own line, kept as line comments (every dialect has those): emit and fix must not
+          // lose its text. The lines of `%* ... *%` without the markers, trimmed.
+          std::string_view inner = text_.substr(start + 2, pos_ - start - 4);
+          for (std::size_t from = 0; from <= inner.size();) {
+            std::size_t eol = std::min(inner.find('\n', from), inner.size());
+            std::string line(trim(inner.substr(from, eol - from)));
+            if (!line.empty() || (from > 0 && eol < inner.size())) {
+              out.comments.push_back(line);
+              end_comments_.push_back(std::move(line));
+            }
+            from = eol + 1;
+          }
+        }
         newlines_since_comment = 0;
         line_has_code = true;
         continue;

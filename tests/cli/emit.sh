@@ -42,6 +42,13 @@ expect_contains "$WORK/out" "% after a"
 expect_exit 0 "$HUMANAV" emit --to clingo "$WORK/c1.lp" "$WORK/c2.lp"
 [ "$(cat "$WORK/out")" = "$(printf 'a.\n%% after a\nb.\n%% the end')" ] || { fail "end comments of two files"; cat "$WORK/out"; }
 
+# clingo's block comments on their own lines are kept as line comments (DLV has no block comments),
+# also the last one; a block comment inside a statement is blanked as before. Nested ones stay one.
+printf '%%* The plan\n   for ID1 *%%\np.\n%%* outer %%* inner *%% *%%\nq :- p %%* inline *%%.\n%%* end *%%\n' > "$WORK/block.lp"
+expect_exit 0 "$HUMANAV" emit --to dlv "$WORK/block.lp"
+[ "$(cat "$WORK/out")" = "$(printf '%% The plan\n%% for ID1\np.\n%% outer %%* inner *%%\nq :- p.\n%% end')" ] ||
+  { fail "block comments as line comments"; cat "$WORK/out"; }
+
 # Errors: nothing is written.
 printf 'a :- b\n' > "$WORK/bad.lp"
 expect_exit 1 "$HUMANAV" emit --to clingo "$WORK/bad.lp"
