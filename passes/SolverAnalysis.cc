@@ -13,6 +13,17 @@
 
 namespace humanav::passes {
 
+std::string SolverContext::scope(bool longer) const {
+  std::string routes = longer ? fmt::format("on routes of {} and {} junctions", horizon, horizon + 2)
+                              : fmt::format("on a route of {} junction{}", horizon, horizon == 1 ? "" : "s");
+  std::vector<std::string> named;
+  for (const SolverScenario& s : scenarios)
+    if (!s.name.empty() && std::find(named.begin(), named.end(), s.name) == named.end()) named.push_back(s.name);
+  if (named.empty()) return routes + ", with no sensor report";
+  if (named.size() == 1) return fmt::format("{}, in the scenario {}", routes, named.front());
+  return fmt::format("{}, in each of the {} scenarios", routes, named.size());
+}
+
 const SolverFindings& SolverContext::findings(Dialect dialect, DiagnosticEngine& diagnostics) {
   if (!cached_) {
     // The probes' own solver warnings (an atom in no rule head, ...) repeat what the checks and the

@@ -82,6 +82,10 @@ struct SolverContext {
   SolverAnalysisOptions options;
   int horizon = 0;
   const SolverFindings& findings(Dialect program_dialect, DiagnosticEngine& diagnostics);
+  // What a finding was decided on, for its message: "on a route of 3 junctions, with no sensor
+  // report" or "..., in the scenario s.jsonl"; with `longer`, the route of horizon + 2 as well (the
+  // subsumed and no-effect findings). Unlike verify's scope, these checks see one route length.
+  std::string scope(bool longer = false) const;
 
  private:
   std::optional<SolverFindings> cached_;

@@ -214,16 +214,16 @@ void ContradictionCheck::runOnProgram(ir::Program& program, PassContext& context
   if (found_ || !context.solver) return;
   const SolverFindings& findings = context.solver->findings(program.dialect, context.diagnostics);
   if (findings.conflict.empty()) return;
-  std::string scenario = findings.inconsistent_scenario.empty()
-                             ? std::string()
-                             : fmt::format(" in the scenario {}", findings.inconsistent_scenario);
+  const int horizon = context.solver->horizon;
+  std::string scope = findings.inconsistent_scenario.empty()
+                          ? context.solver->scope()
+                          : fmt::format("on a route of {} junction{}, in the scenario {}", horizon,
+                                        horizon == 1 ? "" : "s", findings.inconsistent_scenario);
   std::size_t n = findings.conflict.size();
   auto& d = context.diagnostics.report(
       DiagId::Contradiction, findings.conflict.front(),
-      n == 1 ? fmt::format("this statement leaves no plan with the knowledge base{} (horizon {})", scenario,
-                           context.solver->horizon)
-             : fmt::format("these {} statements together leave no plan with the knowledge base{} (horizon {})", n,
-                           scenario, context.solver->horizon));
+      n == 1 ? fmt::format("this statement leaves no plan with the knowledge base {}", scope)
+             : fmt::format("these {} statements together leave no plan with the knowledge base {}", n, scope));
   for (const SourceRange& range : findings.conflict)
     d.note(fmt::format("part of the smallest conflicting set: '{}'", context.sources.text(range)), range);
   d.note(n == 1 ? "remove or correct it: no maneuver sequence satisfies it"

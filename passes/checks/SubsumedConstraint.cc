@@ -9,9 +9,11 @@ void SubsumedConstraintCheck::report(const SolverFindings& findings, PassContext
     bool by_kb = f.because.empty();
     auto& d = context.diagnostics.report(
         DiagId::SubsumedConstraint, f.range,
-        by_kb ? "this constraint is implied by the knowledge base: it never removes an answer set"
-              : fmt::format("this constraint is implied by {}: it never removes an answer set they leave",
-                            f.because.size() == 1 ? "another statement" : "other statements"));
+        by_kb ? fmt::format("this constraint is implied by the knowledge base: it never removes an answer set {}",
+                            context.solver->scope(true))
+              : fmt::format("this constraint is implied by {}: it never removes an answer set they leave {}",
+                            f.because.size() == 1 ? "another statement" : "other statements",
+                            context.solver->scope(true)));
     for (const SourceRange& other : f.because)
       d.note(fmt::format("implied by '{}'", context.sources.text(other)), other);
     if (by_kb) d.note(f.reason);

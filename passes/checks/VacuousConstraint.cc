@@ -8,7 +8,7 @@ void VacuousConstraintCheck::report(const SolverFindings& findings, PassContext&
   for (const StatementFinding& f : findings.vacuous) {
     auto& d = context.diagnostics.report(
         DiagId::VacuousConstraint, f.range,
-        fmt::format("this constraint can never fire: {} (horizon {})", f.reason, context.solver->horizon));
+        fmt::format("this constraint can never fire: {} ({})", f.reason, context.solver->scope()));
     d.note("it constrains nothing; check the predicate names and the junction numbers against the horizon");
   }
 }

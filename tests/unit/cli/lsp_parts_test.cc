@@ -44,9 +44,14 @@ TEST(LspFormat, KeepsCommentsAndRefusesWhatWouldLoseText) {
   auto formatted = formatDocument("x.lp", "% c\np(X):-q(X).  % t\nq(1).\n% end\n", Dialect::Auto);
   ASSERT_TRUE(formatted.ok) << formatted.problem;
   EXPECT_EQ(formatted.text, "% c\np(X) :- q(X). % t\nq(1).\n% end\n");
+  // A block comment on its own line comes out as a line comment with the same words.
   auto block = formatDocument("x.lp", "a.\n%* kept? *%\nb :- a.\n", Dialect::Auto);
-  EXPECT_FALSE(block.ok);
-  EXPECT_NE(block.problem.find("kept?"), std::string::npos) << block.problem;
+  ASSERT_TRUE(block.ok) << block.problem;
+  EXPECT_EQ(block.text, "a.\n% kept?\nb :- a.\n");
+  // One inside a statement is blanked by the scanner: formatting would lose it, so it is refused.
+  auto inside = formatDocument("x.lp", "a.\nb :- %* gone? *% a.\n", Dialect::Auto);
+  EXPECT_FALSE(inside.ok);
+  EXPECT_NE(inside.problem.find("gone?"), std::string::npos) << inside.problem;
   auto broken = formatDocument("x.lp", "a :- b\n", Dialect::Auto);
   EXPECT_FALSE(broken.ok);
   EXPECT_NE(broken.problem.find("errors"), std::string::npos) << broken.problem;
