@@ -15,7 +15,6 @@
 #include "planner/HtmlReport.h"
 #include "planner/Planner.h"
 #include "planner/Verify.h"
-#include "solver/MinimalConflict.h"
 #include "solver/Solver.h"
 
 namespace humanav::cli {
@@ -42,31 +41,11 @@ std::vector<planner::ConflictEntry> conflictOf(const planner::Problem& problem, 
   DiagnosticEngine quiet(session.sources());
   CollectingDiagnosticConsumer collected;
   quiet.addConsumer(&collected);
-  auto forward = [&] {
-    quiet.flush();
-    for (const Diagnostic& d : collected.diagnostics)
-      if (d.severity >= Severity::Error || d.diag == DiagId::SolverTimeout)
-        session.diagnostics().report(d.diag, d.range, d.message).notes = d.notes;
-    collected.diagnostics.clear();
-  };
-  std::vector<planner::ConflictEntry> conflict;
-  std::string kb = problem.kbEmitted().text + "\n" + problem.horizonText() + "\n" + planner::inputDefinitions();
-  std::vector<std::string> groups;
-  for (const auto& constraint : problem.constraints()) groups.push_back(constraint.clingo);
-  auto core = solver::minimalConflict(kb + "\n" + problem.scenarioText(), groups, quiet);
-  forward();
-  if (core && !core->empty()) {
-    for (std::size_t index : *core)
-      conflict.push_back(planner::conflictEntry(problem.constraints()[index].range, session.sources()));
-    return conflict;
-  }
-  std::vector<std::string> facts;
-  for (const auto& fact : problem.scenarioFacts()) facts.push_back(fact.atom + ".");
-  auto fact_core = solver::minimalConflict(kb, facts, quiet);
-  forward();
-  if (fact_core)
-    for (std::size_t index : *fact_core)
-      conflict.push_back(planner::conflictEntry(problem.scenarioFacts()[index].range, session.sources()));
+  std::vector<planner::ConflictEntry> conflict = planner::findConflict(problem, session.sources(), quiet);
+  quiet.flush();
+  for (const Diagnostic& d : collected.diagnostics)
+    if (d.severity >= Severity::Error || d.diag == DiagId::SolverTimeout)
+      session.diagnostics().report(d.diag, d.range, d.message).notes = d.notes;
   return conflict;
 }
 

@@ -50,22 +50,6 @@ std::string expectedProgram(const ir::ManeuverSequence& expected) {
   return text;
 }
 
-ConflictEntry conflictEntry(const SourceRange& range, const SourceManager& sources) {
-  ConflictEntry entry;
-  PresumedLocation location = sources.presumedBegin(range);
-  entry.file = std::string(location.file);
-  entry.line = location.line;
-  entry.text = std::string(sources.text(range));
-  return entry;
-}
-
-namespace {
-
-bool contains(const std::vector<Plan>& plans, const Plan& plan) {
-  return std::binary_search(plans.begin(), plans.end(), plan, planLess);
-}
-
-// The statements (constraints, else scenario facts) that conflict with the knowledge base.
 std::vector<ConflictEntry> findConflict(const Problem& problem, const SourceManager& sources,
                                         DiagnosticEngine& diagnostics) {
   std::vector<ConflictEntry> conflict;
@@ -85,6 +69,21 @@ std::vector<ConflictEntry> findConflict(const Problem& problem, const SourceMana
     for (std::size_t index : *fact_core)
       conflict.push_back(conflictEntry(problem.scenarioFacts()[index].range, sources));
   return conflict;
+}
+
+ConflictEntry conflictEntry(const SourceRange& range, const SourceManager& sources) {
+  ConflictEntry entry;
+  PresumedLocation location = sources.presumedBegin(range);
+  entry.file = std::string(location.file);
+  entry.line = location.line;
+  entry.text = std::string(sources.text(range));
+  return entry;
+}
+
+namespace {
+
+bool contains(const std::vector<Plan>& plans, const Plan& plan) {
+  return std::binary_search(plans.begin(), plans.end(), plan, planLess);
 }
 
 bool refuseBadLandmarks(const ir::ManeuverSequence& expected, DiagnosticEngine& diagnostics) {

@@ -106,6 +106,10 @@ std::string verifyResultToText(const VerifyResult& result);
 
 // The file:line:text of a statement range (following LLM replies back to the reply).
 ConflictEntry conflictEntry(const SourceRange& range, const SourceManager& sources);
+// The smallest set of statements that leaves no plan with the knowledge base: the constraints,
+// else (KB + scenario alone has no answer set) the scenario facts. Empty when a plan exists.
+std::vector<ConflictEntry> findConflict(const Problem& problem, const SourceManager& sources,
+                                        DiagnosticEngine& diagnostics);
 // One spelling of a conflicting statement for every command: {"file", "line", "text"} and
 // "file:line: text".
 nlohmann::ordered_json conflictEntryToJson(const ConflictEntry& entry);
