@@ -7,8 +7,11 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <string_view>
 
 #include "cli/Session.h"
+#include "ir/Ir.h"
+#include "ir/Maneuver.h"
 #include "planner/Problem.h"
 #include "solver/Stats.h"
 
@@ -47,6 +50,18 @@ struct PlannerRun {
  private:
   const ArgParser& args_;
 };
+// --instruction TEXT of plan and drive: the instruction read by the built-in compiler and lowered
+// to constraints (all of it, or nothing: a step the lowering cannot write refuses the instruction).
+struct InstructionConstraints {
+  ir::ManeuverSequence sequence;
+  ir::Program program;
+  std::optional<int> horizon;  // the junctions it needs, when --horizon is not given
+};
+// nullopt: the session is finished and `exit` holds the exit code (the reason was diagnosed, or
+// written to `err` as "humanav COMMAND: ...").
+std::optional<InstructionConstraints> instructionConstraints(const ArgParser& args, Session& session, std::ostream& err,
+                                                             std::string_view command, int& exit);
+
 // The --constraints files, comma-separated (for the supervisor's messages).
 std::string constraintFiles(const ArgParser& args);
 

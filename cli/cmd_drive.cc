@@ -1,12 +1,16 @@
 // `humanav drive`: replans after every sensor event, incrementally (a grounding with externals).
 #ifdef HUMANAV_HAVE_PLANNER
+#include <charconv>
 #include <istream>
 #include <ostream>
 #include <string_view>
 
+#include "cli/InstructionInput.h"
 #include "cli/PlannerFlags.h"
 #include "cli/Supervisor.h"
+#include "frontend/nl/Instruction.h"
 #include "ir/InputFile.h"
+#include "ir/ProgramText.h"
 #include "kb/Scenario.h"
 #include "planner/Drive.h"
 
@@ -61,6 +65,54 @@ std::optional<PassedEvent> readPassed(std::string_view line, SourceRange range, 
   return PassedEvent{static_cast<int>(*value)};
 }
 
+// --sighting NAME@N: the landmark NAME is expected at junction N (1..horizon). nullopt after
+// writing why to `err`.
+std::optional<planner::ExpectedSighting> readSightingFlag(const std::string& text, int horizon, std::ostream& err) {
+  std::size_t at = text.rfind('@');
+  std::string name = at == std::string::npos ? text : text.substr(0, at);
+  std::string junction = at == std::string::npos ? "" : text.substr(at + 1);
+  auto fail = [&](const std::string& why) {
+    err << "humanav drive: error: --sighting '" << ir::programtext::displayValue(text) << "': " << why
+        << "; write NAME@N, e.g. --sighting bank@3 (the bank is at junction 3)\n";
+    return std::nullopt;
+  };
+  if (at == std::string::npos) return fail("no junction");
+  if (auto why = ir::programtext::landmarkProblem(name)) return fail(*why);
+  int value = 0;
+  auto [end, error] = std::from_chars(junction.data(), junction.data() + junction.size(), value);
+  if (junction.empty() || error != std::errc() || end != junction.data() + junction.size() || value < 1 ||
+      value > horizon)
+    return fail("the junction must be a number of the horizon 1.." + std::to_string(horizon));
+  return planner::ExpectedSighting{name, value, false};
+}
+
+// The sightings of the instruction on the junctions from the car (placed by the scenario when a step
+// is anchored at a landmark or a counted feature). One that cannot be placed is said in `unplaced`.
+std::vector<planner::ExpectedSighting> instructionSightings(const ir::ManeuverSequence& sequence,
+                                                            const std::vector<std::string>& scenario_paths,
+                                                            std::vector<std::string>& unplaced) {
+  std::string error;
+  std::optional<ir::ManeuverSequence> placed = placeInstruction(sequence, scenario_paths, &error);
+  std::vector<planner::ExpectedSighting> out;
+  for (std::size_t i = 0; i < sequence.sightings.size(); ++i) {
+    const ir::Sighting& seen = sequence.sightings[i];
+    std::optional<int> junction;
+    if (placed)
+      junction = static_cast<int>(placed->sightings[i].after_step);
+    else if (seen.after_step == 0)
+      junction = 0;
+    else
+      junction = frontend::stepJunction(sequence, seen.after_step - 1);
+    if (!junction || (*junction == 0 && !seen.between)) {
+      unplaced.push_back("the sighting of the " + seen.landmark + " is not checked: " +
+                         (error.empty() ? std::string("it is before the first junction") : error));
+      continue;
+    }
+    out.push_back({seen.landmark, *junction, seen.between});
+  }
+  return out;
+}
+
 enum class LineStatus : std::uint8_t { Line, End, TooLong };
 
 // std::getline without a bound would read an endless line into memory.
@@ -84,11 +136,18 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
                  "assign them and the solver solves again (multi-shot); a report of another kind (a blocked\n"
                  "road, a landmark) grounds once more to declare it. A report that makes\n"
                  "the instruction impossible is said plainly, with the conflicting facts and constraints.\n"
+                 "A landmark reported away from where the instruction (or --sighting) said it would be is\n"
+                 "said in \"off_route\" and the message: the car may be off the described route.\n"
                  "--time-limit holds for the first grounding and for each event.\n"
                  "Exit status: 0 the drive ended with a plan, 1 it ended impossible or with errors (also a limit\n"
                  "hit or a solver crash), 2 usage or I/O, 3 interrupted (SIGINT/SIGTERM, between two lines).");
   addPlannerFlags(args, "3");
   args.option("--events", "FILE", "the sensor events; '-' reads standard input line by line");
+  args.option("--instruction", "TEXT",
+              "drive by this driving instruction (the built-in compiler), checking the landmarks it describes");
+  args.repeated("--sighting", "NAME@N",
+                "the instruction said landmark NAME is at junction N (translate prints these); a report "
+                "of NAME elsewhere is said in \"off_route\"");
   args.option("-n", "N", "plans enumerated after each event (0 = all)", "100").alias("--models");
   args.flag("--from-scratch", "ground and solve anew after every event (for comparison)");
   args.flag("--timing", "add \"ms\", the time each event took, to every line (for benchmarks)");
@@ -99,15 +158,18 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
   std::string events_path = args.value("--events");
   // The event stream is read line by line as it arrives: standard input cannot also be a file.
   auto stdin_once = [&]() -> std::optional<int> {
+    if (args.has("--instruction") && args.has("--constraints"))
+      return args.usageError(context.err, "--constraints and --instruction exclude each other; give one of them");
     if (events_path != "-") return std::nullopt;
     std::vector<std::string> others = args.values("--constraints");
+    if (args.has("--instruction")) others.push_back(args.value("--instruction"));
     for (const auto& path : args.values("--scenario")) others.push_back(path);
     if (args.has("--kb")) others.push_back(args.value("--kb"));
     for (const auto& path : others)
       if (path == "-")
         return args.usageError(context.err,
                                "standard input ('-') is the event stream of --events -; it cannot also "
-                               "be read as --constraints, --scenario or --kb (give those as files)");
+                               "be read as --instruction, --constraints, --scenario or --kb (give those as files)");
     return std::nullopt;
   };
   int exit = kExitOk;
@@ -121,8 +183,28 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
   int status = kExitOk;
   solver::Stats& stats = run.stats;
   solver::Stats* timing = run.timing;
-  auto problem = run.load(status);
+  std::optional<InstructionConstraints> instruction;
+  if (args.has("--instruction")) {
+    instruction = instructionConstraints(args, session, context.err, "drive", status);
+    if (!instruction) return status;
+  }
+  auto problem = run.load(status, instruction ? instruction->horizon : std::nullopt, false,
+                          instruction ? &instruction->program : nullptr);
   if (!problem) return status;
+  std::vector<planner::ExpectedSighting> sightings;
+  if (instruction) {
+    std::vector<std::string> unplaced;
+    sightings = instructionSightings(instruction->sequence, args.values("--scenario"), unplaced);
+    for (const auto& why : unplaced) context.err << "humanav drive: note: " << why << "\n";
+  }
+  for (const auto& flag : args.values("--sighting")) {
+    auto sighting = readSightingFlag(flag, problem->horizon(), context.err);
+    if (!sighting) {
+      session.finish();
+      return kExitUsage;
+    }
+    sightings.push_back(*sighting);
+  }
   kb::ScenarioOptions scenario_options;
   scenario_options.horizon = problem->horizon();
   scenario_options.dialect = input.parse.dialect;
@@ -145,6 +227,7 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
   planner::DriveOptions options;
   options.model_limit = static_cast<std::size_t>(models);
   options.incremental = !args.has("--from-scratch");
+  options.sightings = std::move(sightings);
   reportPhase("grounding the drive problem of", constraintFiles(args));
   planner::DriveSession drive(*problem, session.sources(), session.diagnostics(), options, known);
   if (!drive.start()) {

@@ -195,6 +195,42 @@ std::optional<planner::Problem> loadPlannerProblem(const ArgParser& args, Sessio
   return problem;
 }
 
+std::optional<InstructionConstraints> instructionConstraints(const ArgParser& args, Session& session, std::ostream& err,
+                                                             std::string_view command, int& exit) {
+  exit = kExitErrors;
+  auto sequence = compileInstructionArgument(session, args.value("--instruction"));
+  if (!sequence) {
+    session.finish();
+    return std::nullopt;
+  }
+  InstructionConstraints out;
+  std::string unsupported;
+  out.program = backend::lowerManeuvers(*sequence, &unsupported);
+  if (!unsupported.empty()) {  // never plan with part of the instruction
+    session.finish();
+    err << "humanav " << command << ": error: " << unsupported << "; translate --scenario places and lowers it\n";
+    return std::nullopt;
+  }
+  std::optional<int> junctions = frontend::sequenceJunctions(*sequence);
+  if (!args.has("--horizon")) {
+    out.horizon = junctions.value_or(std::max<int>(3, static_cast<int>(sequence->steps.size()) + 1));
+  } else if (int given = *horizonFlag(args); given > 0) {
+    // Each step is a junction of its own: a shorter horizon leaves no plan, and says only UNSATISFIABLE.
+    int needed = junctions.value_or(static_cast<int>(sequence->steps.size()));
+    if (needed > given) {
+      session.finish();
+      exit = args.usageError(err, "the instruction needs " + std::string(junctions ? "" : "at least ") +
+                                      std::to_string(needed) + " junction" + (needed == 1 ? "" : "s") +
+                                      " but --horizon is " + std::to_string(given) + "; give --horizon " +
+                                      std::to_string(needed) + " or more, or leave it out");
+      return std::nullopt;
+    }
+  }
+  out.sequence = std::move(*sequence);
+  exit = kExitOk;
+  return out;
+}
+
 namespace {
 
 int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
@@ -234,37 +270,13 @@ int runPlan(const std::vector<std::string>& argv, CommandContext& context) {
   int status = kExitOk;
   solver::Stats& stats = run.stats;
   solver::Stats* timing = run.timing;
-  std::optional<ir::Program> instruction;
-  std::optional<int> horizon;
+  std::optional<InstructionConstraints> instruction;
   if (args.has("--instruction")) {
-    auto sequence = compileInstructionArgument(session, args.value("--instruction"));
-    if (!sequence) {
-      session.finish();
-      return kExitErrors;
-    }
-    std::string unsupported;
-    instruction = backend::lowerManeuvers(*sequence, &unsupported);
-    if (!unsupported.empty()) {  // never plan with part of the instruction
-      session.finish();
-      context.err << "humanav plan: error: " << unsupported << "; translate --scenario places and lowers it\n";
-      return kExitErrors;
-    }
-    std::optional<int> junctions = frontend::sequenceJunctions(*sequence);
-    if (!args.has("--horizon")) {
-      horizon = junctions.value_or(std::max<int>(3, static_cast<int>(sequence->steps.size()) + 1));
-    } else if (int given = *horizonFlag(args); given > 0) {
-      // Each step is a junction of its own: a shorter horizon leaves no plan, and says only UNSATISFIABLE.
-      int needed = junctions.value_or(static_cast<int>(sequence->steps.size()));
-      if (needed > given) {
-        session.finish();
-        return args.usageError(context.err, "the instruction needs " + std::string(junctions ? "" : "at least ") +
-                                                std::to_string(needed) + " junction" + (needed == 1 ? "" : "s") +
-                                                " but --horizon is " + std::to_string(given) + "; give --horizon " +
-                                                std::to_string(needed) + " or more, or leave it out");
-      }
-    }
+    instruction = instructionConstraints(args, session, context.err, "plan", status);
+    if (!instruction) return status;
   }
-  auto problem = run.load(status, horizon, args.has("--explain"), instruction ? &*instruction : nullptr);
+  std::optional<int> horizon = instruction ? instruction->horizon : std::nullopt;
+  auto problem = run.load(status, horizon, args.has("--explain"), instruction ? &instruction->program : nullptr);
   if (!problem) return status;
   bool json = args.value("--format") == "json";
   reportPhase("grounding and solving the plans of", constraintFiles(args));

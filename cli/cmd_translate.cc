@@ -187,9 +187,15 @@ int runTranslate(const std::vector<std::string>& argv, CommandContext& context) 
                    : "% not verified: " + place_error + "\n";
     for (const auto& span : reading.unused)
       out += fmt::format("% unused (column {}): '{}': {}\n", column(span.range), span.text, span.why);
-    for (const auto& seen : sequence->sightings)
-      out += fmt::format("% sighting: the {} {} step {}\n", seen.landmark,
+    for (std::size_t i = 0; i < sequence->sightings.size(); ++i) {
+      const ir::Sighting& seen = sequence->sightings[i];
+      out += fmt::format("% sighting: the {} {} step {}", seen.landmark,
                          seen.between ? "on the road after" : "at the junction of", seen.after_step);
+      // Placed, a sighting's step is its junction: the check drive makes of it (docs/cli.md).
+      if (placed && !seen.between && placed->sightings[i].after_step > 0)
+        out += fmt::format(" (drive --sighting {}@{})", seen.landmark, placed->sightings[i].after_step);
+      out += "\n";
+    }
     if (sequence->stop.said)
       out += sequence->stop.landmark.empty() ? std::string("% stop: after the last maneuver\n")
                                              : "% stop: at the " + sequence->stop.landmark + "\n";

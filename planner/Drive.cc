@@ -1,6 +1,7 @@
 #include "planner/Drive.h"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <map>
 
@@ -342,6 +343,10 @@ DriveUpdate DriveSession::apply(const std::vector<SensorFact>& facts) {
         needs_ground = true;  // not declared yet: a new grounding declares it
     }
   }
+  // Where the instruction said its landmarks would be: a report elsewhere is said, and plans nothing.
+  std::vector<OffRouteSighting> off_route = offRouteSightings(s.options.sightings, facts);
+  for (const auto& sighting : off_route)
+    message += (message.empty() ? "" : "; ") + offRouteText(sighting) + ": the car may be off the described route";
   bool regrounded = false;
   if (needs_ground) {
     if (!s.reground()) {
@@ -350,6 +355,7 @@ DriveUpdate DriveSession::apply(const std::vector<SensorFact>& facts) {
       failed.facts = facts;
       failed.plans.status = solver::SolveStatus::Error;
       failed.message = "the solver could not ground the problem";
+      failed.off_route = std::move(off_route);
       return failed;
     }
     // The from-scratch baseline always grounds: not news; nor is declaring a fact that could
@@ -357,7 +363,9 @@ DriveUpdate DriveSession::apply(const std::vector<SensorFact>& facts) {
     regrounded = s.options.incremental && new_constant;
     if (regrounded) message += (message.empty() ? "" : "; ") + std::string("new constant: re-grounded");
   }
-  return s.replan(facts, regrounded, std::move(message), started);
+  DriveUpdate update = s.replan(facts, regrounded, std::move(message), started);
+  update.off_route = std::move(off_route);
+  return update;
 }
 
 void DriveSession::passed(int step) {
@@ -404,6 +412,57 @@ nlohmann::ordered_json nextToJson(const std::optional<NextManeuver>& next) {
 
 }  // namespace
 
+std::vector<OffRouteSighting> offRouteSightings(const std::vector<ExpectedSighting>& sightings,
+                                                const std::vector<SensorFact>& facts) {
+  std::vector<OffRouteSighting> out;
+  for (const auto& fact : facts) {
+    auto atom = splitAtom(fact.atom);
+    if (!atom || atom->predicate != "landmark" || atom->args.size() != 2) continue;
+    int reported = 0;
+    const std::string& step = atom->args[0];
+    auto [end, error] = std::from_chars(step.data(), step.data() + step.size(), reported);
+    if (error != std::errc() || end != step.data() + step.size()) continue;  // not a junction number
+    const std::string& landmark = atom->args[1];
+    auto expects = [&](const ExpectedSighting& seen) {
+      return seen.junction == reported || (seen.between && seen.junction + 1 == reported);
+    };
+    bool described = false, expected = false;
+    for (const auto& seen : sightings)
+      if (seen.landmark == landmark) {
+        described = true;
+        expected = expected || expects(seen);
+      }
+    if (!described || expected) continue;
+    for (const auto& seen : sightings)
+      if (seen.landmark == landmark) out.push_back({landmark, reported, seen, fact.range});
+  }
+  return out;
+}
+
+std::string offRouteText(const OffRouteSighting& sighting) {
+  const ExpectedSighting& seen = sighting.expected;
+  std::string where = !seen.between        ? "at junction " + std::to_string(seen.junction)
+                      : seen.junction == 0 ? std::string("before junction 1")
+                                           : "between junctions " + std::to_string(seen.junction) + " and " +
+                                                 std::to_string(seen.junction + 1);
+  return "the " + sighting.landmark + " was expected " + where + " but is reported at junction " +
+         std::to_string(sighting.reported);
+}
+
+namespace {
+
+nlohmann::ordered_json offRouteToJson(const std::vector<OffRouteSighting>& off_route) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const auto& sighting : off_route)
+    out.push_back({{"landmark", sighting.landmark},
+                   {"reported_at", sighting.reported},
+                   {"expected_at", sighting.expected.junction},
+                   {"where", sighting.expected.between ? "on the road after it" : "at its junction"}});
+  return out;
+}
+
+}  // namespace
+
 nlohmann::ordered_json driveUpdateToJson(const DriveUpdate& update, bool timing) {
   nlohmann::ordered_json j;
   j["event"] = update.event;
@@ -418,6 +477,7 @@ nlohmann::ordered_json driveUpdateToJson(const DriveUpdate& update, bool timing)
     j["conflict"] = conflictToJson(update.conflict);
   }
   if (update.regrounded) j["regrounded"] = true;
+  if (!update.off_route.empty()) j["off_route"] = offRouteToJson(update.off_route);
   if (!update.message.empty()) j["message"] = update.message;
   if (timing) j["ms"] = update.seconds * 1000.0;
   return j;
@@ -436,6 +496,7 @@ std::string driveUpdateLine(const DriveUpdate& update, bool timing, const nlohma
     tail["conflict"] = conflictToJson(update.conflict);
   }
   if (update.regrounded) tail["regrounded"] = true;
+  if (!update.off_route.empty()) tail["off_route"] = offRouteToJson(update.off_route);
   if (!update.message.empty()) tail["message"] = update.message;
   if (timing) tail["ms"] = update.seconds * 1000.0;
   if (stats) tail["stats"] = *stats;

@@ -19,10 +19,29 @@
 
 namespace humanav::planner {
 
+// A landmark the instruction says the car will see (ir::Sighting, placed on the junctions from the
+// car): at junction `junction`, or (`between`) on the road after it, which the sensors may report at
+// either end (junction `junction` or the next one).
+struct ExpectedSighting {
+  std::string landmark;
+  int junction = 0;  // 0 with `between`: the road before the first junction
+  bool between = false;
+};
+
 struct DriveOptions {
-  std::size_t model_limit = 100;       // plans enumerated per event (0 = all)
-  bool incremental = true;             // false: a fresh solver per event (the benchmark's baseline)
-  std::vector<std::string> landmarks;  // landmark names to declare up front besides those in the inputs
+  std::size_t model_limit = 100;            // plans enumerated per event (0 = all)
+  bool incremental = true;                  // false: a fresh solver per event (the benchmark's baseline)
+  std::vector<std::string> landmarks;       // landmark names to declare up front besides those in the inputs
+  std::vector<ExpectedSighting> sightings;  // checked against every landmark an event reports
+};
+
+// A landmark reported at a junction where no sighting of the instruction expects it: a sign that the
+// car is off the described route. Not a constraint: the plans are not changed by it.
+struct OffRouteSighting {
+  std::string landmark;
+  int reported = 0;           // the junction the sensors report it at
+  ExpectedSighting expected;  // where the instruction said it would be
+  SourceRange range;          // the event's line
 };
 
 struct NextManeuver {
@@ -38,9 +57,10 @@ struct DriveUpdate {
   PlanResult plans;
   std::optional<NextManeuver> next;
   bool impossible = false;
-  std::vector<ConflictEntry> conflict;  // impossible: the reports and constraints that conflict
-  std::vector<SensorFact> facts;        // what this event reported
-  bool regrounded = false;              // the event needed a new grounding (a constant not known in advance)
+  std::vector<ConflictEntry> conflict;      // impossible: the reports and constraints that conflict
+  std::vector<SensorFact> facts;            // what this event reported
+  bool regrounded = false;                  // the event needed a new grounding (a constant not known in advance)
+  std::vector<OffRouteSighting> off_route;  // landmarks reported away from where the instruction placed them
   std::string message;
   double seconds = 0;  // time spent solving this event
 };
@@ -70,6 +90,13 @@ class DriveSession {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The landmark facts among `facts` that no sighting of their landmark expects at that junction, one
+// entry per sighting of the landmark (none for a landmark the instruction did not describe).
+std::vector<OffRouteSighting> offRouteSightings(const std::vector<ExpectedSighting>& sightings,
+                                                const std::vector<SensorFact>& facts);
+// "the bank was expected at junction 3 but is reported at junction 2"
+std::string offRouteText(const OffRouteSighting& sighting);
 
 // `timing` adds "ms": the time the event took (for benchmarks; not deterministic).
 nlohmann::ordered_json driveUpdateToJson(const DriveUpdate& update, bool timing = false);

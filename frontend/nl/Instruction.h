@@ -74,7 +74,8 @@ bool needsPlacement(const ir::ManeuverSequence& sequence);
 std::optional<int> sequenceJunctions(const ir::ManeuverSequence& sequence);
 
 // The sequence with every step at its junction from the car, given the junction of each landmark
-// (from a scenario). Junctions before a landmark anchor are crossed straight on. nullopt (and
+// (from a scenario). Junctions before a landmark anchor are crossed straight on; each sighting's
+// `after_step` becomes the junction of its step. nullopt (and
 // `error`) when the landmark's junction is not given or comes too early.
 // The junctions (ascending) where the scenario reports each feature.
 using FeatureJunctions = std::map<ir::Feature, std::vector<int>>;

@@ -129,6 +129,10 @@ std::optional<ir::ManeuverSequence> resolveLandmarks(const ir::ManeuverSequence&
     placeAt(step, junction);
     step_junction.push_back(junction);
   }
+  // The placed sequence has one step per junction: a sighting after step K is after that step's junction.
+  for (ir::Sighting& seen : out.sightings)
+    if (seen.after_step > 0 && seen.after_step <= step_junction.size())
+      seen.after_step = static_cast<std::size_t>(step_junction[seen.after_step - 1]);
   // A kind the instruction requires where the scenario reports another: the reading is contradicted.
   for (std::size_t i = 0; i < out.steps.size(); ++i) {
     const ir::ManeuverStep& step = out.steps[i];

@@ -2,8 +2,10 @@
 // been built in this build tree).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "PlannerTestSupport.h"
@@ -28,6 +30,18 @@ CliRun run(const std::string& arguments) {
   int status = pclose(pipe);
   result.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
+}
+
+std::vector<nlohmann::json> jsonLines(const std::string& text) {
+  std::vector<nlohmann::json> lines;
+  std::size_t begin = 0;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    lines.push_back(nlohmann::json::parse(text.substr(begin, end - begin), nullptr, false));
+    begin = end + 1;
+  }
+  return lines;
 }
 
 class Cli : public ::testing::Test {
@@ -87,13 +101,7 @@ TEST_F(Cli, PlanJsonHasTheIssueLayout) {
 TEST_F(Cli, DrivePrintsOneLinePerEvent) {
   CliRun r = run("drive --constraints ID0.dl --horizon 2 --events drive-impossible.jsonl");
   EXPECT_EQ(r.code, 1);  // the drive ended impossible
-  std::vector<nlohmann::json> lines;
-  std::size_t begin = 0;
-  while (begin < r.out.size()) {
-    std::size_t end = r.out.find('\n', begin);
-    lines.push_back(nlohmann::json::parse(r.out.substr(begin, end - begin)));
-    begin = end + 1;
-  }
+  auto lines = jsonLines(r.out);
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines[0]["event"], 1);
   EXPECT_EQ(lines[0]["answer_sets"], 2);
@@ -105,6 +113,63 @@ TEST_F(Cli, DrivePrintsOneLinePerEvent) {
   EXPECT_EQ(piped.code, 0);
   EXPECT_NE(piped.out.find(R"("junction": "roundabout", "maneuver": "right", "exit": 1)"), std::string::npos)
       << piped.out;
+}
+
+TEST_F(Cli, DriveSaysWhenALandmarkIsReportedAwayFromTheInstruction) {
+  auto events = std::filesystem::temp_directory_path() / ("humanav-drive-sighting-" + std::to_string(getpid()));
+  {
+    std::ofstream out(events);
+    out << R"({"step": 1, "landmark": "bank"})"
+        << "\n"
+        << R"({"step": 2, "landmark": "bank"})"
+        << "\n";
+  }
+  std::string instruction = R"(--instruction "Turn left at the second junction, where the bank is on the corner, )"
+                            R"(then turn right." --events )" +
+                            events.string();
+  CliRun r = run("drive " + instruction);
+  EXPECT_EQ(r.code, 0);
+  auto lines = jsonLines(r.out);
+  ASSERT_EQ(lines.size(), 2u) << r.out;
+  ASSERT_TRUE(lines[0].contains("off_route")) << r.out;
+  EXPECT_EQ(lines[0]["off_route"][0]["landmark"], "bank");
+  EXPECT_EQ(lines[0]["off_route"][0]["reported_at"], 1);
+  EXPECT_EQ(lines[0]["off_route"][0]["expected_at"], 2);
+  EXPECT_NE(lines[0]["message"].get<std::string>().find("off the described route"), std::string::npos);
+  EXPECT_FALSE(lines[1].contains("off_route"));  // at junction 2, where the instruction put it
+  EXPECT_EQ(lines[1]["plans"][0]["steps"][1]["maneuver"], "left");
+  // The same check for a constraint file, from the flag that translate prints.
+  CliRun flag = run("drive --constraints ID0.dl --sighting bank@2 --events " + events.string());
+  auto flagged = jsonLines(flag.out);
+  ASSERT_EQ(flagged.size(), 2u) << flag.out;
+  EXPECT_EQ(flagged[0]["off_route"][0]["expected_at"], 2);
+  // Hostile values: ASP text as a landmark name, a junction past the horizon, no junction. Refused
+  // before anything is solved (usage, exit 2).
+  for (const char* bad : {R"('bank). :- a. %@2')", R"('x\"y@1')", "bank@99999999999", "bank@0", "bank", "@2"}) {
+    CliRun refused = run(std::string("drive --constraints ID0.dl --sighting ") + bad + " --events " + events.string());
+    EXPECT_EQ(refused.code, 2) << bad;
+    EXPECT_TRUE(refused.out.empty()) << bad << ": " << refused.out;
+  }
+  // A step anchored at a landmark: the scenario places it, and the sighting after it with it.
+  auto scenario = events.string() + ".scenario.jsonl";
+  {
+    std::ofstream out(scenario);
+    out << R"({"step": 1, "landmark": "church"})"
+        << "\n";
+  }
+  CliRun placed = run(
+      "drive --scenario " + scenario +
+      R"( --instruction "Turn right at the church, then left at the next junction, where the bank is on the corner." )"
+      "--events " +
+      events.string());
+  auto placed_lines = jsonLines(placed.out);
+  ASSERT_EQ(placed_lines.size(), 2u) << placed.out;
+  EXPECT_EQ(placed_lines[0]["off_route"][0]["expected_at"], 2);  // the junction after the church's
+  EXPECT_FALSE(placed_lines[1].contains("off_route"));
+  std::filesystem::remove(scenario);
+  // --instruction and --constraints exclude each other.
+  EXPECT_EQ(run("drive --constraints ID0.dl " + instruction).code, 2);
+  std::filesystem::remove(events);
 }
 
 }  // namespace

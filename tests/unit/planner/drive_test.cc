@@ -11,13 +11,15 @@ namespace {
 using testing::load;
 
 // Feeds every line of an events file under examples/paper, one event at a time.
-std::vector<DriveUpdate> driveThrough(testing::Loaded& loaded, const std::string& events, bool incremental = true) {
+std::vector<DriveUpdate> driveThrough(testing::Loaded& loaded, const std::string& events, bool incremental = true,
+                                      std::vector<ExpectedSighting> sightings = {}) {
   auto path = testing::paperDir() / events;
   FileId file = loaded.sources.addBuffer(path.string(), testing::readText(path), Origin::Scenario);
   kb::ScenarioOptions scenario_options;
   scenario_options.horizon = loaded.problem->horizon();
   DriveOptions options;
   options.incremental = incremental;
+  options.sightings = std::move(sightings);
   DriveSession session(*loaded.problem, loaded.sources, loaded.diagnostics, options);
   EXPECT_TRUE(session.start());
   std::vector<DriveUpdate> updates;
@@ -77,6 +79,51 @@ TEST(Drive, ALandmarkFoundMovesTheTurn) {
     EXPECT_EQ(p.steps[1].landmarks, std::vector<std::string>{"gas_station"});
   }
   EXPECT_FALSE(updates[2].regrounded);  // gas_station was declared up front (the constraints name it)
+}
+
+TEST(Drive, ALandmarkReportedAwayFromItsSightingIsSaidAsOffRoute) {
+  auto loaded = load({"landmark.dl"}, 3);
+  ASSERT_TRUE(loaded->problem) << loaded->messages();
+  // The instruction said the gas station would be at junction 3; the sensors report it at 2.
+  auto updates = driveThrough(*loaded, "drive-landmark.jsonl", true, {{"gas_station", 3, false}});
+  ASSERT_EQ(updates.size(), 3u);
+  EXPECT_TRUE(updates[1].off_route.empty());  // a junction kind is no landmark
+  ASSERT_EQ(updates[2].off_route.size(), 1u);
+  EXPECT_EQ(updates[2].off_route[0].landmark, "gas_station");
+  EXPECT_EQ(updates[2].off_route[0].reported, 2);
+  EXPECT_EQ(updates[2].off_route[0].expected.junction, 3);
+  EXPECT_NE(updates[2].message.find("the gas_station was expected at junction 3 but is reported at junction 2"),
+            std::string::npos)
+      << updates[2].message;
+  auto json = driveUpdateToJson(updates[2]);
+  EXPECT_EQ(json["off_route"][0]["reported_at"], 2);
+  EXPECT_EQ(json["off_route"][0]["expected_at"], 3);
+  // A sighting is a check, not a constraint: the plans are those of the drive without it.
+  auto plain = driveThrough(*loaded, "drive-landmark.jsonl");
+  EXPECT_EQ(updates[2].plans.answer_sets, plain[2].plans.answer_sets);
+  EXPECT_TRUE(plain[2].off_route.empty());
+  EXPECT_EQ(driveUpdateToJson(plain[2]).count("off_route"), 0u);
+  // Where it was expected, nothing is said.
+  auto right = driveThrough(*loaded, "drive-landmark.jsonl", true, {{"gas_station", 2, false}});
+  EXPECT_TRUE(right[2].off_route.empty());
+}
+
+TEST(OffRouteSightings, ComparesEveryReportedLandmarkWithWhereTheInstructionPutIt) {
+  std::vector<ExpectedSighting> sightings = {{"bank", 2, false}, {"park", 3, true}, {"bank", 5, false}};
+  auto off = [&](const std::string& atom) { return offRouteSightings(sightings, {{atom, {}}}); };
+  EXPECT_TRUE(off("landmark(2,bank)").empty());
+  EXPECT_TRUE(off("landmark(5,bank)").empty());   // the second bank the instruction describes
+  EXPECT_EQ(off("landmark(4,bank)").size(), 2u);  // neither bank: both sightings are named
+  // On the road after junction 3: reported at either end of it.
+  EXPECT_TRUE(off("landmark(3,park)").empty());
+  EXPECT_TRUE(off("landmark(4,park)").empty());
+  ASSERT_EQ(off("landmark(1,park)").size(), 1u);
+  EXPECT_EQ(offRouteText(off("landmark(1,park)")[0]),
+            "the park was expected between junctions 3 and 4 but is reported at junction 1");
+  EXPECT_TRUE(off("landmark(1,church)").empty());  // not described: nothing expected of it
+  EXPECT_TRUE(off("sensed(4,roundabout)").empty());
+  EXPECT_TRUE(off("landmark(99999999999999,bank)").empty());  // not a junction number
+  EXPECT_TRUE(off("landmark(x,bank)").empty());
 }
 
 TEST(Drive, AnImpossibleReportIsSaidPlainlyWithTheConflictingFacts) {
