@@ -43,6 +43,9 @@ struct DescribeResult {
   bool proven = false;                // verify called the reading correct (for `scope`)
   std::string scope;                  // what verify covered ("routes of 3 or more junctions and ...")
   std::string not_proven;             // verify's verdict line when the candidate reading was not correct
+  // The reading places a step by a counted feature or a landmark that the constraints name; when
+  // not proven, it is correct on every route checked (not_proven says how far).
+  bool anchored = false;
 };
 
 std::optional<DescribeResult> describe(const Problem& problem, SourceManager& sources, DiagnosticEngine& diagnostics,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 
+#include "backend/ManeuverLowering.h"
 #include "ir/ProgramText.h"
 #include "ir/Sort.h"
 #include "kb/Schema.h"
@@ -151,9 +152,31 @@ std::optional<SymbolicProgram> symbolicProgram(const Problem& problem, const ir:
     }
   }
 
-  // The expected sequence, whole: every step's requirement.
+  // The expected sequence, whole: every step's requirement. A step anchored at a landmark or at a
+  // counted feature has no junction of its own: the sequence means what its lowering requires.
+  bool anchored = std::any_of(expected.steps.begin(), expected.steps.end(), [](const ir::ManeuverStep& step) {
+    return step.anchor == ir::AnchorKind::Landmark || step.anchor == ir::AnchorKind::Feature;
+  });
+  if (anchored) {
+    std::string unsupported;
+    ir::Program lowered = backend::lowerManeuvers(expected, &unsupported);
+    if (!unsupported.empty()) return std::nullopt;  // the lowering cannot write it: nothing to compare with
+    ir::Program breaks;
+    for (ir::Statement statement : lowered.statements) {
+      if (statement.kind != ir::StatementKind::Rule || statement.as<ir::Rule>().head.kind != ir::HeadKind::None)
+        continue;
+      ir::Atom head;
+      head.predicate = Symbol::intern("hv_ebreak");
+      statement.as<ir::Rule>().head.kind = ir::HeadKind::Disjunction;
+      statement.as<ir::Rule>().head.disjuncts = {ir::Literal::ofAtom(head)};
+      breaks.statements.push_back(std::move(statement));
+    }
+    backend::EmitResult emitted = backend::emit(breaks, problem.besideKbEmitOptions(), diagnostics);
+    if (!emitted.ok) return std::nullopt;
+    text += "#defined hv_ebreak/0.\n" + emitted.text + "hv_follows :- not hv_ebreak.\n";
+  }
   std::vector<std::string> conditions;
-  for (std::size_t i = 0; i < expected.steps.size(); ++i) {
+  for (std::size_t i = 0; i < expected.steps.size() && !anchored; ++i) {
     const ir::ManeuverStep& step = expected.steps[i];
     std::string t = std::to_string(i + 1);
     conditions.push_back("step(" + t + ")");
@@ -170,9 +193,11 @@ std::optional<SymbolicProgram> symbolicProgram(const Problem& problem, const ir:
   }
   // And its plan with as few guessed roundabouts as the witness allows (they are easier to read).
   text += "#minimize { 1@1,T : junction(T,roundabout), not sensed(T,roundabout) }.\n";
-  text += "hv_follows";
-  for (std::size_t i = 0; i < conditions.size(); ++i) text += (i ? ", " : " :- ") + conditions[i];
-  text += ".\n";
+  if (!anchored) {
+    text += "hv_follows";
+    for (std::size_t i = 0; i < conditions.size(); ++i) text += (i ? ", " : " :- ") + conditions[i];
+    text += ".\n";
+  }
   text += ":- hv_mode(sound), hv_follows.\n";
   text += ":- hv_mode(complete), not hv_follows.\n:- hv_mode(expected), not hv_follows.\n";
   text += "hv_violated :- hv_viol(_).\n:- hv_mode(complete), not hv_violated.\n";

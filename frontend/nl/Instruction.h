@@ -86,8 +86,12 @@ std::optional<ir::ManeuverSequence> resolveLandmarks(const ir::ManeuverSequence&
                                                      const std::map<int, ir::JunctionKind>& kinds = {});
 
 // The sequence in words that compileInstruction reads back to the same sequence (positional
-// sequences, as `describe` produces them): "turn left at the first junction, then go straight".
+// sequences, as `describe` produces them): "turn left at the first junction, then go straight"; a
+// step at a landmark or a counted feature by it ("then turn left at the second traffic light": the
+// ordinal counts from the last turn, or from the car).
 std::string sequenceToWords(const ir::ManeuverSequence& sequence);
+// "traffic light", "stop sign", "T-junction", "roundabout".
+std::string featureWords(ir::Feature feature);
 
 // "first", "second", ... ("21st" past the words).
 std::string ordinalWord(int n);

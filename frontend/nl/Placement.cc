@@ -3,6 +3,8 @@
 // sequence back in words for describe.
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "frontend/nl/Instruction.h"
 #include "frontend/nl/IrBuilder.h"
 
@@ -147,10 +149,42 @@ std::optional<ir::ManeuverSequence> resolveLandmarks(const ir::ManeuverSequence&
   return out;
 }
 
+std::string featureWords(ir::Feature feature) {
+  switch (feature) {
+    case ir::Feature::TrafficLight: return "traffic light";
+    case ir::Feature::StopSign: return "stop sign";
+    case ir::Feature::TJunction: return "T-junction";
+    case ir::Feature::Roundabout: return "roundabout";
+    case ir::Feature::None: break;
+  }
+  return "junction";
+}
+
+namespace {
+
+// "turn left at the second traffic light", "turn right at the gas station": a step placed by what
+// is there, as the reader reads it back (an ordinal counts from the last turn, or from the car).
+std::string anchoredWords(const ir::ManeuverStep& step) {
+  std::string words = instruction::actionWords(step);
+  if (step.anchor == ir::AnchorKind::Landmark) {
+    std::string name = step.landmark;
+    std::replace(name.begin(), name.end(), '_', ' ');
+    return words + " at the " + name;
+  }
+  return words + " at the " + (step.anchor_step == 1 ? std::string("next") : ordinalWord(step.anchor_step)) + " " +
+         featureWords(step.feature);
+}
+
+}  // namespace
+
 std::string sequenceToWords(const ir::ManeuverSequence& sequence) {
   std::string out;
   for (std::size_t i = 0; i < sequence.steps.size(); ++i) {
     const ir::ManeuverStep& step = sequence.steps[i];
+    if (step.anchor == ir::AnchorKind::Landmark || step.anchor == ir::AnchorKind::Feature) {
+      out += (i ? ", then " : "") + anchoredWords(step);
+      continue;
+    }
     bool kind_implied = step.action == ir::Action::Exit || step.action == ir::Action::UTurn;
     std::string noun = step.junction == ir::JunctionKind::Unknown || kind_implied
                            ? "junction"

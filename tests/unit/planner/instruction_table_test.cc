@@ -150,9 +150,16 @@ TEST(InstructionTable, EveryPhrasingCompilesVerifiesAndReadsBack) {
         for (const char* kind : {"intersection:", "roundabout:"})
           for (std::size_t at; (at = want.find(kind)) != std::string::npos;) want.erase(at, std::string(kind).size());
       }
-      EXPECT_EQ(normalised(ir::formatManeuverSequence(*described->maneuvers)), want);
-      // The reading in words compiles back to the same sequence (readings without landmarks).
-      if (frontend::anchorLandmark(*compiled).empty() && row.expected.find('@') == std::string::npos) {
+      // A reading by the landmark the constraints name ("turn left at the gas station") is placed by
+      // the scenario to the same junctions.
+      std::optional<ir::ManeuverSequence> reading = described->maneuvers;
+      if (described->anchored) reading = frontend::resolveLandmarks(*reading, setup.landmarks, &error);
+      ASSERT_TRUE(reading) << described->reading << ": " << error;
+      EXPECT_EQ(normalised(ir::formatManeuverSequence(*reading)), want) << described->reading;
+      // The reading in words compiles back to the same sequence (readings without landmarks, and
+      // those by a landmark the constraints name).
+      if (described->anchored ||
+          (frontend::anchorLandmark(*compiled).empty() && row.expected.find('@') == std::string::npos)) {
         FileId words = setup.sources.addBuffer("<reading>", described->reading);
         auto again = frontend::compileInstruction(words, setup.sources, setup.diagnostics);
         ASSERT_TRUE(again) << described->reading << "\n" << setup.messages();
