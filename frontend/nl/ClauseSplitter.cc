@@ -78,6 +78,7 @@ ClauseKind classify(const std::vector<Token>& t, Clause& c) {
   // "make a right out of the parking lot": the turn onto the road, not at a junction.
   if (hasPhrase(t, b, e, {"out", "of"}) && !hasPhrase(t, b, e, {"out", "of", "the", "roundabout"})) {
     c.leaves_a_place = true;
+    c.leaves_here = hasPhrase(t, b, e, {"out", "of", "here"}) || hasPhrase(t, b, e, {"out", "of", "there"});
     return ClauseKind::Orientation;
   }
   if ((oneOf(first(0), {"leave", "exit"}) && oneOf(first(1), {"the", "this", "our", "my"}) &&

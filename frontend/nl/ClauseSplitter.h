@@ -19,6 +19,7 @@ struct Clause {
   std::size_t begin = 0, end = 0;  // tokens [begin, end)
   ClauseKind kind = ClauseKind::Action;
   bool leaves_a_place = false;  // Orientation: "leave the car park", "pull out of the driveway"
+  bool leaves_here = false;     // "turn right out of here": no place named, the turn may be at a junction
 };
 
 // The clauses of `tokens` (the last token is End), separators left out. Empty clauses are dropped.

@@ -234,7 +234,36 @@ bool Builder::passTo(int junction, SourceRange range) {
   return true;
 }
 
-bool Builder::pass(const Target& target, SourceRange range, bool require_kind) {
+Target Builder::counted(const Target& said, bool* shifted) const {
+  Target target = said;
+  if (shifted) *shifted = false;
+  bool ordinal = target.kind == Target::Nth || target.kind == Target::FirstCount;
+  if (target.feature != ir::Feature::None || (!ordinal && target.kind != Target::Count)) return target;
+  // "The second roundabout" is the second junction that is a roundabout, not junction 2 ("the first
+  // roundabout" stays the next junction, a roundabout: the paper's reading of "at the next roundabout").
+  if (target.junction == ir::JunctionKind::Roundabout && (target.n >= 2 || target.kind == Target::Count)) {
+    target.feature = ir::Feature::Roundabout;
+    target.junction = ir::JunctionKind::Unknown;
+    return target;
+  }
+  // After a turn the count starts again on the new road ("turn left, then right at the second
+  // junction"), unless the turn was itself counted from the car ("left at the first junction, then
+  // right at the third junction").
+  if (ordinal && turn_junction_ > 0 && !turn_by_ordinal_ && !landmark_mode_ && !relative_) {
+    target.n += turn_junction_;
+    if (shifted) *shifted = true;
+  } else if (target.kind == Target::Nth && (landmark_mode_ || relative_) && !steps_.empty() &&
+             isTurn(steps_.back().action)) {
+    // After a landmark or a counted feature the junctions have no number from the car: count from
+    // the turn just made.
+    target.kind = Target::Relative;
+    if (shifted) *shifted = true;
+  }
+  return target;
+}
+
+bool Builder::pass(const Target& said, SourceRange range, bool require_kind) {
+  Target target = counted(said);
   if (target.feature != ir::Feature::None) return passFeature(target, range);
   switch (target.kind) {
     case Target::Relative:  // n = 0: "after it", counted from the previous step
@@ -290,7 +319,9 @@ bool Builder::pass(const Target& target, SourceRange range, bool require_kind) {
   return false;
 }
 
-bool Builder::place(const Target& target, ir::ManeuverStep step, SourceRange anchor_range, bool explicit_anchor) {
+bool Builder::place(const Target& said, ir::ManeuverStep step, SourceRange anchor_range, bool explicit_anchor) {
+  bool shifted = false;
+  Target target = counted(said, &shifted);
   SourceRange where = explicit_anchor ? anchor_range : step.range;
   if (target.feature != ir::Feature::None) {
     if (step.action == ir::Action::UTurn || step.action == ir::Action::Exit) {
@@ -398,7 +429,15 @@ bool Builder::place(const Target& target, ir::ManeuverStep step, SourceRange anc
   if (turn) {
     origin_step_ = static_cast<int>(steps_.size());
     enumerating_ = false;
+    turn_junction_ = cur_;
+    // Counted from the car: an ordinal ("at the first junction"), or a list of junctions one after
+    // another ("right at the corner, left at the next corner": the third corner is junction 3).
+    turn_by_ordinal_ = (target.kind == Target::Nth && !shifted) ||
+                       (explicit_anchor && target.kind == Target::Next && explicit_chain_ > 0);
   }
+  explicit_chain_ = explicit_anchor && (target.kind == Target::Next || (target.kind == Target::Nth && !shifted))
+                        ? explicit_chain_ + 1
+                        : 0;
   return true;
 }
 
@@ -503,8 +542,10 @@ bool Builder::addPlaced(const Phrase& p, const std::vector<Anchor>& anchors) {
     if (at->target.kind == Target::Landmark || at->target.junction != ir::JunctionKind::Unknown)
       return place(at->target, step, at->range, true);
     if (at->target.kind == Target::Nth) {
-      if (!checkJunction(at->target.n, at->range)) return false;
-      return passTo(at->target.n - 1, at->range);
+      Target target = counted(at->target);
+      if (target.feature != ir::Feature::None) return placeFeature(target, step, at->range);
+      if (!checkJunction(target.n, at->range)) return false;
+      return passTo(target.n - 1, at->range);
     }
     return true;
   }

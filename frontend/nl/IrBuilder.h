@@ -84,8 +84,11 @@ class Builder {
 
  private:
   bool addPlaced(const Phrase& phrase, const std::vector<Anchor>& anchors);
-  bool place(const Target& target, ir::ManeuverStep step, SourceRange anchor_range, bool explicit_anchor);
-  bool pass(const Target& target, SourceRange range, bool require_kind = false);
+  bool place(const Target& said, ir::ManeuverStep step, SourceRange anchor_range, bool explicit_anchor);
+  bool pass(const Target& said, SourceRange range, bool require_kind = false);
+  // The target as counted from the car: "the second roundabout" counts roundabouts; an ordinal after
+  // a turn counts from the turn's junction (`shifted`).
+  Target counted(const Target& said, bool* shifted = nullptr) const;
   bool passTo(int junction, SourceRange range);  // absolute
   void pushStraight(SourceRange range);
   bool checkJunction(int n, SourceRange range);
@@ -107,6 +110,9 @@ class Builder {
   bool relative_ = false;          // after a feature step: junctions are not counted from the car
   int origin_step_ = 0;            // counted features start after the junction of this step (0: the car)
   bool enumerating_ = false;       // the last feature step was an ordinal ("at the first light")
+  int turn_junction_ = 0;          // the junction of the last turn (0: none yet)
+  bool turn_by_ordinal_ = false;   // that turn was placed by an ordinal from the car ("at the first junction")
+  int explicit_chain_ = 0;         // steps in a row placed at a junction named from the car
   std::optional<Anchor> pending_;  // "until the T-junction", waiting for its maneuver
   std::vector<ir::Sighting> sightings_;
   ir::StopPoint stop_;

@@ -108,6 +108,12 @@ std::optional<ir::ManeuverSequence> readInstruction(FileId file, const SourceMan
                          "it may be a turn at a junction; say 'turn left at the next junction'");
           return std::nullopt;
         }
+        if (clause.leaves_here) {
+          builder.refuse(where,
+                         "'out of here' names no place to leave: the turn may be onto the road or at a junction; "
+                         "say 'out of the car park' or 'at the first junction'");
+          return std::nullopt;
+        }
         unused(clause, "orientation at the start: how the car faces, not a maneuver at a junction");
         context.after_leaving = clause.leaves_a_place;
         continue;

@@ -88,12 +88,12 @@ INSTANTIATE_TEST_SUITE_P(
         Refusal{"stop", kRefused, "no maneuver at any junction", "stop"},
         Refusal{"turn left at the 100th junction", kRefused, "too far ahead", "at the 100th junction"},
         Refusal{"turn left at the 99999999999th junction", kRefused, "too far ahead", "at the 99999999999th junction"},
-        Refusal{"turn left at the gas station, then turn right at the third junction", kRefused,
-                "not counted from the car", "at the third junction"},
+        Refusal{"go past the gas station, then turn right at the third junction", kRefused, "not counted from the car",
+                "at the third junction"},
         Refusal{"turn left at two junctions", kRefused, "at one junction, not at several", "at two junctions"},
         Refusal{"skip zero junctions and turn left", kRefused, "passing zero junctions", "skip zero junctions"},
-        Refusal{"turn left at the gas station, then turn right at the second junction", kRefused,
-                "not counted from the car", "at the second junction"},
+        Refusal{"go past the gas station, then turn right at the second junction", kRefused, "not counted from the car",
+                "at the second junction"},
         Refusal{"turn left at the same junction", kRefused, "names no junction", "at the same junction"},
         // ambiguous
         Refusal{"keep left", kRefused, "ambiguous", "keep left"},
@@ -151,6 +151,47 @@ TEST(Instruction, LandmarksAreAnchoredAndPlacedByTheirJunction) {
   EXPECT_NE(error.find("does not say at which junction"), std::string::npos);
   EXPECT_FALSE(resolveLandmarks(*r.sequence, {{"gas_station", 1}}, &error));
   EXPECT_NE(error.find("only after junction 1"), std::string::npos);
+}
+
+// After a turn the junctions are counted on the new road, as a passenger counts them, unless the turn
+// itself was counted from the car ("at the first junction") or the junctions are listed one after
+// another ("at the corner, at the next corner, at the third corner").
+TEST(Instruction, OrdinalsAfterATurnCountFromIt) {
+  auto read = [](const std::string& text) {
+    auto r = compile(text);
+    return r.sequence ? ir::formatManeuverSequence(*r.sequence) : "refused";
+  };
+  EXPECT_EQ(read("turn right, then take the second left"), "right,straight,left");
+  EXPECT_EQ(read("turn left, then turn right at the third junction"), "left,straight,straight,right");
+  EXPECT_EQ(read("turn left, then left again at the second junction"), "left,straight,left");
+  EXPECT_EQ(read("turn left, pass the first junction, and turn right at the second one"), "left,straight,right");
+  EXPECT_EQ(read("take the first exit at the roundabout, then turn right at the second junction"),
+            "exit 1,straight,right");
+  EXPECT_EQ(read("turn left at the first junction, then turn right at the third junction"), "left,straight,right");
+  EXPECT_EQ(read("go straight at the first junction, then turn right at the second junction"), "straight,right");
+  EXPECT_EQ(read("go right at the corner, left at the next corner, and right at the third corner"), "right,left,right");
+  EXPECT_EQ(read("turn left at the gas station, then turn right at the third junction"),
+            "left@gas_station,straight,straight,right");
+  EXPECT_EQ(read("turn left at the second traffic light, then turn right at the second junction"),
+            "left#2traffic_light^0,straight,right");
+}
+
+// "The second roundabout" is the second junction that is a roundabout, placed by the scenario.
+TEST(Instruction, TheSecondRoundaboutCountsRoundabouts) {
+  auto r = compile("turn left at the second roundabout, then take the second right");
+  ASSERT_TRUE(r.sequence);
+  EXPECT_EQ(ir::formatManeuverSequence(*r.sequence), "left#2roundabout^0,straight,right");
+  std::string error;
+  FeatureJunctions roundabouts{{ir::Feature::Roundabout, {1, 3}}};
+  auto placed = resolveLandmarks(*r.sequence, {}, &error, roundabouts);
+  ASSERT_TRUE(placed) << error;
+  EXPECT_EQ(ir::formatManeuverSequence(*placed), "straight,straight,left,straight,right");
+  EXPECT_FALSE(resolveLandmarks(*r.sequence, {}, &error, {{ir::Feature::Roundabout, {2}}}));
+  EXPECT_NE(error.find("reports only 1"), std::string::npos) << error;
+  // "The first roundabout" stays the next junction, which must be a roundabout (the paper's ID3).
+  r = compile("make a U-turn at the first roundabout");
+  ASSERT_TRUE(r.sequence);
+  EXPECT_EQ(ir::formatManeuverSequence(*r.sequence), "u_turn");
 }
 
 TEST(Instruction, LandmarkNamesAreIdentifiersOnly) {

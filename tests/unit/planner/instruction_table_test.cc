@@ -3,6 +3,7 @@
 // verified correct for that sequence through the solver, and `describe` reads them back to it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -62,6 +63,8 @@ struct Workspace {
   CollectingDiagnosticConsumer collected;
   std::vector<SensorFact> scenario;
   std::map<std::string, int> landmarks;
+  frontend::FeatureJunctions features;  // "the second roundabout" counts the junctions reported roundabouts
+  std::map<int, ir::JunctionKind> kinds;
   Workspace() { diagnostics.addConsumer(&collected); }
   std::string messages() {
     diagnostics.flush();
@@ -89,7 +92,15 @@ void readScenario(Workspace& setup, const std::string& joined, int horizon) {
     setup.scenario.push_back({fact.text(), fact.statement.range});
     auto atom = splitAtom(fact.text());
     if (atom && atom->predicate == "landmark") setup.landmarks.emplace(atom->args[1], *fact.step());
+    if (atom && atom->predicate == "feature")
+      if (auto feature = ir::parseFeature(atom->args[1])) setup.features[*feature].push_back(*fact.step());
+    if (atom && atom->predicate == "sensed")
+      if (auto kind = ir::parseJunctionKind(atom->args[1])) {
+        setup.kinds[*fact.step()] = *kind;
+        if (*kind == ir::JunctionKind::Roundabout) setup.features[ir::Feature::Roundabout].push_back(*fact.step());
+      }
   }
+  for (auto& [feature, at] : setup.features) std::sort(at.begin(), at.end());
 }
 
 std::optional<Problem> problemFor(Workspace& setup, const std::string& constraints, Dialect dialect, int horizon) {
@@ -116,7 +127,7 @@ TEST(InstructionTable, EveryPhrasingCompilesVerifiesAndReadsBack) {
     auto compiled = frontend::compileInstruction(file, setup.sources, setup.diagnostics);
     ASSERT_TRUE(compiled) << setup.messages();
     std::string error;
-    auto placed = frontend::resolveLandmarks(*compiled, setup.landmarks, &error);
+    auto placed = frontend::resolveLandmarks(*compiled, setup.landmarks, &error, setup.features, setup.kinds);
     ASSERT_TRUE(placed) << error;
     EXPECT_EQ(ir::formatManeuverSequence(*placed), row.expected);
 
@@ -128,8 +139,21 @@ TEST(InstructionTable, EveryPhrasingCompilesVerifiesAndReadsBack) {
       ASSERT_TRUE(problem) << setup.messages() << emitted.text;
       auto verdict = verify(*problem, *expected, setup.sources, setup.diagnostics);
       ASSERT_TRUE(verdict) << setup.messages();
-      EXPECT_EQ(verdict->verdict, Verdict::Correct) << verifyResultToText(*verdict) << "\n" << emitted.text;
-      EXPECT_FALSE(verdict->scope.to) << "the bound covers every longer route: " << verdict->scope.not_proven;
+      // "The second roundabout" counts the junctions that are roundabouts: a count over junction kinds
+      // the scenario leaves open after it, which verify's route bound does not cover. It must still be
+      // correct on every route checked and every report (no witness), and is said not proven beyond.
+      bool counts_roundabouts =
+          std::any_of(compiled->steps.begin(), compiled->steps.end(), [](const ir::ManeuverStep& step) {
+            return step.anchor == ir::AnchorKind::Feature && step.feature == ir::Feature::Roundabout;
+          });
+      if (counts_roundabouts) {
+        EXPECT_TRUE(verdict->verdict == Verdict::Correct ||
+                    (verdict->verdict == Verdict::NotProven && !verdict->counterexample && !verdict->missing))
+            << verifyResultToText(*verdict);
+      } else {
+        EXPECT_EQ(verdict->verdict, Verdict::Correct) << verifyResultToText(*verdict) << "\n" << emitted.text;
+        EXPECT_FALSE(verdict->scope.to) << "the bound covers every longer route: " << verdict->scope.not_proven;
+      }
       // The oracle: the symbolic check narrowed to the enumerating check's scope (this horizon, the
       // scenario's reports only) gives the enumerating check's verdict.
       VerifyOptions narrowed;
@@ -139,7 +163,7 @@ TEST(InstructionTable, EveryPhrasingCompilesVerifiesAndReadsBack) {
       auto enumerated = verifyByEnumeration(*problem, *expected, setup.sources, setup.diagnostics);
       ASSERT_TRUE(symbolic && enumerated) << setup.messages();
       EXPECT_EQ(symbolic->verdict, enumerated->verdict) << verifyResultToText(*enumerated);
-      if (dialect == Dialect::Dlv) continue;
+      if (dialect == Dialect::Dlv || counts_roundabouts) continue;  // describe reads counted features, not kinds
       auto described = describe(*problem, setup.sources, setup.diagnostics);
       ASSERT_TRUE(described);
       ASSERT_TRUE(described->maneuvers) << described->reading << "\n" << emitted.text;
