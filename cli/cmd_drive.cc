@@ -132,7 +132,8 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
   ArgParser args("drive", "humanav drive --constraints FILE --events FILE|- [options]",
                  "Reads sensor events one at a time (JSON lines such as {\"step\": 2, \"junction\": \"roundabout\"},\n"
                  "or ASP facts) and after each prints one JSON line with the current plans, their count and the\n"
-                 "next maneuver. The junction kinds and the facts reported are externals of one grounding: events\n"
+                 "next maneuver (--format text: one line for a person, and what went wrong indented below it). The "
+                 "junction kinds and the facts reported are externals of one grounding: events\n"
                  "assign them and the solver solves again (multi-shot); a report of another kind (a blocked\n"
                  "road, a landmark) grounds once more to declare it. A report that makes\n"
                  "the instruction impossible is said plainly, with the conflicting facts and constraints.\n"
@@ -237,16 +238,24 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
   kb::ScenarioReader reader(session.sources(), session.diagnostics(), scenario_options);
   bool impossible = false;
   std::size_t stats_from = 0;
+  // One JSON line per event unless text is asked for by name (JSON lines are what drive has printed).
+  const bool text = args.has("--format") && args.value("--format") == "text";
   auto print = [&](const planner::DriveUpdate& update) {
     OutputSection output;  // an interrupt ends the drive between two lines, never inside one
     session.flush();
     impossible = update.impossible;
     std::optional<nlohmann::ordered_json> calls;
     if (timing) {
-      calls = statsToJson(stats, stats_from);
+      if (text)
+        printStats(stats, context.err, stats_from);  // as plan and verify do for text
+      else
+        calls = statsToJson(stats, stats_from);
       stats_from = stats.calls().size();
     }
-    context.out << planner::driveUpdateLine(update, args.has("--timing"), calls ? &*calls : nullptr) << "\n";
+    if (text)
+      context.out << planner::driveUpdateText(update);
+    else
+      context.out << planner::driveUpdateLine(update, args.has("--timing"), calls ? &*calls : nullptr) << "\n";
     context.out.flush();
   };
   auto report = [&](const std::vector<kb::ScenarioFact>& facts) {

@@ -343,10 +343,9 @@ DriveUpdate DriveSession::apply(const std::vector<SensorFact>& facts) {
         needs_ground = true;  // not declared yet: a new grounding declares it
     }
   }
-  // Where the instruction said its landmarks would be: a report elsewhere is said, and plans nothing.
+  // Where the instruction said its landmarks would be: a report elsewhere is said (its own field),
+  // and plans nothing.
   std::vector<OffRouteSighting> off_route = offRouteSightings(s.options.sightings, facts);
-  for (const auto& sighting : off_route)
-    message += (message.empty() ? "" : "; ") + offRouteText(sighting) + ": the car may be off the described route";
   bool regrounded = false;
   if (needs_ground) {
     if (!s.reground()) {
@@ -436,6 +435,32 @@ std::vector<OffRouteSighting> offRouteSightings(const std::vector<ExpectedSighti
     for (const auto& seen : sightings)
       if (seen.landmark == landmark) out.push_back({landmark, reported, seen, fact.range});
   }
+  return out;
+}
+
+std::string driveUpdateText(const DriveUpdate& update) {
+  std::string out = "event " + std::to_string(update.event) + ": ";
+  if (update.impossible) {
+    out += "impossible";
+  } else if (!update.next) {
+    out += update.plans.plans.empty() ? "no plan" : "no junction left";
+  } else if (update.next->maneuver) {
+    out += "next junction " + std::to_string(update.next->step) + ": " +
+           std::string(ir::actionName(*update.next->maneuver)) +
+           (update.next->exit ? " (exit " + std::to_string(*update.next->exit) + ")" : "") +
+           (update.next->certain ? "" : " (not certain)");
+  } else {
+    std::string options;
+    for (const auto& option : update.next->options) options += (options.empty() ? "" : " | ") + option;
+    out += "next junction " + std::to_string(update.next->step) + ": the plans disagree: " + options;
+  }
+  out += "; " + std::to_string(update.plans.answer_sets) + (update.plans.answer_sets == 1 ? " plan" : " plans") +
+         (update.plans.exhausted ? "" : " (or more)") + "\n";
+  for (const auto& sighting : update.off_route)
+    out += "  off route: " + offRouteText(sighting) + ": the car may be off the described route\n";
+  if (update.regrounded) out += "  regrounded\n";
+  // The message names the conflicting statements; their text is the user's, so escaped for a terminal.
+  if (!update.message.empty()) out += "  " + printable(update.message) + "\n";
   return out;
 }
 

@@ -97,6 +97,10 @@ std::vector<OffRouteSighting> offRouteSightings(const std::vector<ExpectedSighti
                                                 const std::vector<SensorFact>& facts);
 // "the bank was expected at junction 3 but is reported at junction 2"
 std::string offRouteText(const OffRouteSighting& sighting);
+// The update for a person (`drive --format text`): "event 2: next junction 1: straight; 4 plans",
+// then one indented line for each landmark off the route, and the message (the conflict, when
+// impossible).
+std::string driveUpdateText(const DriveUpdate& update);
 
 // `timing` adds "ms": the time the event took (for benchmarks; not deterministic).
 nlohmann::ordered_json driveUpdateToJson(const DriveUpdate& update, bool timing = false);

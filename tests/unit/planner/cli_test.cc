@@ -135,7 +135,13 @@ TEST_F(Cli, DriveSaysWhenALandmarkIsReportedAwayFromTheInstruction) {
   EXPECT_EQ(lines[0]["off_route"][0]["landmark"], "bank");
   EXPECT_EQ(lines[0]["off_route"][0]["reported_at"], 1);
   EXPECT_EQ(lines[0]["off_route"][0]["expected_at"], 2);
-  EXPECT_NE(lines[0]["message"].get<std::string>().find("off the described route"), std::string::npos);
+  // The text output says it on a line of its own.
+  CliRun text = run("drive --format text " + instruction);
+  EXPECT_EQ(text.code, 0);
+  EXPECT_NE(text.out.find("event 1: next junction 1: straight; 8 plans\n  off route: the bank was expected at junction "
+                          "2 but is reported at junction 1: the car may be off the described route\nevent 2:"),
+            std::string::npos)
+      << text.out;
   EXPECT_FALSE(lines[1].contains("off_route"));  // at junction 2, where the instruction put it
   EXPECT_EQ(lines[1]["plans"][0]["steps"][1]["maneuver"], "left");
   // The same check for a constraint file, from the flag that translate prints.

@@ -92,9 +92,16 @@ TEST(Drive, ALandmarkReportedAwayFromItsSightingIsSaidAsOffRoute) {
   EXPECT_EQ(updates[2].off_route[0].landmark, "gas_station");
   EXPECT_EQ(updates[2].off_route[0].reported, 2);
   EXPECT_EQ(updates[2].off_route[0].expected.junction, 3);
-  EXPECT_NE(updates[2].message.find("the gas_station was expected at junction 3 but is reported at junction 2"),
+  EXPECT_EQ(offRouteText(updates[2].off_route[0]),
+            "the gas_station was expected at junction 3 but is reported at junction 2");
+  // Its own field: the message is not the place for it; the text output has a line of its own.
+  EXPECT_EQ(updates[2].message.find("expected"), std::string::npos) << updates[2].message;
+  std::string text = driveUpdateText(updates[2]);
+  EXPECT_NE(text.find("\n  off route: the gas_station was expected at junction 3 but is reported at junction 2: the "
+                      "car may be off the described route\n"),
             std::string::npos)
-      << updates[2].message;
+      << text;
+  EXPECT_EQ(driveUpdateText(updates[1]).find("off route"), std::string::npos);
   auto json = driveUpdateToJson(updates[2]);
   EXPECT_EQ(json["off_route"][0]["reported_at"], 2);
   EXPECT_EQ(json["off_route"][0]["expected_at"], 3);
