@@ -169,11 +169,16 @@ int runTranslate(const std::vector<std::string>& argv, CommandContext& context) 
     for (const auto& span : reading.unused)
       j["unused"].push_back({{"text", span.text}, {"column", column(span.range)}, {"why", span.why}});
     j["sightings"] = nlohmann::ordered_json::array();
-    for (const auto& seen : sequence->sightings)
+    for (std::size_t i = 0; i < sequence->sightings.size(); ++i) {
+      const ir::Sighting& seen = sequence->sightings[i];
+      // Placed, a sighting's step is its junction (what drive --sighting NAME@N checks).
+      std::size_t junction = placed ? placed->sightings[i].after_step : 0;
       j["sightings"].push_back({{"landmark", seen.landmark},
                                 {"after_step", seen.after_step},
                                 {"where", seen.between ? "on the road after it" : "at its junction"},
+                                {"junction", junction > 0 ? nlohmann::ordered_json(junction) : nullptr},
                                 {"column", column(seen.range)}});
+    }
     j["stop"] = sequence->stop.said
                     ? nlohmann::ordered_json({{"landmark", sequence->stop.landmark.empty()
                                                                ? nlohmann::ordered_json(nullptr)

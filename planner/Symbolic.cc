@@ -4,6 +4,7 @@
 #include <set>
 
 #include "backend/ManeuverLowering.h"
+#include "frontend/nl/Instruction.h"
 #include "ir/ProgramText.h"
 #include "ir/Sort.h"
 #include "kb/Schema.h"
@@ -154,9 +155,7 @@ std::optional<SymbolicProgram> symbolicProgram(const Problem& problem, const ir:
 
   // The expected sequence, whole: every step's requirement. A step anchored at a landmark or at a
   // counted feature has no junction of its own: the sequence means what its lowering requires.
-  bool anchored = std::any_of(expected.steps.begin(), expected.steps.end(), [](const ir::ManeuverStep& step) {
-    return step.anchor == ir::AnchorKind::Landmark || step.anchor == ir::AnchorKind::Feature;
-  });
+  bool anchored = frontend::needsPlacement(expected);
   if (anchored) {
     std::string unsupported;
     ir::Program lowered = backend::lowerManeuvers(expected, &unsupported);

@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <set>
 
+#include "backend/ManeuverLowering.h"
+#include "frontend/nl/Instruction.h"
 #include "ir/ProgramText.h"
 #include "planner/Planner.h"
 #include "planner/RouteBound.h"
@@ -27,6 +29,24 @@ std::string_view verdictName(Verdict verdict) {
 
 std::string expectedProgram(const ir::ManeuverSequence& expected) {
   std::string text = "#external hv_expect. [free]\n";  // free: switched by assumptions
+  // A step anchored at a landmark or a counted feature has no junction of its own: the sequence
+  // requires what its lowering requires (as in planner/Symbolic.cc), while hv_expect holds.
+  if (frontend::needsPlacement(expected)) {
+    std::string unsupported;
+    ir::Program lowered = backend::lowerManeuvers(expected, &unsupported);
+    if (!unsupported.empty()) return text + ":- hv_expect.\n";  // nothing realises what cannot be written
+    ir::Atom guard;
+    guard.predicate = Symbol::intern("hv_expect");
+    for (ir::Statement& statement : lowered.statements)
+      if (statement.kind == ir::StatementKind::Rule)
+        statement.as<ir::Rule>().body.push_back(ir::Literal::ofAtom(guard));
+    SourceManager scratch;
+    DiagnosticEngine quiet(scratch);
+    backend::EmitOptions options;
+    options.keep_comments = false;
+    backend::EmitResult emitted = backend::emit(lowered, options, quiet);
+    return text + (emitted.ok ? emitted.text : std::string(":- hv_expect.\n"));
+  }
   for (std::size_t i = 0; i < expected.steps.size(); ++i) {
     const ir::ManeuverStep& step = expected.steps[i];
     std::string t = std::to_string(i + 1);
@@ -148,8 +168,10 @@ std::optional<VerifyResult> verifyByEnumeration(const Problem& problem, const ir
     if (intended.plans.empty()) result.summary += " (and the expected sequence is impossible in this scenario too)";
     return result;
   }
+  // A plan follows a sequence with a counted or landmark step when it is one of its realisations.
+  const bool anchored = frontend::needsPlacement(expected);
   for (const auto& plan : constrained.plans)
-    if (!planFollows(plan, expected)) {
+    if (anchored ? !contains(intended.plans, plan) : !planFollows(plan, expected)) {
       result.counterexample = plan;
       break;
     }

@@ -11,6 +11,7 @@
 #include "backend/ManeuverLowering.h"
 #include "frontend/nl/Instruction.h"
 #include "planner/Describe.h"
+#include "planner/Verify.h"
 
 namespace humanav::planner {
 namespace {
@@ -117,6 +118,46 @@ TEST(DescribeFeatures, HostileNamesInTheConstraintsAreNotReadAsLandmarks) {
   DescribeResult result = described(":- landmark(T,\"x\\\"). :- a.\"), not cross_left(T).\n", 2);
   EXPECT_FALSE(result.anchored);
   EXPECT_EQ(result.reading.find("at the x"), std::string::npos) << result.reading;
+}
+
+// verify --expect with a counted step (`left#2traffic_light^0`): the sequence means what its lowering
+// requires, not "left at junction 1" (the step has no junction of its own).
+TEST(VerifyFeatures, ACountedStepMeansWhatItsLoweringRequires) {
+  auto loaded = testing::load({}, 3, {}, constraintsOf("Turn left at the second traffic light."));
+  ASSERT_TRUE(loaded->problem) << loaded->messages();
+  auto verdictFor = [&](const std::string& notation) {
+    auto expected = ir::parseManeuverList(notation);
+    EXPECT_TRUE(expected) << notation;
+    return verify(*loaded->problem, *expected, loaded->sources, loaded->diagnostics);
+  };
+  auto same = verdictFor("left#2traffic_light^0");
+  ASSERT_TRUE(same);
+  // No witness on any route checked; the count is beyond the route bound, so not proven beyond it.
+  EXPECT_EQ(same->verdict, Verdict::NotProven) << verifyResultToText(*same);
+  EXPECT_FALSE(same->counterexample);
+  EXPECT_FALSE(same->missing);
+  for (const char* other : {"left#traffic_light", "left#2stop_sign^0", "straight,left", "left"}) {
+    auto verdict = verdictFor(other);
+    ASSERT_TRUE(verdict) << other;
+    EXPECT_EQ(verdict->verdict, Verdict::Wrong) << other << ": " << verifyResultToText(*verdict);
+  }
+  // The enumerating oracle reads the counted step the same way (on its one horizon, no lights reported).
+  ScenarioFile lights(R"({"step": 2, "feature": "traffic_light"})"
+                      "\n"
+                      R"({"step": 3, "feature": "traffic_light"})"
+                      "\n");
+  auto lit = testing::load({}, 3, {lights.path()}, constraintsOf("Turn left at the second traffic light."));
+  ASSERT_TRUE(lit->problem) << lit->messages();
+  for (const auto& [notation, want] :
+       std::vector<std::pair<std::string, Verdict>>{{"left#2traffic_light^0", Verdict::Correct},
+                                                    {"left#traffic_light", Verdict::Wrong},
+                                                    {"left", Verdict::Wrong}}) {
+    auto expected = ir::parseManeuverList(notation);
+    ASSERT_TRUE(expected);
+    auto enumerated = verifyByEnumeration(*lit->problem, *expected, lit->sources, lit->diagnostics);
+    ASSERT_TRUE(enumerated) << lit->messages();
+    EXPECT_EQ(enumerated->verdict, want) << notation << ": " << verifyResultToText(*enumerated);
+  }
 }
 
 }  // namespace
