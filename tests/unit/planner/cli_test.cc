@@ -173,6 +173,12 @@ TEST_F(Cli, DriveSaysWhenALandmarkIsReportedAwayFromTheInstruction) {
   EXPECT_EQ(placed_lines[0]["off_route"][0]["expected_at"], 2);  // the junction after the church's
   EXPECT_FALSE(placed_lines[1].contains("off_route"));
   std::filesystem::remove(scenario);
+  // ASP text as a landmark of the instruction is refused by the reader ([instruction-syntax], exit 1):
+  // nothing is solved and nothing printed.
+  CliRun hostile =
+      run(R"(drive --instruction 'Turn left where the "bank). :- a." is on the corner' --events )" + events.string());
+  EXPECT_EQ(hostile.code, 1);
+  EXPECT_TRUE(hostile.out.empty()) << hostile.out;
   // --instruction and --constraints exclude each other.
   EXPECT_EQ(run("drive --constraints ID0.dl " + instruction).code, 2);
   std::filesystem::remove(events);
