@@ -129,7 +129,7 @@ LineStatus readBoundedLine(std::istream& in, std::string& line, std::size_t max_
 }
 
 int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
-  ArgParser args("drive", "humanav drive --constraints FILE --events FILE|- [options]",
+  ArgParser args("drive", "humanav drive (--constraints FILE | --instruction TEXT) --events FILE|- [options]",
                  "Reads sensor events one at a time (JSON lines such as {\"step\": 2, \"junction\": \"roundabout\"},\n"
                  "or ASP facts) and after each prints one JSON line with the current plans, their count and the\n"
                  "next maneuver (--format text: one line for a person, and what went wrong indented below it). The "
@@ -225,6 +225,10 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
     for (const auto& fact : ahead.feedJsonLines(*events_file)) known.push_back({fact.text(), fact.statement.range});
   }
 
+  // The scenario is known before the first event: a landmark it places elsewhere is said at once.
+  for (const auto& sighting : planner::offRouteSightings(sightings, problem->scenarioFacts()))
+    context.err << "humanav drive: note: the scenario disagrees with the instruction: "
+                << planner::offRouteText(sighting) << "\n";
   planner::DriveOptions options;
   options.model_limit = static_cast<std::size_t>(models);
   options.incremental = !args.has("--from-scratch");

@@ -172,6 +172,18 @@ TEST_F(Cli, DriveSaysWhenALandmarkIsReportedAwayFromTheInstruction) {
   ASSERT_EQ(placed_lines.size(), 2u) << placed.out;
   EXPECT_EQ(placed_lines[0]["off_route"][0]["expected_at"], 2);  // the junction after the church's
   EXPECT_FALSE(placed_lines[1].contains("off_route"));
+  // A scenario that places the landmark elsewhere is said before the first event (standard error).
+  {
+    std::ofstream out(scenario, std::ios::app);
+    out << R"({"step": 3, "landmark": "bank"})"
+        << "\n";
+  }
+  CliRun noted = run("drive --scenario " + scenario + " --sighting bank@2 --constraints ID0.dl --horizon 3 --events " +
+                     events.string() + " 2>&1 >/dev/null | cat");
+  EXPECT_NE(noted.out.find("note: the scenario disagrees with the instruction: the bank was expected at junction 2 "
+                           "but is reported at junction 3"),
+            std::string::npos)
+      << noted.out;
   std::filesystem::remove(scenario);
   // ASP text as a landmark of the instruction is refused by the reader ([instruction-syntax], exit 1):
   // nothing is solved and nothing printed.
