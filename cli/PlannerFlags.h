@@ -21,7 +21,8 @@ namespace humanav::cli {
 // limit flags (--time-limit, --memory-limit, --no-isolation: cli/Supervisor.h). `formats`: the
 // values --format accepts (plan adds svg).
 void addPlannerFlags(ArgParser& args, const std::string& default_horizon,
-                     const std::vector<std::string>& formats = {"text", "json"});
+                     const std::vector<std::string>& formats = {"text", "json"},
+                     const std::string& default_format = "text");
 // Reads the limit flags and starts the supervised work (false: a usage error was written).
 bool startPlannerWork(const ArgParser& args, const InputOptions& input, std::ostream& err);
 

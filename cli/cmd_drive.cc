@@ -132,17 +132,17 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
   ArgParser args("drive", "humanav drive (--constraints FILE | --instruction TEXT) --events FILE|- [options]",
                  "Reads sensor events one at a time (JSON lines such as {\"step\": 2, \"junction\": \"roundabout\"},\n"
                  "or ASP facts) and after each prints one JSON line with the current plans, their count and the\n"
-                 "next maneuver (--format text: one line for a person, and what went wrong indented below it). The "
-                 "junction kinds and the facts reported are externals of one grounding: events\n"
-                 "assign them and the solver solves again (multi-shot); a report of another kind (a blocked\n"
-                 "road, a landmark) grounds once more to declare it. A report that makes\n"
-                 "the instruction impossible is said plainly, with the conflicting facts and constraints.\n"
-                 "A landmark reported away from where the instruction (or --sighting) said it would be is\n"
-                 "said in \"off_route\" and the message: the car may be off the described route.\n"
+                 "next maneuver (--format text: one line for a person, what went wrong indented below it).\n"
+                 "The junction kinds and the facts reported are externals of one grounding: events assign\n"
+                 "them and the solver solves again (multi-shot); a report of another kind (a blocked road, a\n"
+                 "landmark) grounds once more to declare it. A report that makes the instruction impossible is\n"
+                 "said plainly, with the conflicting facts and constraints. A landmark reported away from where\n"
+                 "the instruction (or --sighting) said it would be is said in \"off_route\": the car may be off\n"
+                 "the described route.\n"
                  "--time-limit holds for the first grounding and for each event.\n"
                  "Exit status: 0 the drive ended with a plan, 1 it ended impossible or with errors (also a limit\n"
                  "hit or a solver crash), 2 usage or I/O, 3 interrupted (SIGINT/SIGTERM, between two lines).");
-  addPlannerFlags(args, "3");
+  addPlannerFlags(args, "3", {"text", "json"}, "json");  // JSON lines, as drive has always printed
   args.option("--events", "FILE", "the sensor events; '-' reads standard input line by line");
   args.option("--instruction", "TEXT",
               "drive by this driving instruction (the built-in compiler), checking the landmarks it describes");
@@ -242,8 +242,7 @@ int runDrive(const std::vector<std::string>& argv, CommandContext& context) {
   kb::ScenarioReader reader(session.sources(), session.diagnostics(), scenario_options);
   bool impossible = false;
   std::size_t stats_from = 0;
-  // One JSON line per event unless text is asked for by name (JSON lines are what drive has printed).
-  const bool text = args.has("--format") && args.value("--format") == "text";
+  const bool text = args.value("--format") == "text";
   auto print = [&](const planner::DriveUpdate& update) {
     OutputSection output;  // an interrupt ends the drive between two lines, never inside one
     session.flush();

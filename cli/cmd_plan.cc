@@ -17,14 +17,15 @@
 
 namespace humanav::cli {
 
-void addPlannerFlags(ArgParser& args, const std::string& default_horizon, const std::vector<std::string>& formats) {
+void addPlannerFlags(ArgParser& args, const std::string& default_horizon, const std::vector<std::string>& formats,
+                     const std::string& default_format) {
   args.repeated("--constraints", "FILE", "constraints (any dialect, or a raw LLM reply); '-' reads standard input");
   args.repeated("--scenario", "FILE", "sensor facts: ASP facts or JSON lines");
   args.option("--horizon", "N", "number of junctions ahead", default_horizon);
   args.option("--traffic", "SIDE", "traffic side", "right").choices({"right", "left"});
   args.option("--kb", "builtin|FILE", "the knowledge base: the built-in handbook (default) or a file", "builtin");
   args.option("--format", "FORMAT",
-              formats.size() > 2 ? "output format (svg: the plans drawn as roads)" : "output format", "text")
+              formats.size() > 2 ? "output format (svg: the plans drawn as roads)" : "output format", default_format)
       .choices(formats);
   args.flag("--stats", "time every parse, ground and solve (standard error; with --format json, a \"stats\" member)");
   args.flag("--allow-outside-fragment",
