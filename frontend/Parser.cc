@@ -3,10 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <optional>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "frontend/Arithmetic.h"
 #include "frontend/DialectAdvice.h"
@@ -226,9 +230,82 @@ class FileParseRun {
           .note("write the constraint over ordinary atoms and integer terms");
       return;
     }
+    if (scanned.non_ascii && reportLookalikes(file, scanned)) return;
     if (!problem.names_expected && reportUnbalanced(file, scanned, problem)) return;
     auto& d = diagnostics_.report(DiagId::SyntaxError, problem.range, problem.message);
     if (!problem.note.empty()) d.note(problem.note);
+  }
+
+  // Word processors and models write typographic characters for ASCII ones: ':–' for ':-', '“a”'
+  // for '"a"', '≤' for '<='. ASP reads none of them, so the statement cannot parse; name the first
+  // one and give the ASCII text of every one in the statement (not inside strings or comments).
+  bool reportLookalikes(FileId file, const ScannedStatement& scanned) {
+    struct Lookalike {
+      std::string_view bytes;
+      std::string_view ascii;
+      std::string_view name;
+    };
+    static constexpr std::array<Lookalike, 12> kLookalikes = {{
+        {"\u201C", "\"", "left double quotation mark"},
+        {"\u201D", "\"", "right double quotation mark"},
+        {"\u201E", "\"", "double low-9 quotation mark"},
+        {"\u2033", "\"", "double prime"},
+        {"\u2010", "-", "hyphen"},
+        {"\u2011", "-", "non-breaking hyphen"},
+        {"\u2013", "-", "en dash"},
+        {"\u2014", "-", "em dash"},
+        {"\u2212", "-", "minus sign"},
+        {"\u2264", "<=", "less-than or equal to"},
+        {"\u2265", ">=", "greater-than or equal to"},
+        {"\u2260", "!=", "not equal to"},
+    }};
+    std::string_view text = scanned.text;
+    std::optional<std::size_t> first;
+    const Lookalike* first_kind = nullptr;
+    std::vector<std::pair<SourceRange, std::string_view>> replacements;
+    bool in_string = false;       // an ASCII string
+    bool in_typographic = false;  // a string opened by a typographic quote
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      char c = text[i];
+      if (in_string) {
+        if (c == '\\')
+          ++i;
+        else if (c == '"')
+          in_string = false;
+        continue;
+      }
+      if (c == '"' && !in_typographic) {
+        in_string = true;
+        continue;
+      }
+      if (c == '%' && !in_typographic) {
+        while (i < text.size() && text[i] != '\n') ++i;
+        continue;
+      }
+      if (static_cast<unsigned char>(c) < 0x80) continue;
+      for (const Lookalike& lookalike : kLookalikes) {
+        if (text.substr(i, lookalike.bytes.size()) != lookalike.bytes) continue;
+        bool quote = lookalike.ascii == "\"";
+        if (in_typographic && !quote) break;  // text inside the string the quotes meant
+        if (quote) in_typographic = !in_typographic;
+        auto begin = scanned.begin + static_cast<std::uint32_t>(i);
+        replacements.emplace_back(SourceRange{file, begin, begin + static_cast<std::uint32_t>(lookalike.bytes.size())},
+                                  lookalike.ascii);
+        if (!first) {
+          first = i;
+          first_kind = &lookalike;
+        }
+        i += lookalike.bytes.size() - 1;
+        break;
+      }
+    }
+    if (!first) return false;
+    auto& d = diagnostics_.report(DiagId::SyntaxError, replacements.front().first,
+                                  fmt::format("unexpected character '{}' ({}); ASP is written in ASCII: write '{}'",
+                                              first_kind->bytes, first_kind->name, first_kind->ascii));
+    d.note("typographic quotes, dashes and comparison signs come from a word processor or a model's formatting");
+    for (const auto& [where, ascii] : replacements) d.fix(where, std::string(ascii));
+    return true;
   }
 
   // When the parser cannot say what it expected, an unbalanced bracket usually is the reason.

@@ -25,7 +25,9 @@ struct Line {
 
 std::vector<Line> splitLines(std::string_view text) {
   std::vector<Line> lines;
-  std::uint32_t begin = 0;
+  // A byte-order mark (a reply saved on Windows) is not part of the first line: "\xEF\xBB\xBF```asp"
+  // opens a fence.
+  std::uint32_t begin = text.starts_with("\xEF\xBB\xBF") ? 3 : 0;
   while (begin < text.size()) {
     std::size_t newline = text.find('\n', begin);
     std::uint32_t end = newline == std::string_view::npos ? static_cast<std::uint32_t>(text.size())
@@ -182,6 +184,7 @@ struct Scan {
   std::vector<Block> blocks;
   std::size_t fences = 0;          // opening fences seen
   std::size_t skipped_blocks = 0;  // fenced blocks that were not ASP
+  std::size_t empty_blocks = 0;    // fenced blocks with nothing but white space in them
 };
 
 Scan scanFences(std::string_view text) {
@@ -201,7 +204,12 @@ Scan scanFences(std::string_view text) {
     std::size_t last = std::min(close, lines.size());
     bool take = (!open->info.empty() && isAspTag(open->info)) ||
                 (!isForeignTag(open->info) && looksLikeCodeBlock(text, lines, first, last));
-    if (take && first < last) {
+    bool empty = std::all_of(
+        lines.begin() + static_cast<std::ptrdiff_t>(first), lines.begin() + static_cast<std::ptrdiff_t>(last),
+        [&](const Line& line) { return trim(text.substr(line.begin, line.end - line.begin)).empty(); });
+    if (empty) {
+      ++scan.empty_blocks;
+    } else if (take) {
       scan.blocks.push_back({lines[first].begin, lines[last - 1].next});
     } else {
       ++scan.skipped_blocks;
@@ -319,8 +327,9 @@ std::optional<FileId> extractReplyCode(FileId reply, SourceManager& sources, Dia
     if (scan.skipped_blocks > 0)
       d.note(std::to_string(scan.skipped_blocks) +
              " fenced block(s) were skipped because they are not ASP (shell, output or another language)");
-    else
-      d.note("put the program in a fenced block: ```asp ... ```");
+    if (scan.empty_blocks > 0)
+      d.note(std::to_string(scan.empty_blocks) + " fenced block(s) are empty: put the program between the fences");
+    if (scan.skipped_blocks == 0 && scan.empty_blocks == 0) d.note("put the program in a fenced block: ```asp ... ```");
     return std::nullopt;
   }
   std::string code;

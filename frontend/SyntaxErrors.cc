@@ -2,6 +2,8 @@
 // filtered and named as a person reads them) and the note that suggests the fix.
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "frontend/StatementParserImpl.h"
 
 namespace humanav::frontend {
@@ -43,6 +45,10 @@ void StatementParser::Impl::describeProblem() {
         type != AspLexer::PROLOG_ARITH_EQ && type != AspLexer::PROLOG_ARITH_NE && type != AspLexer::BANG &&
         type != AspLexer::AVG && type != AspLexer::EVEN && type != AspLexer::ODD && type != AspLexer::EXISTS)
       shown.push_back(type);
+  // 'v' and 'is' are identifiers wherever an identifier may stand: "expected 'v', 'is' or an
+  // identifier" (after '#const') would suggest writing one of them.
+  if (std::find(shown.begin(), shown.end(), AspLexer::IDENT) != shown.end())
+    std::erase_if(shown, [](std::size_t type) { return type == AspLexer::VEL || type == AspLexer::IS; });
   if (shown.size() > 6) {
     // Too many to list (every operator may continue a term): name what closes the construct.
     std::vector<std::size_t> closing;

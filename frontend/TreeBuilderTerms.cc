@@ -1,7 +1,9 @@
 // TreeBuilder: terms.
 #include <fmt/format.h>
 
+#include <cctype>
 #include <charconv>
+#include <cstdint>
 #include <limits>
 
 #include "frontend/TreeBuilder.h"
@@ -175,11 +177,20 @@ ir::Term TreeBuilder::buildNumber(P::NumberContext* ctx) {
   if (radix != 10) use(Feature::NonDecimalNumber, where);
   std::int64_t value = 0;
   auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value, radix);
-  if (error != std::errc() || end != digits.data() + digits.size())
-    drop(
-        DiagId::LimitExceeded, where,
-        fmt::format("the integer {} is too large; expected at most {}", text, std::numeric_limits<std::int64_t>::max()),
-        "use a smaller number (clingo computes with 32-bit integers)");
+  if (error != std::errc() || end != digits.data() + digits.size()) {
+    // Beyond 64 bits, and so beyond clingo's 32: the same mistake as 2147483648, said the same way
+    // (clingo 5.4.1 keeps the low 32 bits: 9223372036854775808 is read as 0).
+    std::uint32_t wrapped = 0;
+    for (char digit : digits) {
+      int d = std::isdigit(static_cast<unsigned char>(digit)) ? digit - '0' : (std::tolower(digit) - 'a' + 10);
+      wrapped = wrapped * static_cast<std::uint32_t>(radix) + static_cast<std::uint32_t>(d);
+    }
+    drop(DiagId::IntegerOutOfRange, where,
+         fmt::format("the integer {} is outside clingo's 32-bit integers [{}, {}]", text,
+                     std::numeric_limits<std::int32_t>::min(), std::numeric_limits<std::int32_t>::max()),
+         fmt::format("clingo would silently read it as {}; use a number inside the range",
+                     static_cast<std::int32_t>(wrapped)));
+  }
   return ir::Term::integer(value, where);
 }
 

@@ -35,6 +35,25 @@ void UndefinedPredicateCheck::finish(PassContext& context) {
     if (!e.used() || e.defined() || !e.first_use.valid()) continue;
     if (knowledge && !key.negated && knowledge->knows(key.name, key.arity)) continue;
     if (definedOtherwise(key, index, knowledge)) continue;
+    if (knowledge && key.negated && knowledge->knows(key.name, key.arity)) {
+      // '-cross_straight(2)': a knowledge-base predicate under classical negation, which the handbook
+      // never derives. Renaming it to another '-p' the program defines (the did-you-mean below)
+      // would change the maneuver; what was meant is usually 'not' (or the atom without '-').
+      PredicateKey positive = key;
+      positive.negated = false;
+      Diagnostic& d = context.diagnostics.report(
+          DiagId::UndefinedPredicate, e.first_use,
+          fmt::format("'{}' is the classical negation of the knowledge-base predicate '{}', which the knowledge "
+                      "base never derives, so it is always false",
+                      key.display(), positive.display()));
+      d.severity = Severity::Error;
+      d.note(
+          fmt::format("'-' is classical ('true') negation, not 'not': for \"not {}\" write 'not {}(...)'; "
+                      "to forbid it, write ':- {}(...).'",
+                      key.name.str(), key.name.str(), key.name.str()));
+      if (e.uses > 1) d.note(fmt::format("'{}' is used {} times; this is the first", key.display(), e.uses));
+      continue;
+    }
     std::string message =
         knowledge ? fmt::format(
                         "'{}' is not a predicate of the knowledge base, and no rule, fact or #external of the "

@@ -1,0 +1,72 @@
+# Written for tests, not real model output: what a sweep of LLM-style replies and hostile inputs
+# found (check, fix, gate), the notes and fix-its that golden cases do not compare, and a
+# representative set of the inputs that were already handled (no crash, no hang, the documented
+# exit status).
+. "$(dirname "$0")/lib.sh"
+T="timeout 20"
+
+# A byte-order mark before the first fence hid the fence: "the reply contains no ASP code".
+printf '\xef\xbb\xbf```asp\n:- not cross_left(1).\n```\n' > "$WORK/bom.md"
+expect_exit 0 $T "$HUMANAV" check --kb builtin "$WORK/bom.md"
+expect_lacks "$WORK/out" "no-code-in-reply"
+expect_exit 0 $T "$HUMANAV" fix --kb builtin "$WORK/bom.md"
+expect_contains "$WORK/out" ":- not cross_left(1)."
+
+# An empty fenced block was "skipped because [it is] not ASP (shell, output or another language)".
+printf 'Here:\n```\n\n```\n' > "$WORK/empty-fence.md"
+expect_exit 1 $T "$HUMANAV" check "$WORK/empty-fence.md"
+expect_contains "$WORK/out" "1 fenced block(s) are empty: put the program between the fences"
+expect_lacks "$WORK/out" "not ASP"
+
+# Integers beyond 64 bits: clingo's range, and what clingo would read instead.
+printf ':- not cross_left(9223372036854775808).\n' > "$WORK/big.lp"
+expect_exit 1 $T "$HUMANAV" check "$WORK/big.lp"
+expect_contains "$WORK/out" "[integer-out-of-range]"
+expect_contains "$WORK/out" "clingo would silently read it as 0"
+expect_lacks "$WORK/out" "limit-exceeded"
+
+# Typographic characters: named, with the ASCII text as fix-its (all of them in the statement).
+printf ':- not landmark(1, \xe2\x80\x9cgas station\xe2\x80\x9d).\n' > "$WORK/quotes.lp"
+expect_exit 1 $T "$HUMANAV" check --format json "$WORK/quotes.lp"
+expect_contains "$WORK/out" '"replacement":"\""'
+expect_contains "$WORK/out" "left double quotation mark"
+grep -o '"replacement"' "$WORK/out" | wc -l | grep -qx 2 || fail "two fix-its expected for the two quotes"
+# A dash inside the quoted text is the string's, not a minus.
+printf ':- landmark(1, \xe2\x80\x9cgas\xe2\x80\x93station\xe2\x80\x9d).\n' > "$WORK/dash-in-quotes.lp"
+expect_exit 1 $T "$HUMANAV" check --format json "$WORK/dash-in-quotes.lp"
+grep -o '"replacement"' "$WORK/out" | wc -l | grep -qx 2 || fail "the dash inside the quotes was replaced"
+
+# '-' on a knowledge-base predicate: never renamed to another maneuver by fix.
+printf -- '-cross_left(1).\n:- -cross_straight(2).\n' > "$WORK/minus.lp"
+expect_exit 1 $T "$HUMANAV" fix --kb builtin "$WORK/minus.lp"
+expect_contains "$WORK/out" ":- -cross_straight(2)."
+expect_lacks "$WORK/err" "replaced 'cross_straight'"
+expect_contains "$WORK/err" "classical negation of the knowledge-base predicate 'cross_straight/1'"
+
+# Already handled (representative): a directory, a FIFO, NUL bytes, invalid UTF-8, deep nesting,
+# a 1 MB statement, #script and #include from a reply, a missing period under CRLF.
+mkdir -p "$WORK/dir.lp"
+expect_exit 2 $T "$HUMANAV" gate --constraints "$WORK/dir.lp" --expect left
+expect_contains "$WORK/err" "it is a directory"
+mkfifo "$WORK/fifo.lp"
+expect_exit 2 $T "$HUMANAV" check "$WORK/fifo.lp"
+printf '```\n:- not cross_left(1).\0\n```\n' > "$WORK/nul.md"
+expect_exit 1 $T "$HUMANAV" fix "$WORK/nul.md"
+expect_contains "$WORK/err" "[binary-input]"
+printf '```\n:- landmark(1, "\xff").\n```\n' > "$WORK/utf8.md"
+expect_exit 1 $T "$HUMANAV" check "$WORK/utf8.md"
+expect_contains "$WORK/out" "[invalid-utf8]"
+python3 -c "print(':- cross_left(' + '('*10000 + '1' + ')'*10000 + ').')" > "$WORK/deep.lp"
+expect_exit 1 $T "$HUMANAV" gate --constraints "$WORK/deep.lp" --expect left
+python3 -c "print(':- not cross_left(1)' + ', cross_left(1)'*70000 + '.')" > "$WORK/long.lp"
+expect_exit 1 $T "$HUMANAV" check "$WORK/long.lp"
+expect_contains "$WORK/out" "max_statement_bytes"
+printf '```clingo\n#script (python)\nimport os\n#end.\n#include "/etc/passwd".\n:- not cross_left(1).\n```\n' > "$WORK/script.md"
+expect_exit 1 $T "$HUMANAV" fix --kb builtin "$WORK/script.md"
+expect_contains "$WORK/err" "[script-refused]"
+expect_contains "$WORK/err" "[include-refused]"
+printf '```\r\n:- not cross_left(1)\r\n:- not cross_straight(2).\r\n```\r\n' > "$WORK/crlf.md"
+expect_exit 0 $T "$HUMANAV" fix "$WORK/crlf.md"
+expect_contains "$WORK/err" "crlf.md:2:21: fixed: inserted '.' [missing-period]"
+
+exit $((FAILURES > 0))
