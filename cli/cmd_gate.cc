@@ -21,6 +21,36 @@
 namespace humanav::cli {
 namespace {
 
+// The static checks (no solver) on the constraints, with the built-in handbook's names when the
+// knowledge base is the built-in one. Returns the errors they report into `diagnostics`.
+std::size_t staticChecks(ir::Program& program, Session& session, DiagnosticEngine& diagnostics, const std::string& kb,
+                         std::optional<Dialect> target, int horizon) {
+  std::optional<passes::Knowledge> builtin;
+  if (kb == "builtin") builtin = passes::Knowledge::builtin();
+  passes::CheckEnvironment environment{session.sources(), diagnostics, &session.options().diagnostics,
+                                       session.options().parse.dialect, session.options().parse.allow_scripts};
+  return passes::runAllChecks(program, environment, builtin ? &*builtin : nullptr, nullptr, target, horizon);
+}
+
+void runStaticChecks(ir::Program& program, Session& session, const std::string& kb, std::optional<Dialect> target,
+                     int horizon) {
+  staticChecks(program, session, session.diagnostics(), kb, target, horizon);
+}
+
+// Whether a constraint has an unsafe variable: clingo then refuses to ground it, and said so in
+// every stage that grounds (three times, twice without a location, beside [unsafe-variable]).
+bool hasUnsafeVariable(ir::Program& program, Session& session, const std::string& kb, std::optional<Dialect> target,
+                       int horizon) {
+  DiagnosticEngine probe(session.sources());
+  CollectingDiagnosticConsumer collected;
+  probe.addConsumer(&collected);
+  staticChecks(program, session, probe, kb, target, horizon);
+  probe.flush();
+  return std::any_of(collected.diagnostics.begin(), collected.diagnostics.end(), [](const Diagnostic& d) {
+    return d.diag == DiagId::UnsafeVariable && d.severity == Severity::Error;
+  });
+}
+
 using Json = nlohmann::ordered_json;
 
 struct Stage {
@@ -359,6 +389,7 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
   int at_least = expected ? static_cast<int>(expected->steps.size()) : 0;
   std::optional<KbSetup> setup;
   std::optional<passes::Knowledge> knowledge;
+  bool unsafe = false;  // clingo cannot ground the constraints: only the static checks run
   if (parse.passed) {
     if (*given_horizon > 0 && *given_horizon < at_least)
       return stop("--horizon " + std::to_string(*given_horizon) + " is shorter than the " + std::to_string(at_least) +
@@ -366,7 +397,13 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
     int horizon = horizonOf(*given_horizon, program, at_least);
     auto request = kbRequestFromFlags(args, session, horizon);
     if (!request) return stop("");
-    if (!session.diagnostics().hasErrors()) setup = loadKbSetup(session, program, *request);
+    if (!session.diagnostics().hasErrors()) {
+      unsafe = hasUnsafeVariable(program, session, request->kb, target, horizon);
+      if (unsafe)
+        runStaticChecks(program, session, request->kb, target, horizon);  // the lint stage's errors
+      else
+        setup = loadKbSetup(session, program, *request);
+    }
     if (setup)
       knowledge = args.value("--kb") == "builtin"
                       ? passes::Knowledge::builtin()
@@ -392,14 +429,15 @@ int runGate(const std::vector<std::string>& argv, CommandContext& context) {
     // The planner refused the constraints (the errors above say where and why) or a knowledge
     // base or scenario did not load: that is the lint stage failing, not a stage skipped.
     std::size_t errors = session.diagnostics().errorCount() - before;
-    stages.push_back(Stage{"lint",
-                           false,
-                           false,
-                           std::to_string(errors) +
-                               " errors: the planner refused the constraints, or the knowledge base or a scenario "
-                               "did not load",
-                           {},
-                           Json{{"errors", errors}}});
+    stages.push_back(Stage{
+        "lint",
+        false,
+        false,
+        std::to_string(errors) + (unsafe ? " errors: a variable is unsafe, so the constraints cannot be grounded"
+                                         : " errors: the planner refused the constraints, or the knowledge base or a "
+                                           "scenario did not load"),
+        {},
+        Json{{"errors", errors}}});
     for (const char* name : {"consistent", "meaning"}) {
       if (std::string(name) == "meaning" && !expected) continue;
       stages.push_back(Stage{name, false, true, "not run: the lint stage failed", {}, Json(nullptr)});

@@ -125,6 +125,16 @@ std::optional<KbRequest> requestAt(const RepairOptions& options, int horizon) {
   return request;
 }
 
+// The solver-backed work grounds the program with clingo, so it is for a program the static checks
+// accept, as in `check`: an unsafe variable was reported a second time by clingo, once without a
+// location. The probe's diagnostics are dropped (the final check reports them).
+bool staticChecksFindNoError(ir::Program& program, SourceManager& sources, const RepairOptions& options) {
+  DiagnosticEngine probe(sources);
+  CheckEnvironment environment{sources, probe, options.diagnostic_options, options.parse.dialect,
+                               options.parse.allow_scripts};
+  return runAllChecks(program, environment, options.knowledge, nullptr, options.target, options.horizon) == 0;
+}
+
 // Removals the solver must prove harmless: subsumed constraints and rules nothing uses. Returns
 // false when the KB request failed.
 bool removeProvenRedundant(ir::Program& kept, SourceManager& sources, DiagnosticEngine& diagnostics,
@@ -133,7 +143,8 @@ bool removeProvenRedundant(ir::Program& kept, SourceManager& sources, Diagnostic
   auto request = requestAt(options, horizonOf(options.horizon, kept));
   if (!request) return false;
   std::optional<KbSetup> setup;
-  if (!diagnostics.hasErrors()) setup = loadKbSetup(sources, diagnostics, kept, *request);
+  if (!diagnostics.hasErrors() && staticChecksFindNoError(kept, sources, options))
+    setup = loadKbSetup(sources, diagnostics, kept, *request);
   if (!setup) return true;
   auto& solver = setup->solverContext();
   DiagnosticEngine probe_engine(sources);
@@ -317,7 +328,8 @@ std::size_t checkRepaired(const RepairResult& result, FileId repaired, SourceMan
     std::optional<KbSetup> setup;
     if (options.knowledge) {
       auto request = requestAt(options, horizonOf(options.horizon, final_program));
-      if (request && !diagnostics.hasErrors()) setup = loadKbSetup(sources, diagnostics, final_program, *request);
+      if (request && !diagnostics.hasErrors() && staticChecksFindNoError(final_program, sources, options))
+        setup = loadKbSetup(sources, diagnostics, final_program, *request);
     }
     CheckEnvironment environment{sources, diagnostics, options.diagnostic_options, options.parse.dialect,
                                  options.parse.allow_scripts};

@@ -43,6 +43,23 @@ expect_contains "$WORK/out" ":- -cross_straight(2)."
 expect_lacks "$WORK/err" "replaced 'cross_straight'"
 expect_contains "$WORK/err" "classical negation of the knowledge-base predicate 'cross_straight/1'"
 
+# fix on a program with an unsafe variable: clingo's own 'unsafe variables in:' came too, twice,
+# once without a location (check reports [unsafe-variable] once and grounds nothing).
+printf '```\n:- not cross_left(T).\n```\n' > "$WORK/unsafe.md"
+expect_exit 1 $T "$HUMANAV" fix --kb builtin "$WORK/unsafe.md"
+expect_lacks "$WORK/err" "unsafe variables in"
+grep -c '\[unsafe-variable\]' "$WORK/err" | grep -qx 1 || fail "[unsafe-variable] should be reported once by fix"
+expect_exit 1 $T "$HUMANAV" check --kb builtin "$WORK/unsafe.md"
+expect_lacks "$WORK/out" "unsafe variables in"
+# gate: clingo said it three times (twice without a location); now the lint stage fails on
+# [unsafe-variable] alone and the stages that ground are not run.
+expect_exit 1 $T "$HUMANAV" gate --constraints "$WORK/unsafe.md" --expect left
+expect_lacks "$WORK/out" "unsafe variables in"
+expect_lacks "$WORK/err" "unsafe variables in"
+grep -c '\[unsafe-variable\]' "$WORK/out" | grep -qx 1 || fail "[unsafe-variable] should be reported once by gate"
+expect_contains "$WORK/out" "a variable is unsafe, so the constraints cannot be grounded"
+expect_contains "$WORK/out" "consistent skipped"
+
 # Already handled (representative): a directory, a FIFO, NUL bytes, invalid UTF-8, deep nesting,
 # a 1 MB statement, #script and #include from a reply, a missing period under CRLF.
 mkdir -p "$WORK/dir.lp"
