@@ -3,11 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
+#include <optional>
 #include <set>
 #include <utility>
 
 #include "ir/Printer.h"
+#include "kb/Schema.h"
 #include "passes/CheckSupport.h"
 #include "passes/SolverAnalysis.h"
 
@@ -99,6 +102,42 @@ void noteBodySemicolons(const ir::Program& program, const std::vector<SourceRang
            s.range);
     d.fix(s.range, rules);
     ++notes;
+  }
+}
+
+// A junction number beyond the horizon names no junction of the route the solver checked: the atom
+// never holds, and that (not the maneuver) is the contradiction. horizonOf() skips numbers above
+// 100 when it picks the horizon, so ':- not cross_left(400).' was "no plan (horizon 3)" unexplained.
+void noteStepsBeyondHorizon(const ir::Program& program, const std::vector<SourceRange>& conflict, int horizon,
+                            Diagnostic& d) {
+  const kb::Schema& schema = kb::Schema::builtin();
+  for (const auto& statement : program.statements) {
+    if (std::none_of(conflict.begin(), conflict.end(), [&](const SourceRange& r) {
+          return r.file == statement.range.file && r.begin == statement.range.begin && r.end == statement.range.end;
+        }))
+      continue;
+    std::optional<std::int64_t> beyond;
+    ir::forEachAtom(statement, [&](const ir::Atom& atom, bool, bool) {
+      const ir::PredicateSignature* signature = schema.lookup(atom.predicate.str(), atom.arity());
+      if (!signature || beyond) return;
+      for (std::size_t i = 0; i < atom.args.size(); ++i)
+        if (signature->arguments[i] == ir::Sort::Step && atom.args[i].kind == ir::TermKind::Integer &&
+            atom.args[i].value > horizon)
+          beyond = atom.args[i].value;
+    });
+    if (beyond) {
+      constexpr std::int64_t kLargestInferred = 100;  // horizonOf() ignores larger junction numbers
+      d.note(fmt::format("junction {} is beyond the horizon {}: the route checked has no junction {}, so an atom "
+                         "about it never holds; {}",
+                         *beyond, horizon, *beyond,
+                         *beyond > kLargestInferred
+                             ? fmt::format("junction numbers above {} do not choose the horizon (is {} the junction "
+                                           "meant?)",
+                                           kLargestInferred, *beyond)
+                             : fmt::format("give --horizon {} to check a route that long", *beyond)),
+             statement.range);
+      return;
+    }
   }
 }
 
@@ -229,6 +268,7 @@ void ContradictionCheck::runOnProgram(ir::Program& program, PassContext& context
   d.note(n == 1 ? "remove or correct it: no maneuver sequence satisfies it"
                 : "remove or correct one of them: without any one of them a plan exists");
   noteBodySemicolons(program, findings.conflict, context, d);
+  noteStepsBeyondHorizon(program, findings.conflict, context.solver->horizon, d);
 }
 
 }  // namespace humanav::passes

@@ -60,6 +60,16 @@ grep -c '\[unsafe-variable\]' "$WORK/out" | grep -qx 1 || fail "[unsafe-variable
 expect_contains "$WORK/out" "a variable is unsafe, so the constraints cannot be grounded"
 expect_contains "$WORK/out" "consistent skipped"
 
+# A junction number above 100 does not choose check's horizon (3 here): the contradiction it makes
+# was "no plan (horizon 3)" with no word about the junction.
+printf '```\n:- not cross_left(400).\n```\n' > "$WORK/far.md"
+expect_exit 1 $T "$HUMANAV" check --kb builtin "$WORK/far.md"
+expect_contains "$WORK/out" "[contradiction]"
+expect_contains "$WORK/out" "junction 400 is beyond the horizon 3"
+printf '```\n:- not cross_left(2).\n```\n' > "$WORK/near.md"
+expect_exit 0 $T "$HUMANAV" check --kb builtin "$WORK/near.md"
+expect_lacks "$WORK/out" "beyond the horizon"
+
 # Already handled (representative): a directory, a FIFO, NUL bytes, invalid UTF-8, deep nesting,
 # a 1 MB statement, #script and #include from a reply, a missing period under CRLF.
 mkdir -p "$WORK/dir.lp"
