@@ -60,9 +60,9 @@ class StrictLowering {
   Term headTerm(const Term& t, std::vector<Literal>& body, VariableNames& vars, bool range_fact);
   Term bodyTerm(const Term& t, std::vector<Literal>& lifts, VariableNames& vars);
   Term simpleOrLift(const Term& t, std::vector<Literal>& lifts, VariableNames& vars);
-  Term intervalsLifted(const Term& t, std::vector<Literal>& lifts, VariableNames& vars);
+  Term intervalsLifted(Term t, std::vector<Literal>& lifts, VariableNames& vars);
   std::optional<Literal> rangeAtom(const Term& interval, const Term& value, SourceRange range);
-  Term flatten(const Term& t, std::vector<Literal>& lifts, VariableNames& vars);
+  Term flatten(Term t, std::vector<Literal>& lifts, VariableNames& vars);
   static bool isOneStep(const Term& t);
   std::optional<Literal> asBuiltin(const Term& step, const Term& result, std::vector<Literal>& lifts,
                                    VariableNames& vars);

@@ -151,7 +151,9 @@ Term StrictLowering::simpleOrLift(const Term& t, std::vector<Literal>& lifts, Va
 }
 
 // Intervals become a fresh variable bound by a range predicate `hv_range(lo..hi).`
-Term StrictLowering::intervalsLifted(const Term& t, std::vector<Literal>& lifts, VariableNames& vars) {
+// (By value, the arguments moved down: a copy per level was quadratic, 8 s for 'T = 1+1+...+1' of
+// 10 000 terms.)
+Term StrictLowering::intervalsLifted(Term t, std::vector<Literal>& lifts, VariableNames& vars) {
   if (t.kind == TermKind::Interval) {
     Term v = vars.fresh("R");
     if (auto atom = rangeAtom(t, v, t.range)) {
@@ -160,9 +162,8 @@ Term StrictLowering::intervalsLifted(const Term& t, std::vector<Literal>& lifts,
     }
     return t;
   }
-  Term copy = t;
-  for (Term& a : copy.args) a = intervalsLifted(a, lifts, vars);
-  return copy;
+  for (Term& a : t.args) a = intervalsLifted(std::move(a), lifts, vars);
+  return t;
 }
 
 std::optional<Literal> StrictLowering::rangeAtom(const Term& interval, const Term& value, SourceRange range) {
@@ -195,26 +196,26 @@ std::optional<Literal> StrictLowering::rangeAtom(const Term& interval, const Ter
 
 // DLV has no arithmetic inside atoms: every compound term becomes a variable bound by one
 // single-operator assignment `V = A op B` (or a built-in for `\` and `|A-B|`).
-Term StrictLowering::flatten(const Term& t, std::vector<Literal>& lifts, VariableNames& vars) {
+Term StrictLowering::flatten(Term t, std::vector<Literal>& lifts, VariableNames& vars) {
   if (auto v = evaluate(t); v && (t.kind == TermKind::Binary || t.kind == TermKind::Unary)) return intTerm(*v);
   switch (t.kind) {
     case TermKind::Function: {
-      Term copy = t;
-      for (Term& a : copy.args) a = flatten(a, lifts, vars);
-      return copy;
+      for (Term& a : t.args) a = flatten(std::move(a), lifts, vars);
+      return t;
     }
     case TermKind::Binary:
     case TermKind::Unary: {
-      Term step = t;
-      if (t.kind == TermKind::Unary && t.unary_op == UnaryOp::Minus)
-        step = Term::binary(BinaryOp::Sub, intTerm(0), t.args[0], t.range);
       if (t.kind == TermKind::Unary && t.unary_op == UnaryOp::BitNot) return t;  // the printer refuses it
-      for (Term& a : step.args) a = flatten(a, lifts, vars);
+      const SourceRange where = t.range;
+      Term step = t.kind == TermKind::Unary && t.unary_op == UnaryOp::Minus
+                      ? Term::binary(BinaryOp::Sub, intTerm(0), std::move(t.args[0]), where)
+                      : std::move(t);
+      for (Term& a : step.args) a = flatten(std::move(a), lifts, vars);
       Term v = vars.fresh("E");
       if (auto b = asBuiltin(step, v, lifts, vars)) {
         lifts.push_back(std::move(*b));
       } else {
-        lifts.push_back(comparisonLiteral(CompareOp::Eq, v, step, t.range));
+        lifts.push_back(comparisonLiteral(CompareOp::Eq, v, step, where));
       }
       return v;
     }

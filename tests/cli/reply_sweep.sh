@@ -70,6 +70,15 @@ printf '```\n:- not cross_left(2).\n```\n' > "$WORK/near.md"
 expect_exit 0 $T "$HUMANAV" check --kb builtin "$WORK/near.md"
 expect_lacks "$WORK/out" "beyond the horizon"
 
+# emit --to dlv (and fix --to dlv) of a long sum copied the term at every level: 'T = 1+...+1' of
+# 10 001 terms took 8 s (fix --to dlv over 20 s under load). The output is the folded sum.
+python3 -c "print(':- cross_left(T), T = ' + '1+'*10000 + '1.')" > "$WORK/sum.lp"
+expect_exit 0 $T "$HUMANAV" emit --to dlv "$WORK/sum.lp"
+expect_contains "$WORK/out" ":- cross_left(T), T = 10000+1."
+python3 -c "print('p(X) :- q(X), X = ' + 'Y+'*5 + 'Y, q(Y).')" > "$WORK/chain.lp"
+expect_exit 0 $T "$HUMANAV" emit --to dlv "$WORK/chain.lp"
+expect_contains "$WORK/out" "p(X) :- q(X), E1 = Y+Y, E2 = E1+Y, E3 = E2+Y, E4 = E3+Y, X = E4+Y, q(Y)."
+
 # Already handled (representative): a directory, a FIFO, NUL bytes, invalid UTF-8, deep nesting,
 # a 1 MB statement, #script and #include from a reply, a missing period under CRLF.
 mkdir -p "$WORK/dir.lp"
