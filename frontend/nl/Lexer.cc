@@ -7,6 +7,18 @@ namespace humanav::frontend::instruction {
 namespace {
 
 bool isLetter(char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; }
+
+// The length of a dash that separates clauses at `i`: an em or en dash (U+2014, U+2013), or an
+// ASCII '-' or '--' with white space (or the end) on both sides; 0 otherwise ('u-turn' is a word).
+std::size_t dashLength(std::string_view text, std::size_t i) {
+  if (text.substr(i, 3) == "\u2014" || text.substr(i, 3) == "\u2013") return 3;
+  if (text[i] != '-') return 0;
+  std::size_t length = text.substr(i, 2) == "--" ? 2 : 1;
+  auto space = [&](std::size_t at) { return std::isspace(static_cast<unsigned char>(text[at])) != 0; };
+  bool before = i == 0 || space(i - 1);
+  bool after = i + length == text.size() || space(i + length);
+  return before && after ? length : 0;
+}
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
 }  // namespace
@@ -69,6 +81,11 @@ std::vector<Token> lex(std::string_view text) {
       token.kind = c == ',' ? Tok::Comma : (c == ';' || c == ':') ? Tok::Semicolon : Tok::Period;
       token.text = std::string(1, c);
       ++i;
+    } else if (std::size_t dash = dashLength(text, i); dash > 0) {
+      // "turn left — then go straight", "turn left - then right": a dash between clauses is a comma.
+      token.kind = Tok::Comma;
+      token.text = std::string(text.substr(i, dash));
+      i += dash;
     } else {
       // One character (a whole UTF-8 sequence counts as one).
       std::size_t j = i + 1;

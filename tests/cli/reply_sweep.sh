@@ -79,6 +79,12 @@ python3 -c "print('p(X) :- q(X), X = ' + 'Y+'*5 + 'Y, q(Y).')" > "$WORK/chain.lp
 expect_exit 0 $T "$HUMANAV" emit --to dlv "$WORK/chain.lp"
 expect_contains "$WORK/out" "p(X) :- q(X), E1 = Y+Y, E2 = E1+Y, E3 = E2+Y, E4 = E3+Y, X = E4+Y, q(Y)."
 
+# translate: a dash between clauses is a comma ('u-turn' stays a word).
+expect_exit 0 $T "$HUMANAV" translate "Turn left $(printf '\xe2\x80\x94') then go straight - then make a u-turn"
+expect_contains "$WORK/out" "% humanav translate (built-in): left,straight,u_turn"
+expect_exit 1 $T "$HUMANAV" translate "turn left at the 2147483648th junction"
+expect_contains "$WORK/err" "[instruction-refused]"
+
 # Already handled (representative): a directory, a FIFO, NUL bytes, invalid UTF-8, deep nesting,
 # a 1 MB statement, #script and #include from a reply, a missing period under CRLF.
 mkdir -p "$WORK/dir.lp"
