@@ -219,6 +219,22 @@ Scan scanFences(std::string_view text) {
   return scan;
 }
 
+// A reply that is a JSON document ('{"constraints": ":- ..."}', what a model in JSON mode sends):
+// it opens with '{' or '[' and a quoted key followed by ':'. An ASP choice never starts with a
+// string ('{"a"}' is no atom), so a program is not taken for one.
+bool looksLikeJson(std::string_view text) {
+  std::string_view rest = trim(text);
+  if (rest.empty() || (rest.front() != '{' && rest.front() != '[')) return false;
+  rest.remove_prefix(1);
+  while (!rest.empty() && (std::isspace(static_cast<unsigned char>(rest.front())) || rest.front() == '{'))
+    rest.remove_prefix(1);
+  if (rest.empty() || rest.front() != '"') return false;
+  std::size_t close = rest.find('"', 1);
+  if (close == std::string_view::npos) return false;
+  std::string_view after = trim(rest.substr(close + 1));
+  return !after.empty() && after.front() == ':';
+}
+
 }  // namespace
 
 bool looksLikeReply(std::string_view text) {
@@ -257,6 +273,16 @@ std::optional<FileId> extractReplyCode(FileId reply, SourceManager& sources, Dia
   std::string_view text = sources.text(reply);
   Scan scan = scanFences(text);
   std::vector<Block> blocks = scan.blocks;
+  if (scan.fences == 0 && looksLikeJson(text)) {
+    std::uint32_t first_line_end = static_cast<std::uint32_t>(std::min(text.size(), text.find('\n')));
+    diagnostics
+        .report(DiagId::NoCodeInReply, {reply, 0, first_line_end},
+                "the reply is a JSON document, not ASP code; expected the program in a fenced block")
+        .note(
+            "ask for the program in a fenced block (```asp ... ```), or take it out of its JSON string "
+            "(the '\\n' in it are line breaks)");
+    return std::nullopt;
+  }
   if (scan.fences == 0) {
     // A reply without fences (named *.md or read with --reply): every line is code except the
     // lines of prose (three words in a row). Those are skipped, and said so: nothing is dropped

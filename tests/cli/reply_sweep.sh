@@ -85,6 +85,16 @@ expect_contains "$WORK/out" "% humanav translate (built-in): left,straight,u_tur
 expect_exit 1 $T "$HUMANAV" translate "turn left at the 2147483648th junction"
 expect_contains "$WORK/err" "[instruction-refused]"
 
+# A JSON document as the reply: refused as such, and fix writes nothing made of it.
+printf '{"constraints": ":- not cross_left(1)."}\n' > "$WORK/json.txt"
+expect_exit 1 $T "$HUMANAV" fix "$WORK/json.txt"
+expect_contains "$WORK/err" "the reply is a JSON document, not ASP code"
+expect_lacks "$WORK/err" "inserted '.'"
+# A choice rule is not JSON.
+printf '{cross_left(1); cross_right(1)} = 1.\n' > "$WORK/choice.txt"
+expect_exit 0 $T "$HUMANAV" check "$WORK/choice.txt"
+expect_lacks "$WORK/out" "JSON"
+
 # Already handled (representative): a directory, a FIFO, NUL bytes, invalid UTF-8, deep nesting,
 # a 1 MB statement, #script and #include from a reply, a missing period under CRLF.
 mkdir -p "$WORK/dir.lp"
