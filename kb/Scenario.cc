@@ -128,9 +128,10 @@ bool ScenarioReader::checkArguments(const ir::Atom& atom, const ir::PredicateSig
     }
     if (sort == ir::Sort::Landmark) {
       // A JSON value is always a string: what matters is whether it names a landmark.
-      std::optional<std::string> problem = in_json_ && term.kind == ir::TermKind::String
-                                               ? programtext::landmarkProblem(term.name.str())
-                                               : programtext::sortValueProblem(sort, term, options_.horizon);
+      std::optional<std::string> problem =
+          in_json_ && term.kind == ir::TermKind::String
+              ? programtext::landmarkProblem(programtext::normaliseLandmark(term.name.str()))
+              : programtext::sortValueProblem(sort, term, options_.horizon);
       if (!problem) continue;
       Diagnostic& d = diagnostics_.report(DiagId::ScenarioBadValue, where,
                                           "'" + termText(term) + "' is not a landmark name: " + *problem);

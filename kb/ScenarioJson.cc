@@ -78,8 +78,13 @@ std::optional<ir::Term> jsonTerm(const nlohmann::json& value, SourceRange range,
   if (value.is_number_integer()) return ir::Term::integer(value.get<std::int64_t>(), range);
   if (!value.is_string()) return std::nullopt;
   std::string text = value.get<std::string>();
-  // "Gas station" and "gas-station" name the landmark gas_station.
-  if (landmark) text = programtext::normaliseLandmark(text);
+  // "Gas station" and "gas-station" name the landmark gas_station. A value that names none stays as
+  // written, so that its error shows what the scenario says.
+  if (landmark) {
+    std::string name = programtext::normaliseLandmark(text);
+    if (programtext::isConstantName(name)) return ir::Term::constant(Symbol::intern(name), range);
+    return ir::Term::string(Symbol::intern(text), range);
+  }
   if (programtext::isConstantName(text)) return ir::Term::constant(Symbol::intern(text), range);
   return ir::Term::string(Symbol::intern(text), range);
 }

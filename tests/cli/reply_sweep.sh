@@ -95,6 +95,18 @@ printf '{cross_left(1); cross_right(1)} = 1.\n' > "$WORK/choice.txt"
 expect_exit 0 $T "$HUMANAV" check "$WORK/choice.txt"
 expect_lacks "$WORK/out" "JSON"
 
+# A JSON scenario's landmark with a quote and ASP text in it: the error showed the value after the
+# landmark normalisation ('"gas"_station)._:__a._%"'), not what the scenario says.
+printf '```\n:- not cross_left(1).\n```\n' > "$WORK/left.md"
+printf '{"step": 1, "landmark": "gas\\" station). :- a. %%"}\n' > "$WORK/hostile.jsonl"
+expect_exit 1 $T "$HUMANAV" gate --constraints "$WORK/left.md" --expect left --scenario "$WORK/hostile.jsonl"
+cat "$WORK/out" "$WORK/err" > "$WORK/all"
+expect_contains "$WORK/all" "station). :- a. %\"' is not a landmark name"
+expect_lacks "$WORK/all" "_station)._"
+# "Gas Station" still names gas_station.
+printf '{"step": 1, "landmark": "Gas Station"}\n' > "$WORK/gas.jsonl"
+expect_exit 0 $T "$HUMANAV" gate --constraints "$WORK/left.md" --expect left --scenario "$WORK/gas.jsonl"
+
 # Already handled (representative): a directory, a FIFO, NUL bytes, invalid UTF-8, deep nesting,
 # a 1 MB statement, #script and #include from a reply, a missing period under CRLF.
 mkdir -p "$WORK/dir.lp"
