@@ -91,6 +91,11 @@ class FileParseRun {
         deliver(std::move(*fact), scanned, {});
         return;
       }
+      if (auto rule = parseSimpleRule(text, file, scanned.begin)) {
+        rule->statement.range = SourceRange{file, scanned.begin, scanned.end};
+        deliver(std::move(rule->statement), scanned, std::move(rule->uses));
+        return;
+      }
       if (parser_.parse(text, file, scanned.begin, scanned.non_ascii)) {
         build(file, scanned, SourceRange{file, scanned.begin, scanned.end});
         return;
