@@ -8,15 +8,36 @@
 
 namespace humanav::frontend {
 
-StatementParser::StatementParser() : impl_(std::make_unique<Impl>()) {}
+StatementParser::StatementParser() = default;
 StatementParser::~StatementParser() = default;
-const SyntaxProblem& StatementParser::problem() const { return impl_->problem; }
-std::size_t StatementParser::llFallbacks() const { return impl_->ll_fallbacks; }
-void StatementParser::setStringEscapes(bool enabled) { impl_->string_escapes = enabled; }
-void StatementParser::setBufferEnd(std::uint32_t end) { impl_->buffer_end = end; }
+
+const SyntaxProblem& StatementParser::problem() const {
+  static const SyntaxProblem none;
+  return impl_ ? impl_->problem : none;
+}
+std::size_t StatementParser::llFallbacks() const { return impl_ ? impl_->ll_fallbacks : 0; }
+
+void StatementParser::setStringEscapes(bool enabled) {
+  string_escapes_ = enabled;
+  if (impl_) impl_->string_escapes = enabled;
+}
+
+void StatementParser::setBufferEnd(std::uint32_t end) {
+  buffer_end_ = end;
+  if (impl_) impl_->buffer_end = end;
+}
+
+StatementParser::Impl& StatementParser::session() {
+  if (!impl_) {
+    impl_ = std::make_unique<Impl>();
+    impl_->string_escapes = string_escapes_;
+    impl_->buffer_end = buffer_end_;
+  }
+  return *impl_;
+}
 
 bool StatementParser::parse(std::string_view text, FileId file, std::uint32_t base, bool non_ascii) {
-  Impl& m = *impl_;
+  Impl& m = session();
   m.text.assign(text);
   m.file = file;
   m.base = base;
@@ -65,7 +86,7 @@ bool StatementParser::parse(std::string_view text, FileId file, std::uint32_t ba
 }
 
 BuiltStatement StatementParser::build(SourceRange statement_range, DiagnosticEngine& diagnostics) {
-  if (!impl_->tree) return {};
+  if (!impl_ || !impl_->tree) return {};
   TreeBuilder builder(*impl_, diagnostics);
   return builder.run(impl_->tree, statement_range);
 }

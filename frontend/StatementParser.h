@@ -1,5 +1,6 @@
 // Parses ONE statement with the ANTLR grammar and builds its IR (internal to frontend/; no ANTLR
-// type appears here). SLL prediction first, full LL only when SLL fails.
+// type appears here). SLL prediction first, full LL only when SLL fails. The ANTLR objects are
+// made on the first parse, so a program read entirely by frontend/FastPath.h never builds them.
 #pragma once
 
 #include <cstdint>
@@ -62,7 +63,12 @@ class StatementParser {
   struct Impl;  // the ANTLR objects, defined in StatementParser.cc
 
  private:
+  // The ANTLR session is made on the first parse(): building the lexer and parser (their ATN, the
+  // first time in a process) costs more than parsing a whole constraint file on the fast path.
+  Impl& session();
   std::unique_ptr<Impl> impl_;
+  bool string_escapes_ = true;
+  std::uint32_t buffer_end_ = ~std::uint32_t{0};
 };
 
 }  // namespace humanav::frontend

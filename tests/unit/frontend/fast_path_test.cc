@@ -106,7 +106,8 @@ TEST(FastPath, LeavesEverythingElseToTheGrammar) {
   FileId file = sources.addBuffer("x.lp", "");
   for (const char* text :
        {"p(X).", "p(-1).", "p(0x1F).", "p(1..3).", "p(f(a)).", "not.", "p(not).", "p(\"a\\\"b\").", "p(a'). ", "_p(a).",
-        "p(a) :- q.", "p(a); q.", "p(a) q.", "p(a)", "p(1;2).", "p(a,).", "p(99999999999999999999)."})
+        "p(a) :- q.", "p(a); q.", "p(a) q.", "p(a)", "p(1;2).", "p(a,).", "p(99999999999999999999).",
+        "p(1)\v."})  // clingo and the lexer: "lexer error" at the vertical tab
     EXPECT_FALSE(parseSimpleFact(text, file, 0).has_value()) << text;
 }
 
