@@ -293,6 +293,37 @@ TEST(FastPath, SameIrAsTheGrammarOnGeneratedRules) {
     compareRule(text, antlr);
 }
 
+// Mutants of generated rules (a character inserted, deleted or doubled, as a fuzzer would): whatever
+// the fast path still takes, the grammar must read without a diagnostic into the same IR.
+TEST(FastPath, SameIrAsTheGrammarOnMutatedRules) {
+  StatementParser antlr;
+  RuleGenerator generator(7);
+  std::mt19937 random(99);
+  const std::string alphabet = " \t\n\v(),.:;-!<=>#{}|\"'_%~@+*/\\aXz09";
+  std::size_t taken = 0, refused = 0;
+  for (int round = 0; round < 4000; ++round) {
+    std::string text = generator.rule();
+    std::size_t at = random() % text.size();
+    switch (random() % 3) {
+      case 0: text.insert(at, 1, alphabet[random() % alphabet.size()]); break;
+      case 1: text.erase(at, 1); break;
+      default: text.insert(at, text.substr(at, 1 + random() % 4)); break;
+    }
+    SourceManager sources;
+    FileId file = sources.addBuffer("mutant.lp", text);
+    if (!parseSimpleRule(text, file, 0)) {
+      ++refused;
+      continue;
+    }
+    ++taken;
+    SCOPED_TRACE(text);
+    compareRule(text, antlr);
+    if (::testing::Test::HasFatalFailure()) return;
+  }
+  EXPECT_GT(taken, 500u);
+  EXPECT_GT(refused, 500u);
+}
+
 TEST(FastPath, RuleFastPathLeavesEverythingElseToTheGrammar) {
   SourceManager sources;
   FileId file = sources.addBuffer("x.lp", "");
@@ -405,6 +436,7 @@ TEST(FastPath, SameIrAsTheGrammarOnEveryCorpusStatement) {
   namespace fs = std::filesystem;
   std::vector<fs::path> roots = {fs::path(HUMANAV_SOURCE_DIR) / "examples",
                                  fs::path(HUMANAV_SOURCE_DIR) / "tests/golden", fs::path(HUMANAV_SOURCE_DIR) / "kb",
+                                 fs::path(HUMANAV_SOURCE_DIR) / "frontend/fuzz/seeds",  // the fuzzer's seeds
                                  "/usr/share/doc/gringo/examples"};
   StatementParser antlr;
   std::size_t files = 0, statements = 0, rules_taken = 0, facts_taken = 0;
