@@ -231,8 +231,31 @@ class RuleReader {
     return true;
   }
 
-  // p or p(t1,...,tn), positive, without classical negation.
-  bool atom(ir::Atom& out) {
+  // A term as above, or `a + b` / `a - b` of two variables or integers (no chains, no other
+  // operator: their precedence is the grammar's business).
+  bool operand(ir::Term& out, bool constants) {
+    std::uint32_t begin = pos_;
+    if (!term(out, constants)) return false;
+    if (out.kind == ir::TermKind::Constant) return true;
+    std::uint32_t saved = pos_;
+    skipSpace();
+    char sign = peek();
+    if (sign != '+' && sign != '-') {
+      pos_ = saved;
+      return true;
+    }
+    ++pos_;
+    skipSpace();
+    ir::Term rhs;
+    if (!term(rhs, false)) return false;
+    SourceRange where = range(begin, rhs.range.end - base_);
+    use(Feature::ArithmeticInfix, where);
+    out = ir::Term::binary(sign == '+' ? ir::BinaryOp::Add : ir::BinaryOp::Sub, std::move(out), std::move(rhs), where);
+    return true;
+  }
+
+  // p or p(t1,...,tn), positive, without classical negation; `arithmetic`: `a + b` arguments too.
+  bool atom(ir::Atom& out, bool arithmetic = true) {
     std::uint32_t begin = pos_;
     std::string_view name;
     if (!identifier(name)) return false;
@@ -244,7 +267,7 @@ class RuleReader {
       while (true) {
         skipSpace();
         ir::Term argument;
-        if (!term(argument, true)) return false;
+        if (!(arithmetic ? operand(argument, true) : term(argument, true))) return false;
         out.args.push_back(std::move(argument));
         skipSpace();
         if (peek() == ',') {
@@ -295,14 +318,14 @@ class RuleReader {
 
   bool bodyLiteral(ir::Literal& out) {
     char c = peek();
-    if (c == '#') return countAggregate(out);
+    if (c == '#') return aggregate(out);
     if (isUpper(c) || isDigit(c)) {
       out.kind = ir::LiteralKind::Comparison;
-      if (!term(out.comparison.lhs, false)) return false;
+      if (!operand(out.comparison.lhs, false)) return false;
       skipSpace();
       if (!comparisonOperator(out.comparison.op)) return false;
       skipSpace();
-      if (!term(out.comparison.rhs, false)) return false;
+      if (!operand(out.comparison.rhs, false)) return false;
       out.range = SourceRange::join(out.comparison.lhs.range, out.comparison.rhs.range);
       return true;
     }
@@ -318,13 +341,27 @@ class RuleReader {
     return true;
   }
 
-  // #count{V1,...,Vk : atom} op N
-  bool countAggregate(ir::Literal& out) {
+  // #count, #sum, #min or #max {V1,...,Vk : atom} op N
+  bool aggregate(ir::Literal& out) {
+    struct Function {
+      std::string_view name;
+      ir::AggregateFunction function;
+      Feature feature;
+    };
+    static constexpr Function kFunctions[] = {
+        {"#count", ir::AggregateFunction::Count, Feature::AggregateCount},
+        {"#sum", ir::AggregateFunction::Sum, Feature::AggregateSum},
+        {"#min", ir::AggregateFunction::Min, Feature::AggregateMin},
+        {"#max", ir::AggregateFunction::Max, Feature::AggregateMax},
+    };
     std::uint32_t begin = pos_;
-    if (text_.substr(pos_, 6) != "#count") return false;
-    pos_ += 6;
-    if (isWordChar(peek())) return false;  // #counter is another directive word
-    use(Feature::AggregateCount, range(begin, pos_));
+    const Function* function = nullptr;
+    for (const Function& f : kFunctions)
+      if (text_.substr(pos_, f.name.size()) == f.name) function = &f;
+    if (!function) return false;
+    pos_ += static_cast<std::uint32_t>(function->name.size());
+    if (isWordChar(peek()) || peek() == '+') return false;  // #counter, #minimize, #maxint, #sum+
+    use(function->feature, range(begin, pos_));
     skipSpace();
     if (peek() != '{') return false;
     ++pos_;
@@ -347,7 +384,9 @@ class RuleReader {
     }
     skipSpace();
     ir::Literal condition;
-    if (!atom(condition.atom)) return false;
+    // TreeBuilder records the guard's features before the elements': an element without arithmetic
+    // records none, so source order stays its order.
+    if (!atom(condition.atom, false)) return false;
     condition.kind = ir::LiteralKind::Atom;
     condition.range = condition.atom.range;
     element.range = range(element_begin, condition.range.end - base_);
@@ -362,7 +401,7 @@ class RuleReader {
     if (!isDigit(peek()) || !term(guard.term, false)) return false;
     out.kind = ir::LiteralKind::Aggregate;
     out.range = range(begin, guard.term.range.end - base_);
-    out.aggregate.function = ir::AggregateFunction::Count;
+    out.aggregate.function = function->function;
     out.aggregate.elements.push_back(std::move(element));
     out.aggregate.right = std::move(guard);
     return true;

@@ -2,8 +2,9 @@
 // adaptive prediction dominates a short run (docs/PERFORMANCE.md, issue 16): a ground fact made
 // only of constants, decimal integers and strings without escapes (`edge(1,2,"n3").`), and a
 // constraint or a rule with one plain atom as head whose body holds only plain atoms (`not` allowed),
-// comparisons of variables and integers, and `#count{X,... : atom} op N`. Anything else is left to
-// the grammar, unchanged. tests/unit/frontend/fast_path_test.cc proves that both paths give the
+// comparisons of variables and integers (or one `a + b`, `a - b` of them, in atoms too), and
+// `#count{X,... : atom} op N` (#sum, #min, #max alike). Anything else is left to the grammar,
+// unchanged. tests/unit/frontend/fast_path_test.cc proves that both paths give the
 // same IR, ranges, features and (no) diagnostics.
 #pragma once
 

@@ -246,10 +246,16 @@ class RuleGenerator {
   std::string pick(const std::vector<std::string>& from) { return from[random_() % from.size()]; }
   std::string space() { return pick(spaces_); }
   std::string variable() { return pick(variables_); }
-  std::string operand() {
+  std::string simpleOperand() {
     return random_() % 3 == 0 ? std::to_string(random_() % (random_() % 2 ? 10 : 2147483648u)) : variable();
   }
-  std::string atom(bool constants) {
+  std::string operand() {
+    if (random_() % 4) return simpleOperand();
+    return simpleOperand() + space() + (random_() % 2 ? "+" : "-") + space() + simpleOperand();
+  }
+  // `arithmetic`: arguments may be `a + b` (not in an aggregate's condition, which the fast path
+  // leaves to the grammar: TreeBuilder records its features after the guard's).
+  std::string atom(bool arithmetic) {
     std::string text = pick(names_);
     int arity = static_cast<int>(random_() % 4);
     if (arity == 0) return text;
@@ -257,18 +263,19 @@ class RuleGenerator {
     for (int i = 0; i < arity; ++i) {
       if (i) text += space() + ",";
       text += space();
-      text += constants && random_() % 3 == 0 ? pick(names_) : operand();
+      text += random_() % 3 == 0 ? pick(names_) : arithmetic ? operand() : simpleOperand();
       text += space();
     }
     return text + ")";
   }
   std::string count() {
-    std::string text = "#count" + space() + "{" + space();
+    std::string text = pick(functions_) + space() + "{" + space();
     int k = 1 + static_cast<int>(random_() % 3);
     for (int i = 0; i < k; ++i) text += (i ? space() + "," + space() : "") + variable();
-    text += space() + ":" + space() + atom(true) + space() + "}" + space() + pick(operators_) + space();
+    text += space() + ":" + space() + atom(false) + space() + "}" + space() + pick(operators_) + space();
     return text + std::to_string(random_() % 5);
   }
+  const std::vector<std::string> functions_ = {"#count", "#count", "#sum", "#min", "#max"};
 
   std::mt19937 random_;
   const std::vector<std::string> names_ = {"p", "edge", "cross_left", "a_b", "node2", "xY_z9", "nota", "vv", "iss"};
@@ -286,10 +293,28 @@ TEST(FastPath, SameIrAsTheGrammarOnGeneratedRules) {
     compareRule(text, antlr);
     if (::testing::Test::HasFatalFailure()) return;
   }
-  for (const char* text :
-       {":- p.", ":- not p.", ":- X < 3.", "p(X) :- q(X), not r(X).", ":- #count{X : p(X)} > 1.",
-        ":- #count{X,Y : p(X,Y)} != 2, q.", ":- p(X), X != 2147483647.", ":-p,q,r.", "ok:-a.", ":- p(007).", ":- nota.",
-        ":- not nota.", ":- X=Y.", ":- 1 < 2.", "p :- #count{ X : q(X) } >= 3.", ":- Nota < Yv."})
+  for (const char* text : {":- p.",
+                           ":- not p.",
+                           ":- X < 3.",
+                           "p(X) :- q(X), not r(X).",
+                           ":- #count{X : p(X)} > 1.",
+                           ":- #count{X,Y : p(X,Y)} != 2, q.",
+                           ":- p(X), X != 2147483647.",
+                           ":-p,q,r.",
+                           "ok:-a.",
+                           ":- p(007).",
+                           ":- nota.",
+                           ":- not nota.",
+                           ":- X=Y.",
+                           ":- 1 < 2.",
+                           "p :- #count{ X : q(X) } >= 3.",
+                           ":- Nota < Yv.",
+                           "next(T0,T) :- stage(T0), step(T), T = T0 + 1.",
+                           ":- p(X-1), X+1 != Y-2.",
+                           ":- #sum{W,X : p(X,W)} > 3.",
+                           ":- #min{X : p(X)} < 2.",
+                           ":- #max{X : p(X)} <= 2.",
+                           "p(X+1) :- q(X)."})
     compareRule(text, antlr);
 }
 
@@ -338,8 +363,8 @@ TEST(FastPath, RuleFastPathLeavesEverythingElseToTheGrammar) {
                            "{a} :- b.",
                            "1 {a; b} 2.",
                            "#count{X : p(X)} = 1 :- q.",  // choice and aggregate heads
-                           ":- p(X+1).",
-                           ":- X = Y+1.",
+                           ":- p(X*1).",
+                           ":- X = Y+1+Z.",
                            ":- X < -1.",
                            ":- p(-1).",     // arithmetic, signs
                            ":- p(\"a\").",  // strings
@@ -362,7 +387,31 @@ TEST(FastPath, RuleFastPathLeavesEverythingElseToTheGrammar) {
                            ":- #count{ : p} > 1.",
                            ":- #count{X :- p(X)} > 1.",
                            ":- #counter{X : p(X)} > 1.",
-                           ":- #sum{X : p(X)} > 1.",
+                           ":- #sum+{X : p(X)} > 1.",
+                           ":- #times{X : p(X)} > 1.",
+                           ":- #minimize{X : p(X)} > 1.",
+                           ":- #maxint{X : p(X)} > 1.",
+                           ":- #avg{X : p(X)} > 1.",
+                           ":- #count{X+1 : p(X)} > 1.",
+                           ":- #count{X : p(X)} > N+1.",
+                           ":- #count{X : p(X+1)} != 1.",
+                           ":- X + 1 + 2 < Y.",
+                           ":- X * 2 < Y.",
+                           ":- X / 2 < Y.",
+                           ":- X \\ 2 < Y.",
+                           ":- X ** 2 < Y.",
+                           ":- p(a+1).",
+                           ":- X + -1 < Y.",
+                           ":- -X + 1 < Y.",
+                           ":- X + a < Y.",
+                           ":- X+ < Y.",
+                           ":- p(X+).",
+                           ":- X & 1 < Y.",
+                           ":- X ? 1 < Y.",
+                           ":- X ^ 1 < Y.",
+                           ":- |X| < Y.",
+                           ":- (X+1) < Y.",
+                           ":- p(X+1..3).",  // arithmetic beyond one + or -
                            ":- not #count{X : p(X)} > 1.",
                            ":- #count[p(X)] > 1.",
                            ":- -p.",
