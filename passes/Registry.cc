@@ -3,6 +3,7 @@
 #include "passes/Registry.h"
 
 #include "passes/checks/ArityMismatch.h"
+#include "passes/checks/AtomAsTerm.h"
 #include "passes/checks/CommaHead.h"
 #include "passes/checks/Contradiction.h"
 #include "passes/checks/DialectMixing.h"
@@ -30,6 +31,7 @@ void registerAll(CheckRegistry& r) {
   r.registerCheck<UnsafeVariableCheck>(DiagId::UnsafeVariable);
   r.registerCheck<SingletonVariableCheck>(DiagId::SingletonVariable);
   r.registerCheck<SortMismatchCheck>(DiagId::SortMismatch);
+  r.registerCheck<AtomAsTermCheck>(DiagId::AtomAsTerm);
   // --- program-level static checks (stream, report in finish())
   r.registerCheck<UndefinedPredicateCheck>(DiagId::UndefinedPredicate);
   r.registerCheck<ArityMismatchCheck>(DiagId::ArityMismatch);
