@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <map>
 #include <optional>
 #include <set>
 #include <utility>
@@ -56,19 +57,28 @@ void noteBodySemicolons(const ir::Program& program, const std::vector<SourceRang
           return r.file == s.range.file && r.begin == s.range.begin && r.end == s.range.end;
         }))
       predicatesOf(s, needed);
-  // Through the rules that define what is needed, to a fixpoint (each round adds a predicate or stops).
-  for (bool grew = true; grew;) {
-    grew = false;
-    for (const auto& s : program.statements) {
-      if (s.kind != ir::StatementKind::Rule) continue;
-      const auto& rule = s.as<ir::Rule>();
-      bool defines = false;
-      for (const auto& h : rule.head.disjuncts)
-        if (h.kind == ir::LiteralKind::Atom && needed.count({h.atom.predicate, h.atom.arity()})) defines = true;
-      if (!defines) continue;
-      std::size_t before = needed.size();
-      predicatesOf(s, needed);
-      grew = grew || needed.size() > before;
+  // Through the rules that define what is needed: a worklist over predicates, each rule read once.
+  std::map<std::pair<Symbol, std::size_t>, std::vector<std::size_t>> definers;
+  for (std::size_t i = 0; i < program.statements.size(); ++i) {
+    const auto& s = program.statements[i];
+    if (s.kind != ir::StatementKind::Rule) continue;
+    for (const auto& h : s.as<ir::Rule>().head.disjuncts)
+      if (h.kind == ir::LiteralKind::Atom) definers[{h.atom.predicate, h.atom.arity()}].push_back(i);
+  }
+  std::vector<std::pair<Symbol, std::size_t>> work(needed.begin(), needed.end());
+  std::vector<bool> read(program.statements.size(), false);
+  while (!work.empty()) {
+    auto predicate = work.back();
+    work.pop_back();
+    auto it = definers.find(predicate);
+    if (it == definers.end()) continue;
+    for (std::size_t i : it->second) {
+      if (read[i]) continue;
+      read[i] = true;
+      std::set<std::pair<Symbol, std::size_t>> body;
+      predicatesOf(program.statements[i], body);
+      for (const auto& p : body)
+        if (needed.insert(p).second) work.push_back(p);
     }
   }
   int notes = 0;
