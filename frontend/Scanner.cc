@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <optional>
+#include <vector>
 
 #include "frontend/Parser.h"
 
@@ -289,6 +291,11 @@ bool StatementScanner::next(ScannedStatement& out) {
   // count against the same limit so that the parser never recurses too deeply.
   std::size_t prefix_run = 0;
   std::size_t powers = 0;
+  // Binary operators chained in one term (`1+1+...+1`) need no brackets either, and the term the
+  // builder makes of them is as deep as the chain: every pass that walks it recurses once per
+  // operator. Counted per bracket level, from the last ',', ';', ':' or comparison.
+  const std::size_t max_chain = limits_.max_nesting * 5;
+  std::vector<std::size_t> chain(1, 0);
   bool refused = false;
   auto overLimit = [&](std::uint32_t at, std::string_view what) {
     if (refused) return;
@@ -364,8 +371,26 @@ bool StatementScanner::next(ScannedStatement& out) {
       prefix_run = 0;
     }
     if (c == '*' && p + 1 < n && text_[p + 1] == '*' && ++powers > limits_.max_nesting) overLimit(p, "'**' is");
+    if (c == '+' || c == '-' || c == '*' || c == '/' || c == '\\' || c == '&' || c == '^') {
+      if (++chain[std::min(depth, chain.size() - 1)] > max_chain && !refused) {
+        diagnostics_
+            .report(DiagId::LimitExceeded, range(p, p + 1),
+                    fmt::format("a term of more than {} operators in a row (5 x max_nesting)", max_chain))
+            .note(
+                "split the term into smaller parts (an auxiliary variable per part), or raise the limit if the "
+                "input is trusted");
+        refused = true;
+      }
+    } else if (c == ',' || c == ';' || c == ':' || c == '<' || c == '>' || c == '=' || c == '!') {
+      chain[std::min(depth, chain.size() - 1)] = 0;
+    }
     if (c == '(' || c == '[' || c == '{') {
       if (++depth > limits_.max_nesting) overLimit(p, "brackets are");
+      if (depth < chain.size()) {
+        chain[depth] = 0;
+      } else if (depth <= limits_.max_nesting) {
+        chain.push_back(0);
+      }
     } else if (c == ')' || c == ']' || c == '}') {
       if (depth > 0) --depth;
     } else if (c == '.') {
