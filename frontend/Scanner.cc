@@ -293,9 +293,11 @@ bool StatementScanner::next(ScannedStatement& out) {
   std::size_t powers = 0;
   // Binary operators chained in one term (`1+1+...+1`) need no brackets either, and the term the
   // builder makes of them is as deep as the chain: every pass that walks it recurses once per
-  // operator. Counted per bracket level, from the last ',', ';', ':' or comparison.
-  const std::size_t max_chain = limits_.max_nesting * 5;
+  // operator, so the chain counts against the nesting limit. Counted per bracket level, from the
+  // last ',', ';', ':' or comparison.
+  const std::size_t max_chain = limits_.max_nesting;
   std::vector<std::size_t> chain(1, 0);
+  std::size_t chained = 0;  // the sum of `chain` over the open levels
   bool refused = false;
   auto overLimit = [&](std::uint32_t at, std::string_view what) {
     if (refused) return;
@@ -371,18 +373,23 @@ bool StatementScanner::next(ScannedStatement& out) {
       prefix_run = 0;
     }
     if (c == '*' && p + 1 < n && text_[p + 1] == '*' && ++powers > limits_.max_nesting) overLimit(p, "'**' is");
+    // The chains of the enclosing bracket levels add up: `(1+...+1)+...+1` is as deep as both.
+    // `chained` (the sum over the open levels) bounds the depth of the term being read.
+    const std::size_t level = std::min(depth, chain.size() - 1);
     if (c == '+' || c == '-' || c == '*' || c == '/' || c == '\\' || c == '&' || c == '^') {
-      if (++chain[std::min(depth, chain.size() - 1)] > max_chain && !refused) {
+      ++chain[level];
+      if (++chained > max_chain && !refused) {
         diagnostics_
             .report(DiagId::LimitExceeded, range(p, p + 1),
-                    fmt::format("a term of more than {} operators in a row (5 x max_nesting)", max_chain))
+                    fmt::format("a term of more than {} operators in a row (max_nesting)", max_chain))
             .note(
                 "split the term into smaller parts (an auxiliary variable per part), or raise the limit if the "
                 "input is trusted");
         refused = true;
       }
     } else if (c == ',' || c == ';' || c == ':' || c == '<' || c == '>' || c == '=' || c == '!') {
-      chain[std::min(depth, chain.size() - 1)] = 0;
+      chained -= chain[level];
+      chain[level] = 0;
     }
     if (c == '(' || c == '[' || c == '{') {
       if (++depth > limits_.max_nesting) overLimit(p, "brackets are");
@@ -392,7 +399,13 @@ bool StatementScanner::next(ScannedStatement& out) {
         chain.push_back(0);
       }
     } else if (c == ')' || c == ']' || c == '}') {
-      if (depth > 0) --depth;
+      if (depth > 0) {
+        // A closed group is an operand of the enclosing chain, as deep as its own chain: its count
+        // moves to the enclosing level (a sum, not the maximum: a bound, never an underestimate).
+        if (level > 0) chain[level - 1] += chain[level];
+        chain[level] = 0;
+        --depth;
+      }
     } else if (c == '.') {
       if (p + 1 < n && text_[p + 1] == '.') {
         p += 2;

@@ -72,14 +72,15 @@ expect_lacks "$WORK/out" "beyond the horizon"
 
 # emit --to dlv (and fix --to dlv) of a long sum copied the term at every level (quadratic). The
 # term is as deep as its chain of operators, and every pass recurses through it: under
-# AddressSanitizer a chain of 10 000 overflowed the stack. So a chain longer than 5 x max_nesting
-# (1 000) is refused by the scanner with [limit-exceeded]; 999 operators emit the folded sum.
-python3 -c "print(':- cross_left(T), T = ' + '1+'*999 + '1.')" > "$WORK/sum.lp"
+# AddressSanitizer a chain of 10 000 overflowed the stack (and one of 1 000: the arithmetic check's
+# frames are large). So a chain longer than max_nesting (200) is refused by the scanner with
+# [limit-exceeded], as deeper brackets are; 200 operators emit the folded sum.
+python3 -c "print(':- cross_left(T), T = ' + '1+'*200 + '1.')" > "$WORK/sum.lp"
 expect_exit 0 $T "$HUMANAV" emit --to dlv "$WORK/sum.lp"
-expect_contains "$WORK/out" ":- cross_left(T), T = 999+1."
+expect_contains "$WORK/out" ":- cross_left(T), T = 200+1."
 python3 -c "print(':- cross_left(T), T = ' + '1+'*10000 + '1.')" > "$WORK/sum10k.lp"
 expect_exit 1 $T "$HUMANAV" emit --to dlv "$WORK/sum10k.lp"
-expect_contains "$WORK/err" "a term of more than 1000 operators in a row"
+expect_contains "$WORK/err" "a term of more than 200 operators in a row"
 expect_exit 1 $T "$HUMANAV" fix --to dlv "$WORK/sum10k.lp"
 expect_contains "$WORK/err" "[limit-exceeded]"
 python3 -c "print('p(X) :- q(X), X = ' + 'Y+'*5 + 'Y, q(Y).')" > "$WORK/chain.lp"
