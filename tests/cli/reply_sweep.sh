@@ -83,6 +83,16 @@ expect_exit 1 $T "$HUMANAV" emit --to dlv "$WORK/sum10k.lp"
 expect_contains "$WORK/err" "a term of more than 200 operators in a row"
 expect_exit 1 $T "$HUMANAV" fix --to dlv "$WORK/sum10k.lp"
 expect_contains "$WORK/err" "[limit-exceeded]"
+# Chains add up through brackets: 100 groups of 150 '+' each (a term 15 000 deep) crashed check.
+python3 -c "
+inner = '1'
+for i in range(100): inner = '(' + inner + '+1' * 150 + ')'
+print(':- cross_left(T), T = ' + inner + '.')" > "$WORK/nested-sums.lp"
+expect_exit 1 $T "$HUMANAV" check "$WORK/nested-sums.lp"
+expect_contains "$WORK/out" "operators in a row (max_nesting) [limit-exceeded]"
+# ... while many short groups side by side are fine.
+python3 -c "print('p(' + ','.join(['(1+1)'] * 1000) + ').')" > "$WORK/groups.lp"
+expect_exit 0 $T "$HUMANAV" check "$WORK/groups.lp"
 python3 -c "print('p(X) :- q(X), X = ' + 'Y+'*5 + 'Y, q(Y).')" > "$WORK/chain.lp"
 expect_exit 0 $T "$HUMANAV" emit --to dlv "$WORK/chain.lp"
 expect_contains "$WORK/out" "p(X) :- q(X), E1 = Y+Y, E2 = E1+Y, E3 = E2+Y, E4 = E3+Y, X = E4+Y, q(Y)."
