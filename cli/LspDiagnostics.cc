@@ -230,12 +230,7 @@ bool Server::check(Document& doc, bool with_solver) {
   doc.fix_all.reset();
   const SourceManager& sources = session.sources();
   auto inDocument = [&](const SourceRange& range, std::size_t& begin, std::size_t& end) {
-    if (!range.valid()) return false;
-    SourceRange spelled = sources.spelling(range);
-    if (spelled.file != file) return false;
-    begin = spelled.begin;
-    end = std::max(spelled.begin, spelled.end);
-    return true;
+    return spelledIn(sources, range, file, begin, end);
   };
   for (const Diagnostic& diagnostic : collected.diagnostics) {
     if (diagnostic.severity == Severity::Ignored) continue;

@@ -50,12 +50,7 @@ std::unique_ptr<HandbookIndex> HandbookIndex::build(const std::string& kb, const
   }
   if (!program) return nullptr;
   auto inText = [&](const SourceRange& range, std::size_t& begin, std::size_t& end) {
-    if (!range.valid()) return false;
-    SourceRange spelled = sources.spelling(range);
-    if (spelled.file != file) return false;
-    begin = spelled.begin;
-    end = std::max(spelled.begin, spelled.end);
-    return true;
+    return spelledIn(sources, range, file, begin, end);
   };
   for (const ir::Statement& statement : program->statements) {
     Rule rule;

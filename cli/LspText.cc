@@ -126,4 +126,14 @@ std::string oneLine(std::string_view text, std::size_t limit) {
   return line;
 }
 
+bool spelledIn(const SourceManager& sources, const SourceRange& range, FileId file, std::size_t& begin,
+               std::size_t& end) {
+  if (!range.valid()) return false;
+  SourceRange spelled = sources.spelling(range);
+  if (spelled.file != file) return false;
+  begin = spelled.begin;
+  end = std::max(spelled.begin, spelled.end);
+  return true;
+}
+
 }  // namespace humanav::cli::lsp

@@ -11,6 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "ir/Source.h"
+
 namespace humanav::cli::lsp {
 
 using Json = nlohmann::json;
@@ -43,6 +45,11 @@ class LineIndex {
 
 std::string uriToPath(const std::string& uri);
 std::string pathToUri(const std::string& path);
+
+// The byte offsets [begin, end) in `file` where `range` is spelled (through the source map); false
+// when the range is invalid or spelled in another file.
+bool spelledIn(const SourceManager& sources, const SourceRange& range, FileId file, std::size_t& begin,
+               std::size_t& end);
 
 // `text` on one line (runs of white space as one space), cut after `limit` bytes with "...".
 std::string oneLine(std::string_view text, std::size_t limit);
