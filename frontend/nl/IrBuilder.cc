@@ -65,17 +65,6 @@ bool Builder::checkJunction(int n, SourceRange range) {
 
 static bool isTurn(ir::Action action) { return action != ir::Action::Straight && action != ir::Action::Any; }
 
-static std::string featureWords(ir::Feature feature) {
-  switch (feature) {
-    case ir::Feature::TrafficLight: return "traffic light";
-    case ir::Feature::StopSign: return "stop sign";
-    case ir::Feature::TJunction: return "T-junction";
-    case ir::Feature::Roundabout: return "roundabout";
-    case ir::Feature::None: break;
-  }
-  return "junction";
-}
-
 void Builder::sight(const std::string& landmark, bool between, SourceRange range) {
   ir::Sighting sighting;
   sighting.landmark = landmark;
