@@ -13,9 +13,10 @@
 
 namespace humanav::passes {
 
-std::string SolverContext::scope(bool longer) const {
+std::string SolverContext::scope(bool longer, std::string_view scenario) const {
   std::string routes = longer ? fmt::format("on routes of {} and {} junctions", horizon, horizon + 2)
                               : fmt::format("on a route of {} junction{}", horizon, horizon == 1 ? "" : "s");
+  if (!scenario.empty()) return fmt::format("{}, in the scenario {}", routes, scenario);
   std::vector<std::string> named;
   for (const SolverScenario& s : scenarios)
     if (!s.name.empty() && std::find(named.begin(), named.end(), s.name) == named.end()) named.push_back(s.name);

@@ -84,8 +84,9 @@ struct SolverContext {
   const SolverFindings& findings(Dialect program_dialect, DiagnosticEngine& diagnostics);
   // What a finding was decided on, for its message: "on a route of 3 junctions, with no sensor
   // report" or "..., in the scenario s.jsonl"; with `longer`, the route of horizon + 2 as well (the
-  // subsumed and no-effect findings). Unlike verify's scope, these checks see one route length.
-  std::string scope(bool longer = false) const;
+  // subsumed and no-effect findings); with `scenario`, that one scenario (where a conflict was
+  // found). Unlike verify's scope, these checks see one route length.
+  std::string scope(bool longer = false, std::string_view scenario = {}) const;
 
  private:
   std::optional<SolverFindings> cached_;

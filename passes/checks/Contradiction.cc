@@ -42,6 +42,13 @@ void predicatesOf(const ir::Statement& s, std::set<std::pair<Symbol, std::size_t
   });
 }
 
+// Whether the statement at `range` is one of the smallest conflicting set.
+bool inConflict(const std::vector<SourceRange>& conflict, const SourceRange& range) {
+  return std::any_of(conflict.begin(), conflict.end(), [&](const SourceRange& r) {
+    return r.file == range.file && r.begin == range.begin && r.end == range.end;
+  });
+}
+
 // For a conflict that a body with ';' may explain: clingo reads `ok :- cross_straight(1) ;
 // cross_right(1).` as "and", so `ok` needs two maneuvers at one junction and `:- not ok.` leaves no
 // plan. For each rule with ';' in its body that defines a predicate the conflicting statements read
@@ -53,10 +60,7 @@ void noteBodySemicolons(const ir::Program& program, const std::vector<SourceRang
   if (!program.features.has(Feature::BodySemicolon)) return;
   std::set<std::pair<Symbol, std::size_t>> needed;
   for (const auto& s : program.statements)
-    if (std::any_of(conflict.begin(), conflict.end(), [&](const SourceRange& r) {
-          return r.file == s.range.file && r.begin == s.range.begin && r.end == s.range.end;
-        }))
-      predicatesOf(s, needed);
+    if (inConflict(conflict, s.range)) predicatesOf(s, needed);
   // Through the rules that define what is needed: a worklist over predicates, each rule read once.
   std::map<std::pair<Symbol, std::size_t>, std::vector<std::size_t>> definers;
   for (std::size_t i = 0; i < program.statements.size(); ++i) {
@@ -122,10 +126,7 @@ void noteStepsBeyondHorizon(const ir::Program& program, const std::vector<Source
                             Diagnostic& d) {
   const kb::Schema& schema = kb::Schema::builtin();
   for (const auto& statement : program.statements) {
-    if (std::none_of(conflict.begin(), conflict.end(), [&](const SourceRange& r) {
-          return r.file == statement.range.file && r.begin == statement.range.begin && r.end == statement.range.end;
-        }))
-      continue;
+    if (!inConflict(conflict, statement.range)) continue;
     std::optional<std::int64_t> beyond;
     ir::forEachAtom(statement, [&](const ir::Atom& atom, bool, bool) {
       const ir::PredicateSignature* signature = schema.lookup(atom.predicate.str(), atom.arity());
@@ -263,11 +264,7 @@ void ContradictionCheck::runOnProgram(ir::Program& program, PassContext& context
   if (found_ || !context.solver) return;
   const SolverFindings& findings = context.solver->findings(program.dialect, context.diagnostics);
   if (findings.conflict.empty()) return;
-  const int horizon = context.solver->horizon;
-  std::string scope = findings.inconsistent_scenario.empty()
-                          ? context.solver->scope()
-                          : fmt::format("on a route of {} junction{}, in the scenario {}", horizon,
-                                        horizon == 1 ? "" : "s", findings.inconsistent_scenario);
+  std::string scope = context.solver->scope(false, findings.inconsistent_scenario);
   std::size_t n = findings.conflict.size();
   auto& d = context.diagnostics.report(
       DiagId::Contradiction, findings.conflict.front(),
