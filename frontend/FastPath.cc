@@ -12,9 +12,29 @@ bool isUpper(char c) { return c >= 'A' && c <= 'Z'; }
 bool isWordChar(char c) { return isLower(c) || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_'; }
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
-class FactScanner {
+// The reading position in one statement's text, which starts at byte `base` of `file`: what both
+// readers below share.
+class Cursor {
+ protected:
+  Cursor(std::string_view text, FileId file, std::uint32_t base) : text_(text), file_(file), base_(base) {}
+
+  char peek(std::uint32_t ahead = 0) const { return pos_ + ahead < text_.size() ? text_[pos_ + ahead] : '\0'; }
+  void skipSpace() {
+    while (pos_ < text_.size() && isSpace(text_[pos_])) ++pos_;
+  }
+  SourceRange range(std::uint32_t begin, std::uint32_t end) const {
+    return SourceRange{file_, base_ + begin, base_ + end};
+  }
+
+  std::string_view text_;
+  FileId file_;
+  std::uint32_t base_;
+  std::uint32_t pos_ = 0;
+};
+
+class FactScanner : Cursor {
  public:
-  FactScanner(std::string_view text, FileId file, std::uint32_t base) : text_(text), file_(file), base_(base) {}
+  FactScanner(std::string_view text, FileId file, std::uint32_t base) : Cursor(text, file, base) {}
 
   std::optional<ir::Statement> run() {
     skipSpace();
@@ -65,14 +85,6 @@ class FactScanner {
   }
 
  private:
-  char peek() const { return pos_ < text_.size() ? text_[pos_] : '\0'; }
-  void skipSpace() {
-    while (pos_ < text_.size() && isSpace(text_[pos_])) ++pos_;
-  }
-  SourceRange range(std::uint32_t begin, std::uint32_t end) const {
-    return SourceRange{file_, base_ + begin, base_ + end};
-  }
-
   // [a-z][A-Za-z0-9_]*, but not the keyword `not` (primes and leading '_' go to the grammar).
   bool identifier(std::string_view& out) {
     std::uint32_t begin = pos_;
@@ -114,19 +126,14 @@ class FactScanner {
     args.push_back(ir::Term::constant(Symbol::intern(name), range(begin, end)));
     return true;
   }
-
-  std::string_view text_;
-  FileId file_;
-  std::uint32_t base_;
-  std::uint32_t pos_ = 0;
 };
 
 // Reads `[head] :- l1, ..., ln.` token by token, as grammar/AspLexer.g4 would split it, and builds
 // what TreeBuilder builds for it. Every method returns false (nothing built) at the first thing it
 // does not know; the grammar then reads the statement from the start.
-class RuleReader {
+class RuleReader : Cursor {
  public:
-  RuleReader(std::string_view text, FileId file, std::uint32_t base) : text_(text), file_(file), base_(base) {}
+  RuleReader(std::string_view text, FileId file, std::uint32_t base) : Cursor(text, file, base) {}
 
   std::optional<FastStatement> run() {
     ir::Rule rule;
@@ -170,13 +177,6 @@ class RuleReader {
   }
 
  private:
-  char peek(std::uint32_t ahead = 0) const { return pos_ + ahead < text_.size() ? text_[pos_ + ahead] : '\0'; }
-  void skipSpace() {
-    while (pos_ < text_.size() && isSpace(text_[pos_])) ++pos_;
-  }
-  SourceRange range(std::uint32_t begin, std::uint32_t end) const {
-    return SourceRange{file_, base_ + begin, base_ + end};
-  }
   bool atConstraintSign() const { return peek() == ':' && peek(1) == '-'; }
   // What TreeBuilder::use does: the first use of each feature is recorded.
   void use(Feature feature, SourceRange where) {
@@ -407,10 +407,6 @@ class RuleReader {
     return true;
   }
 
-  std::string_view text_;
-  FileId file_;
-  std::uint32_t base_;
-  std::uint32_t pos_ = 0;
   FeatureSet features_;
   std::vector<ir::FeatureUse> uses_;
 };
